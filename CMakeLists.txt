@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(upanel VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver is numerical code and the tests run real cases.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(UPANEL_NATIVE "Tune for the build machine (-march=native); off for portable binaries" OFF)
+option(UPANEL_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Options every upanel target shares: C++20, warnings, optional native tuning.
+add_library(upanel_build_options INTERFACE)
+target_compile_features(upanel_build_options INTERFACE cxx_std_20)
+target_compile_options(upanel_build_options INTERFACE -Wall -Wextra)
+if(UPANEL_NATIVE)
+  target_compile_options(upanel_build_options INTERFACE -march=native)
+endif()
+
+add_subdirectory(solver)
+add_subdirectory(tools)
+add_subdirectory(gallery)
+
+if(UPANEL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+# upanel::solver — geometry, kinematics, kernels, wake, linear system, loads, simulation, case files.
+# Sources are picked up per module folder; one class per file, named after it.
+file(GLOB UPANEL_SOLVER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cc)
+add_library(upanel_solver ${UPANEL_SOLVER_SOURCES})
+add_library(upanel::solver ALIAS upanel_solver)
+target_include_directories(upanel_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(upanel_solver
+  PUBLIC Eigen3::Eigen
+  PRIVATE upanel_build_options OpenMP::OpenMP_CXX yaml-cpp)
+target_compile_definitions(upanel_solver PUBLIC UPANEL_VERSION="${PROJECT_VERSION}")

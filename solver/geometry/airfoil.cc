@@ -1,0 +1,170 @@
+#include "solver/geometry/airfoil.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace upanel {
+
+std::vector<double> SpacingParameters(int intervals, Spacing spacing) {
+  std::vector<double> s(intervals + 1);
+  for (int i = 0; i <= intervals; ++i) {
+    const double u = static_cast<double>(i) / intervals;
+    s[i] = spacing == Spacing::kCosine ? 0.5 * (1.0 - std::cos(kPi * u)) : u;
+  }
+  s.front() = 0.0;
+  s.back() = 1.0;
+  return s;
+}
+
+namespace {
+
+// NACA 4-digit mean line and thickness at x in [0, 1]; closed-TE thickness polynomial.
+void Naca4Point(double m, double p, double t, double x, double* x_upper, double* z_upper,
+                double* x_lower, double* z_lower) {
+  const double yt = 5.0 * t *
+                    (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+                     0.1036 * x * x * x * x);
+  double yc = 0.0, dyc = 0.0;
+  if (m > 0.0) {
+    if (x < p) {
+      yc = m / (p * p) * (2.0 * p * x - x * x);
+      dyc = 2.0 * m / (p * p) * (p - x);
+    } else {
+      yc = m / ((1 - p) * (1 - p)) * ((1 - 2 * p) + 2 * p * x - x * x);
+      dyc = 2.0 * m / ((1 - p) * (1 - p)) * (p - x);
+    }
+  }
+  const double th = std::atan(dyc);
+  *x_upper = x - yt * std::sin(th);
+  *z_upper = yc + yt * std::cos(th);
+  *x_lower = x + yt * std::sin(th);
+  *z_lower = yc - yt * std::cos(th);
+}
+
+}  // namespace
+
+Airfoil Airfoil::Naca4(const std::string& digits, int points_per_side, Spacing spacing) {
+  if (digits.size() != 4 || digits.find_first_not_of("0123456789") != std::string::npos) {
+    throw std::invalid_argument("NACA 4-digit designation must be four digits, got '" + digits +
+                                "'");
+  }
+  if (points_per_side < 2) throw std::invalid_argument("NACA points_per_side must be >= 2");
+  const double m = (digits[0] - '0') / 100.0;
+  const double p = (digits[1] - '0') / 10.0;
+  const double t = std::stod(digits.substr(2)) / 100.0;
+  if (t <= 0.0) throw std::invalid_argument("NACA " + digits + ": zero thickness");
+  if (m > 0.0 && p <= 0.0) {
+    throw std::invalid_argument("NACA " + digits + ": camber without a camber position");
+  }
+  Airfoil a;
+  a.name = "NACA " + digits;
+  const std::vector<double> s = SpacingParameters(points_per_side, spacing);
+  std::vector<Vec2> upper(points_per_side + 1), lower(points_per_side + 1);
+  for (int i = 0; i <= points_per_side; ++i) {
+    double xu, zu, xl, zl;
+    Naca4Point(m, p, t, s[i], &xu, &zu, &xl, &zl);
+    upper[i] = Vec2(xu, zu);
+    lower[i] = Vec2(xl, zl);
+  }
+  // The closed-TE polynomial gives exactly zero thickness at x = 1; make the TE one point.
+  upper.back() = lower.back() = Vec2(1.0, upper.back().y());
+  lower.front() = upper.front() = Vec2(0.0, 0.0);
+  for (int i = points_per_side; i >= 0; --i) a.points.push_back(upper[i]);
+  for (int i = 1; i <= points_per_side; ++i) a.points.push_back(lower[i]);
+  return a;
+}
+
+Airfoil Airfoil::FromSeligFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open airfoil file");
+  Airfoil a;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    std::istringstream ss(line);
+    double x, z;
+    if (!(ss >> x >> z)) {
+      if (a.points.empty() && a.name.empty()) {  // the title line
+        a.name = line.substr(first);
+        while (!a.name.empty() && (a.name.back() == '\r' || a.name.back() == ' ')) a.name.pop_back();
+        continue;
+      }
+      throw std::runtime_error(path + ":" + std::to_string(line_no) +
+                               ": expected two numbers 'x z', got '" + line + "'");
+    }
+    std::string rest;
+    if (ss >> rest) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no) +
+                               ": expected two numbers 'x z', got extra text '" + rest + "'");
+    }
+    a.points.emplace_back(x, z);
+  }
+  if (a.points.size() < 5) {
+    throw std::runtime_error(path + ": expected at least 5 coordinate lines in Selig format, got " +
+                             std::to_string(a.points.size()));
+  }
+  const int le = a.LeadingEdgeIndex();
+  if (le == 0 || le == static_cast<int>(a.points.size()) - 1) {
+    throw std::runtime_error(path + ": points must run upper TE -> LE -> lower TE (Selig order)");
+  }
+  if (a.points[le / 2].y() < a.points[(le + a.points.size()) / 2].y()) {
+    throw std::runtime_error(path +
+                             ": the first half of the points lies below the second half; Selig "
+                             "order is upper TE -> LE -> lower TE");
+  }
+  return a;
+}
+
+int Airfoil::LeadingEdgeIndex() const {
+  int le = 0;
+  for (int i = 1; i < static_cast<int>(points.size()); ++i) {
+    if (points[i].x() < points[le].x()) le = i;
+  }
+  return le;
+}
+
+namespace {
+
+// Points at parameters s in [0,1] along a polyline, by arc length fraction.
+std::vector<Vec2> SampleByArcLength(const std::vector<Vec2>& poly, const std::vector<double>& s) {
+  std::vector<double> len(poly.size(), 0.0);
+  for (size_t i = 1; i < poly.size(); ++i) len[i] = len[i - 1] + (poly[i] - poly[i - 1]).norm();
+  std::vector<Vec2> out;
+  size_t seg = 1;
+  for (double u : s) {
+    const double target = u * len.back();
+    while (seg < poly.size() - 1 && len[seg] < target) ++seg;
+    const double d = len[seg] - len[seg - 1];
+    const double w = d > 0.0 ? (target - len[seg - 1]) / d : 0.0;
+    out.push_back((1.0 - w) * poly[seg - 1] + w * poly[seg]);
+  }
+  out.front() = poly.front();
+  out.back() = poly.back();
+  return out;
+}
+
+}  // namespace
+
+Airfoil Airfoil::Resampled(int points_per_side, Spacing spacing) const {
+  const int le = LeadingEdgeIndex();
+  // Both surfaces LE -> TE.
+  std::vector<Vec2> upper(points.begin(), points.begin() + le + 1);
+  std::reverse(upper.begin(), upper.end());
+  std::vector<Vec2> lower(points.begin() + le, points.end());
+  const std::vector<double> s = SpacingParameters(points_per_side, spacing);
+  const std::vector<Vec2> u = SampleByArcLength(upper, s);
+  const std::vector<Vec2> l = SampleByArcLength(lower, s);
+  Airfoil a;
+  a.name = name;
+  for (int i = points_per_side; i >= 0; --i) a.points.push_back(u[i]);
+  for (int i = 1; i <= points_per_side; ++i) a.points.push_back(l[i]);
+  return a;
+}
+
+}  // namespace upanel

@@ -1,0 +1,58 @@
+#include "solver/geometry/mesh.h"
+
+#include <stdexcept>
+
+namespace upanel {
+
+void Mesh::Append(const Mesh& other) {
+  const int node_offset = NodeCount();
+  const int panel_offset = PanelCount();
+  nodes_body.insert(nodes_body.end(), other.nodes_body.begin(), other.nodes_body.end());
+  for (auto p : other.panels) {
+    for (int& i : p) i += node_offset;
+    panels.push_back(p);
+  }
+  if (!other.transpiration.empty() || !transpiration.empty()) {
+    transpiration.resize(panel_offset, 0.0);
+    if (other.transpiration.empty()) {
+      transpiration.resize(PanelCount(), 0.0);
+    } else {
+      transpiration.insert(transpiration.end(), other.transpiration.begin(),
+                           other.transpiration.end());
+    }
+  }
+  for (Component c : other.components) {
+    c.first_panel += panel_offset;
+    for (Strip& s : c.strips) {
+      for (int& p : s.panels) p += panel_offset;
+    }
+    components.push_back(std::move(c));
+  }
+  for (SheddingLine line : other.shedding_lines) {
+    for (int& n : line.nodes) n += node_offset;
+    for (int& p : line.upper_panels) p += panel_offset;
+    for (int& p : line.lower_panels) p += panel_offset;
+    shedding_lines.push_back(std::move(line));
+  }
+}
+
+int Mesh::ComponentOf(int panel) const {
+  for (int c = 0; c < static_cast<int>(components.size()); ++c) {
+    const Component& comp = components[c];
+    if (panel >= comp.first_panel && panel < comp.first_panel + comp.panel_count) return c;
+  }
+  throw std::out_of_range("Mesh::ComponentOf: panel " + std::to_string(panel) +
+                          " belongs to no component");
+}
+
+void Mesh::Transform(const Mat3& rotation, const Vec3& pivot, const Vec3& translation) {
+  for (Vec3& x : nodes_body) x = rotation * (x - pivot) + pivot + translation;
+  for (Component& c : components) {
+    for (Strip& s : c.strips) {
+      s.leading_edge_body = rotation * (s.leading_edge_body - pivot) + pivot + translation;
+      s.trailing_edge_body = rotation * (s.trailing_edge_body - pivot) + pivot + translation;
+    }
+  }
+}
+
+}  // namespace upanel

@@ -1,0 +1,70 @@
+// Mesh: the body surface as quadrilateral panels in the body frame, grouped into named components,
+// with the edges that shed a wake. Owned by Simulation; built by WingBuilder, BodyOfRevolution or
+// by hand; checked by MeshCheck before a run.
+//
+// Conventions (every builder must follow them):
+// - Body axes: x aft (leading edge to trailing edge), y to starboard (right span), z up.
+// - A panel is four node indices, counter-clockwise seen from the fluid side, so that the normal
+//   n = (p3 - p1) x (p4 - p2) points into the fluid. A triangle repeats its last node (i3 == i2 or
+//   i3 == i0 are both accepted; a degenerate edge has zero length).
+// - A shedding line is an ordered chain of body nodes (a trailing edge or a separation line). Edge k
+//   runs from nodes[k] to nodes[k+1] and separates upper_panels[k] (the side the wake normal points
+//   to) from lower_panels[k]. The Kutta condition sets the newest wake row's doublet to
+//   mu[upper] - mu[lower].
+// - A strip is a chordwise ring of panels of a wing (one spanwise station), used for section loads
+//   and chordwise Cp; builders that know their grid fill it, hand-made meshes may leave it empty.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "solver/geometry/vec.h"
+
+namespace upanel {
+
+struct SheddingLine {
+  std::vector<int> nodes;          // nodes.size() == upper_panels.size() + 1
+  std::vector<int> upper_panels;
+  std::vector<int> lower_panels;
+  std::string name;                // e.g. "wing.te", "delta.le_left"
+};
+
+struct Strip {
+  std::vector<int> panels;         // chordwise order, lower TE -> LE -> upper TE
+  double span_station = 0.0;       // spanwise coordinate of the strip centre [m] (body y, or r for blades)
+  double chord = 0.0;              // local chord [m]
+  double width = 0.0;              // spanwise width of the strip [m]
+  Vec3 leading_edge_body = Vec3::Zero();
+  Vec3 trailing_edge_body = Vec3::Zero();
+};
+
+struct Component {
+  std::string name;
+  int first_panel = 0;             // panels [first_panel, first_panel + panel_count) belong to it
+  int panel_count = 0;
+  bool lifting = false;            // has shedding lines
+  std::vector<Strip> strips;
+};
+
+class Mesh {
+ public:
+  std::vector<Vec3> nodes_body;
+  std::vector<std::array<int, 4>> panels;
+  std::vector<Component> components;
+  std::vector<SheddingLine> shedding_lines;
+  // Optional per-panel transpiration (outward normal velocity) [m/s]; empty means none.
+  std::vector<double> transpiration;
+
+  int PanelCount() const { return static_cast<int>(panels.size()); }
+  int NodeCount() const { return static_cast<int>(nodes_body.size()); }
+
+  // Appends `other` (nodes, panels, components, strips, lines), renumbering its indices.
+  void Append(const Mesh& other);
+  // Index of the component that owns `panel`.
+  int ComponentOf(int panel) const;
+  // Rigidly moves all nodes: x' = rotation * (x - pivot) + pivot + translation.
+  void Transform(const Mat3& rotation, const Vec3& pivot, const Vec3& translation);
+};
+
+}  // namespace upanel

@@ -1,0 +1,24 @@
+# GoogleTest suites, one executable per folder, each test registered with CTest by discovery.
+include(GoogleTest)
+
+add_library(upanel_test_support INTERFACE)
+target_compile_definitions(upanel_test_support INTERFACE
+  UPANEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  UPANEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UPANEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_include_directories(upanel_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(upanel_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE upanel::solver upanel_test_support upanel_build_options
+    GTest::gtest_main OpenMP::OpenMP_CXX ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+upanel_test_suite(upanel_solver_tests solver)
+upanel_test_suite(upanel_validation_tests validation)
+upanel_test_suite(upanel_cli_tests cli)
