@@ -1,0 +1,193 @@
+#include "solver/loads/surface_loads.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace upanel {
+
+SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
+                           const std::vector<Panel>& panels)
+    : mesh_(mesh), panels_(panels) {
+  const int n = static_cast<int>(panels.size());
+  stencil_ids_.resize(n);
+  stencils_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Panel& p = panels[i];
+    const std::vector<int>& nb = topology.Neighbours(i);
+    Eigen::Matrix<double, 2, Eigen::Dynamic> d(2, nb.size());
+    Eigen::VectorXd w(nb.size());
+    for (size_t j = 0; j < nb.size(); ++j) {
+      const Vec3 off = panels[nb[j]].centroid - p.centroid;
+      Vec2 t(off.dot(p.l), off.dot(p.m));
+      const double tn = t.norm();
+      // Lay the offset into the tangent plane with its true length (arc length on a curved body).
+      if (tn > 0.0) t *= off.norm() / tn;
+      d.col(j) = t;
+      w(j) = 1.0 / std::max(t.squaredNorm(), 1e-300);
+    }
+    Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+    for (int j = 0; j < d.cols(); ++j) m += w(j) * d.col(j) * d.col(j).transpose();
+    // A panel with fewer than two independent neighbours gets the minimum-norm gradient.
+    const Eigen::Matrix2d minv = m.completeOrthogonalDecomposition().pseudoInverse();
+    Eigen::Matrix<double, 2, Eigen::Dynamic> s(2, nb.size());
+    for (int j = 0; j < d.cols(); ++j) s.col(j) = minv * (w(j) * d.col(j));
+    stencil_ids_[i] = nb;
+    stencils_[i] = s;
+  }
+}
+
+void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
+                           const std::vector<Eigen::VectorXd>& hist, double dt, double v_ref,
+                           const std::vector<double>& vn, std::vector<Vec3>* velocity,
+                           std::vector<double>* cp, std::vector<double>* dmu_dt) const {
+  const int n = static_cast<int>(panels_.size());
+  velocity->resize(n);
+  cp->resize(n);
+  if (dmu_dt) dmu_dt->resize(n);
+  const double inv_v2 = 1.0 / (v_ref * v_ref);
+  for (int i = 0; i < n; ++i) {
+    const Panel& p = panels_[i];
+    Vec2 g = Vec2::Zero();
+    const auto& ids = stencil_ids_[i];
+    for (size_t j = 0; j < ids.size(); ++j) g += stencils_[i].col(j) * (mu(ids[j]) - mu(i));
+    const Vec3 onset = state.OnsetVelocity(p.centroid);
+    const double v_normal = vn.empty() ? 0.0 : vn[i];
+    const Vec3 v = onset - onset.dot(p.normal) * p.normal + g.x() * p.l + g.y() * p.m +
+                   v_normal * p.normal;
+    double dmu = 0.0;
+    if (dt > 0.0) {
+      // mu before the first step is zero (the body starts from rest).
+      const double m1 = hist.size() >= 1 ? hist.back()(i) : 0.0;
+      if (hist.size() >= 2) {
+        const double m2 = hist[hist.size() - 2](i);
+        dmu = (3.0 * mu(i) - 4.0 * m1 + m2) / (2.0 * dt);
+      } else {
+        dmu = (mu(i) - m1) / dt;
+      }
+    }
+    (*velocity)[i] = v;
+    (*cp)[i] = (onset.squaredNorm() - v.squaredNorm()) * inv_v2 - 2.0 * dmu * inv_v2;
+    if (dmu_dt) (*dmu_dt)[i] = dmu;
+  }
+}
+
+Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector<double>& cp,
+                                     const ReferenceValues& ref, int first, int count) const {
+  if (count < 0) count = static_cast<int>(panels_.size()) - first;
+  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+  for (int i = first; i < first + count; ++i) {
+    const Panel& p = panels_[i];
+    const Vec3 df = -cp[i] * p.area * p.normal;
+    f += df;
+    m += (p.centroid - ref.point_body).cross(df);
+  }
+  Coefficients c;
+  c.force_body = f / ref.area;
+  c.Cl = -m.x() / (ref.area * ref.span);
+  c.Cm = m.y() / (ref.area * ref.chord);
+  c.Cn = -m.z() / (ref.area * ref.span);
+  Vec3 w = state.OnsetVelocity(ref.point_body);
+  if (w.norm() < 1e-9 * std::max(ref.speed, 1e-300)) w = Vec3::UnitX();
+  w.normalize();
+  c.alpha = std::atan2(w.z(), w.x());
+  c.beta = std::asin(std::clamp(w.y(), -1.0, 1.0));
+  const Vec3 lift_dir = w.cross(Vec3::UnitY()).normalized();
+  const Vec3 side_dir = lift_dir.cross(w);
+  c.CD = c.force_body.dot(w);
+  c.CL = c.force_body.dot(lift_dir);
+  c.CY = c.force_body.dot(side_dir);
+  return c;
+}
+
+std::vector<SectionLoad> SurfaceLoads::Sections(const MotionState& state,
+                                                const std::vector<double>& cp,
+                                                const ReferenceValues& ref) const {
+  std::vector<SectionLoad> out;
+  for (int ci = 0; ci < static_cast<int>(mesh_.components.size()); ++ci) {
+    const auto& strips = mesh_.components[ci].strips;
+    const int ns = static_cast<int>(strips.size());
+    for (int s = 0; s < ns; ++s) {
+      const Strip& st = strips[s];
+      if (st.panels.empty() || st.chord <= 0.0 || st.width <= 0.0) continue;
+      Vec3 e_span = Vec3::UnitY();
+      if (ns >= 2) {
+        const int a = std::max(s - 1, 0), b = std::min(s + 1, ns - 1);
+        e_span = (strips[b].leading_edge_body - strips[a].leading_edge_body).normalized();
+      }
+      const Vec3 chord_dir = (st.trailing_edge_body - st.leading_edge_body).normalized();
+      const Vec3 quarter = st.leading_edge_body + 0.25 * st.chord * chord_dir;
+      Vec3 u = state.OnsetVelocity(quarter);
+      u -= u.dot(e_span) * e_span;
+      if (u.norm() < 1e-12) u = chord_dir * 1e-12;
+      const Vec3 u_dir = u.normalized();
+      Vec3 n_up = Vec3::Zero();
+      const size_t half = st.panels.size() / 2;
+      for (size_t k = half; k < st.panels.size(); ++k) n_up += panels_[st.panels[k]].normal;
+      Vec3 lift_dir = u_dir.cross(e_span).normalized();
+      if (lift_dir.dot(n_up) < 0.0) {
+        e_span = -e_span;
+        lift_dir = -lift_dir;
+      }
+      Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+      for (int id : st.panels) {
+        const Panel& p = panels_[id];
+        const Vec3 df = -cp[id] * p.area * p.normal;
+        f += df;
+        m += (p.centroid - quarter).cross(df);
+      }
+      const double q_ratio = (ref.speed * ref.speed) / u.squaredNorm();
+      const double per_span = 1.0 / (st.width * st.chord);
+      SectionLoad sl;
+      sl.component = ci;
+      sl.span_station = st.span_station;
+      sl.chord = st.chord;
+      sl.local_speed = u.norm();
+      sl.cl_ref = f.dot(lift_dir) * per_span;
+      sl.cl = sl.cl_ref * q_ratio;
+      sl.cd = f.dot(u_dir) * per_span * q_ratio;
+      sl.cm = m.dot(e_span) * per_span / st.chord * q_ratio;
+      out.push_back(sl);
+    }
+  }
+  return out;
+}
+
+std::vector<ChordwiseCut> SurfaceLoads::Chordwise(const std::vector<double>& cp,
+                                                  const std::vector<double>& stations) const {
+  std::vector<ChordwiseCut> out;
+  for (double station : stations) {
+    int best_c = -1, best_s = -1;
+    double best = std::numeric_limits<double>::max();
+    for (int ci = 0; ci < static_cast<int>(mesh_.components.size()); ++ci) {
+      const auto& strips = mesh_.components[ci].strips;
+      for (int s = 0; s < static_cast<int>(strips.size()); ++s) {
+        const double d = std::abs(strips[s].span_station - station);
+        if (d < best) {
+          best = d;
+          best_c = ci;
+          best_s = s;
+        }
+      }
+    }
+    if (best_c < 0) continue;
+    const Strip& st = mesh_.components[best_c].strips[best_s];
+    ChordwiseCut cut;
+    cut.component = best_c;
+    cut.span_station = st.span_station;
+    const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
+    const size_t half = st.panels.size() / 2;
+    for (size_t k = 0; k < st.panels.size(); ++k) {
+      const int id = st.panels[k];
+      ChordwisePoint pt;
+      pt.x_over_c = (panels_[id].centroid - st.leading_edge_body).dot(chord) / chord.squaredNorm();
+      pt.upper = k >= half;
+      pt.cp = cp[id];
+      cut.points.push_back(pt);
+    }
+    out.push_back(cut);
+  }
+  return out;
+}
+
+}  // namespace upanel

@@ -1,0 +1,73 @@
+// SurfaceLoads: pressures and loads on the body from a solved doublet distribution (Eq. 19).
+// Owned by Simulation; the geometry-only parts (least-squares gradient stencils) are built once.
+//
+// Surface velocity relative to the body, at each panel centroid:
+//   v = (v_onset)_tangential + grad_s mu + n v_N,
+// since with the internal Dirichlet choice the outer perturbation potential on the surface is mu.
+// grad_s mu is a least-squares fit over the panels sharing an edge (never across a shedding edge,
+// where mu jumps), neighbour offsets laid into the tangent plane with their true distance.
+// Unsteady Bernoulli in the body frame, referred to the undisturbed pressure far away:
+//   Cp = (|v_onset|^2 - |v|^2) / V_ref^2 - (2 / V_ref^2) dmu/dt,
+// dmu/dt at the fixed panel by second-order backward differences (first order on the first step,
+// with mu = 0 at rest before t = 0). Forces and moments integrate -Cp n dS.
+#pragma once
+
+#include <vector>
+
+#include "solver/geometry/mesh_topology.h"
+#include "solver/geometry/panel.h"
+#include "solver/kinematics/motion.h"
+#include "solver/loads/coefficients.h"
+
+namespace upanel {
+
+struct SectionLoad {
+  int component = 0;
+  double span_station = 0.0;   // [m]
+  double chord = 0.0;          // [m]
+  double local_speed = 0.0;    // |onset| at the quarter chord [m/s]
+  double cl = 0.0, cd = 0.0, cm = 0.0;  // on local speed and chord; cm about c/4, nose up +
+  double cl_ref = 0.0;         // section lift on the reference speed: L' / (q_ref c)
+};
+
+struct ChordwisePoint {
+  double x_over_c = 0.0;
+  bool upper = false;
+  double cp = 0.0;
+};
+
+struct ChordwiseCut {
+  int component = 0;
+  double span_station = 0.0;   // of the strip used (nearest to the station asked for)
+  std::vector<ChordwisePoint> points;
+};
+
+class SurfaceLoads {
+ public:
+  SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body);
+
+  // Surface velocities [body axes, m/s] and Cp for the given solution. mu_history holds the
+  // previous one or two steps' doublets (newest last), for dmu/dt.
+  void Compute(const MotionState& state, const Eigen::VectorXd& mu,
+               const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
+               const std::vector<double>& transpiration, std::vector<Vec3>* velocity,
+               std::vector<double>* cp, std::vector<double>* dmu_dt = nullptr) const;
+
+  // Coefficients of the panels in [first, first + count) (all when count < 0).
+  Coefficients Integrate(const MotionState& state, const std::vector<double>& cp,
+                         const ReferenceValues& ref, int first = 0, int count = -1) const;
+
+  std::vector<SectionLoad> Sections(const MotionState& state, const std::vector<double>& cp,
+                                    const ReferenceValues& ref) const;
+  std::vector<ChordwiseCut> Chordwise(const std::vector<double>& cp,
+                                      const std::vector<double>& stations) const;
+
+ private:
+  const Mesh& mesh_;
+  const std::vector<Panel>& panels_;
+  // Per panel: neighbour ids and the 2 x n stencil mapping (mu_j - mu_i) to (d/dl, d/dm).
+  std::vector<std::vector<int>> stencil_ids_;
+  std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> stencils_;
+};
+
+}  // namespace upanel

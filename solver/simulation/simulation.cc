@@ -1,0 +1,404 @@
+#include "solver/simulation/simulation.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "solver/kernels/panel_kernels.h"
+
+namespace upanel {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+Mesh Validated(Mesh mesh) {
+  if (mesh.panels.empty()) throw std::invalid_argument("simulation: the mesh has no panels");
+  if (!mesh.transpiration.empty() && mesh.transpiration.size() != mesh.panels.size()) {
+    throw std::invalid_argument("simulation: transpiration has " +
+                                std::to_string(mesh.transpiration.size()) + " values for " +
+                                std::to_string(mesh.panels.size()) + " panels");
+  }
+  return mesh;
+}
+
+}  // namespace
+
+bool SimulationOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(time_step >= 0.0)) return fail("time_step must be >= 0 (0 derives it)");
+  if (steps < 1) return fail("steps must be >= 1");
+  if (reference.area < 0.0 || reference.chord < 0.0 || reference.span < 0.0 ||
+      reference.speed < 0.0)
+    return fail("reference area, chord, span and speed must be >= 0 (0 derives them)");
+  if (wake.max_rows < 0) return fail("wake.max_rows must be >= 0 (0: no truncation)");
+  if (wake.core_radius < 0.0) return fail("wake.core_radius must be >= 0 (0 derives it)");
+  if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
+  if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
+  return true;
+}
+
+std::string SimulationSummary::BriefReport() const {
+  std::ostringstream s;
+  s << (termination == Termination::kCompleted ? "completed" : "stopped: " + message) << ", "
+    << steps << " steps, " << panels << " panels, " << wake_panels << " wake panels, "
+    << wall_time << " s; CL " << last.total.CL << " CD " << last.total.CD << " Cm "
+    << last.total.Cm;
+  return s.str();
+}
+
+Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
+    : mesh_(Validated(std::move(mesh))),
+      motion_(std::move(motion)),
+      options_(std::move(options)),
+      topology_(mesh_),
+      panels_body_(BuildPanels(mesh_, mesh_.nodes_body)),
+      system_(panels_body_, options_.far_field_factor),
+      loads_(mesh_, topology_, panels_body_),
+      wake_(static_cast<int>(mesh_.shedding_lines.size())) {
+  std::string err;
+  if (!options_.IsValid(&err)) throw std::invalid_argument("simulation: " + err);
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    if (line.nodes.size() != line.upper_panels.size() + 1 ||
+        line.upper_panels.size() != line.lower_panels.size() || line.upper_panels.empty()) {
+      throw std::invalid_argument("simulation: shedding line '" + line.name +
+                                  "' needs n+1 nodes for n upper and n lower panels");
+    }
+    for (size_t k = 0; k < line.upper_panels.size(); ++k) {
+      kutta_.push_back({line.upper_panels[k], line.lower_panels[k]});
+    }
+  }
+  ResolveDefaults();
+  state_ = motion_.At(0.0);
+  nodes_inertial_.resize(mesh_.nodes_body.size());
+  for (size_t i = 0; i < nodes_inertial_.size(); ++i)
+    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
+  for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
+  mu_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
+  sigma_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
+}
+
+void Simulation::ResolveDefaults() {
+  ReferenceValues& ref = options_.reference;
+  const MotionState s0 = motion_.At(0.0);
+  // Speed: flight speed or freestream; for pure rotation the tip speed about the axis.
+  if (ref.speed == 0.0) {
+    const MotionOptions& mo = motion_.options();
+    if (mo.speed > 0.0 || mo.freestream_inertial.norm() > 0.0) {
+      ref.speed = motion_.CharacteristicSpeed();
+    } else {
+      double vmax = 0.0;
+      for (const Vec3& x : mesh_.nodes_body) vmax = std::max(vmax, s0.OnsetVelocity(x).norm());
+      ref.speed = vmax > 0.0 ? vmax : motion_.CharacteristicSpeed();
+    }
+    if (!(ref.speed > 0.0)) {
+      throw std::invalid_argument(
+          "simulation: the motion has no speed scale; set reference.speed");
+    }
+  }
+  if (ref.area == 0.0 || ref.span == 0.0 || ref.chord == 0.0) {
+    bool any_lifting = false;
+    for (const Component& c : mesh_.components) any_lifting |= c.lifting;
+    double area = 0.0, ymin = 1e300, ymax = -1e300;
+    for (int ci = 0; ci < static_cast<int>(mesh_.components.size()); ++ci) {
+      const Component& c = mesh_.components[ci];
+      if (any_lifting && !c.lifting) continue;
+      for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p) {
+        area += std::max(panels_body_[p].normal.z(), 0.0) * panels_body_[p].area;
+        for (int id : mesh_.panels[p]) {
+          ymin = std::min(ymin, mesh_.nodes_body[id].y());
+          ymax = std::max(ymax, mesh_.nodes_body[id].y());
+        }
+      }
+    }
+    if (mesh_.components.empty()) {
+      for (const Panel& p : panels_body_) area += std::max(p.normal.z(), 0.0) * p.area;
+      for (const Vec3& x : mesh_.nodes_body) {
+        ymin = std::min(ymin, x.y());
+        ymax = std::max(ymax, x.y());
+      }
+    }
+    if (ref.area == 0.0) ref.area = area;
+    if (ref.span == 0.0) ref.span = ymax - ymin;
+    if (ref.chord == 0.0) ref.chord = ref.span > 0.0 ? ref.area / ref.span : 1.0;
+  }
+  if (!(ref.area > 0.0 && ref.span > 0.0 && ref.chord > 0.0)) {
+    throw std::invalid_argument("simulation: could not derive reference area/span/chord; set them");
+  }
+  // Time step: a shed row as long as a mean chordwise bound panel at the shedding edges.
+  double row_length = 0.0;
+  if (!mesh_.shedding_lines.empty()) {
+    double sum = 0.0, weight = 0.0;
+    for (const SheddingLine& line : mesh_.shedding_lines) {
+      for (size_t k = 0; k < line.upper_panels.size(); ++k) {
+        const Vec3& a = mesh_.nodes_body[line.nodes[k]];
+        const Vec3& b = mesh_.nodes_body[line.nodes[k + 1]];
+        const double edge = (b - a).norm();
+        if (edge <= 0.0) continue;
+        // Chordwise length of the strip's mean panel if the builder recorded strips, else of the
+        // edge panels themselves (area / edge length).
+        double len = 0.5 * (panels_body_[line.upper_panels[k]].area +
+                            panels_body_[line.lower_panels[k]].area) / edge;
+        for (const Component& c : mesh_.components) {
+          for (const Strip& st : c.strips) {
+            for (int id : st.panels) {
+              if (id == line.upper_panels[k] && st.panels.size() >= 2) {
+                len = st.chord / (0.5 * st.panels.size());
+              }
+            }
+          }
+        }
+        const double speed = std::max(s0.OnsetVelocity(0.5 * (a + b)).norm(), 1e-3 * ref.speed);
+        sum += len / speed;
+        weight += 1.0;
+        row_length += len;
+      }
+    }
+    if (options_.time_step == 0.0) options_.time_step = weight > 0.0 ? sum / weight : 0.0;
+    if (weight > 0.0) row_length /= weight;
+  }
+  if (options_.time_step == 0.0) options_.time_step = ref.chord / ref.speed / 10.0;
+  if (options_.wake.core_radius == 0.0) {
+    options_.wake.core_radius = 0.1 * (row_length > 0.0 ? row_length : ref.chord / 10.0);
+  }
+}
+
+std::vector<Vec3> Simulation::EdgeNodes(int line) const {
+  std::vector<Vec3> out;
+  for (int id : mesh_.shedding_lines[line].nodes) out.push_back(nodes_inertial_[id]);
+  return out;
+}
+
+std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const {
+  const int n = static_cast<int>(x.size());
+  std::vector<Vec3> v(n, Vec3::Zero());
+  const double core = options_.wake.core_radius;
+  // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left.
+  std::vector<VortexSegment> segments = wake_.Segments();
+  for (const MeshEdge& e : topology_.edges()) {
+    double g = -mu_(e.panel_left);
+    if (e.panel_right >= 0) g += mu_(e.panel_right);
+    if (g != 0.0) segments.push_back({nodes_inertial_[e.a], nodes_inertial_[e.b], g});
+  }
+  const Vec3 freestream = motion_.options().freestream_inertial;
+  const int np = static_cast<int>(panels_inertial_.size());
+  const double far = options_.far_field_factor;
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int i = 0; i < n; ++i) {
+    Vec3 u = freestream;
+    for (int j = 0; j < np; ++j) {
+      if (sigma_(j) != 0.0) u += sigma_(j) * SourceVelocity(panels_inertial_[j], x[i], core, far);
+    }
+    for (const VortexSegment& s : segments) u += s.gamma * VortexSegmentVelocity(s.a, s.b, x[i], core);
+    v[i] = u;
+  }
+  return v;
+}
+
+StepResult Simulation::Step() {
+  StepResult r;
+  const double dt = options_.time_step;
+  ++step_;
+  r.step = step_;
+  r.time = step_ * dt;
+
+  // 1. Motion.
+  state_ = motion_.At(r.time);
+  r.state = state_;
+  for (size_t i = 0; i < nodes_inertial_.size(); ++i)
+    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
+  panels_inertial_ = BuildPanels(mesh_, nodes_inertial_);
+
+  // 2. Shed.
+  for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Shed(l, EdgeNodes(l));
+
+  // 3. Right-hand side.
+  auto t0 = Clock::now();
+  const int n = mesh_.PanelCount();
+  for (int i = 0; i < n; ++i) {
+    const Panel& p = panels_body_[i];
+    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
+    sigma_(i) = p.normal.dot(state_.OnsetVelocity(p.centroid)) - vn;
+  }
+  Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
+  std::vector<Panel> frozen;
+  std::vector<double> frozen_mu;
+  wake_.FrozenPanels(&frozen, &frozen_mu);
+  const std::vector<Panel> newest = wake_.NewestPanels();
+  const int nw = static_cast<int>(frozen.size());
+  const int m = static_cast<int>(newest.size());
+  Eigen::MatrixXd u(n, m);
+  const double far = options_.far_field_factor;
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int i = 0; i < n; ++i) {
+    const Vec3& x = panels_inertial_[i].centroid;
+    double s = 0.0;
+    for (int w = 0; w < nw; ++w) s += frozen_mu[w] * DoubletPotential(frozen[w], x, far);
+    b(i) -= s;
+    for (int k = 0; k < m; ++k) u(i, k) = DoubletPotential(newest[k], x, far);
+  }
+  auto t1 = Clock::now();
+  r.timings.rhs = Seconds(t0, t1);
+
+  // 4. Solve with the Kutta update.
+  Eigen::VectorXd mu = system_.Solve(b, u, kutta_);
+  r.linear_residual = system_.last_relative_residual();
+  {
+    int offset = 0;
+    for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
+      const SheddingLine& line = mesh_.shedding_lines[l];
+      std::vector<double> w(line.upper_panels.size());
+      for (size_t k = 0; k < w.size(); ++k) {
+        w[k] = mu(kutta_[offset + k].upper) - mu(kutta_[offset + k].lower);
+        r.max_bound_circulation = std::max(r.max_bound_circulation, std::abs(w[k]));
+      }
+      offset += static_cast<int>(w.size());
+      wake_.SetNewestStrengths(l, w);
+    }
+  }
+  auto t2 = Clock::now();
+  r.timings.solve = Seconds(t1, t2);
+
+  // Kelvin: each edge's bound circulation plus what its wake strip has shed.
+  {
+    const auto shed = wake_.ShedCirculation();
+    int offset = 0;
+    for (size_t l = 0; l < shed.size(); ++l) {
+      for (size_t k = 0; k < shed[l].size(); ++k) {
+        const double bound = mu(kutta_[offset + k].upper) - mu(kutta_[offset + k].lower);
+        r.kelvin_residual = std::max(r.kelvin_residual, std::abs(bound + shed[l][k]));
+      }
+      offset += static_cast<int>(shed[l].size());
+    }
+  }
+
+  if (!mu.allFinite()) {
+    r.ok = false;
+    r.message = "non-physical state at step " + std::to_string(step_) +
+                ": the doublet solution is not finite (NaN or Inf)";
+    return r;
+  }
+
+  // 5. Loads.
+  loads_.Compute(state_, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
+                 &velocity_, &cp_);
+  mu_history_.push_back(mu_ = mu);
+  if (mu_history_.size() > 2) mu_history_.erase(mu_history_.begin());
+  total_ = loads_.Integrate(state_, cp_, options_.reference);
+  r.total = total_;
+  for (const Component& c : mesh_.components) {
+    r.components.push_back(loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
+  }
+  r.wake_panels = wake_.PanelCount();
+  auto t3 = Clock::now();
+  r.timings.loads = Seconds(t2, t3);
+
+  // 6. Observers.
+  if (!observers_.empty()) {
+    const SimulationSnapshot snap = Snapshot();
+    for (SimulationObserver* o : observers_) o->OnStep(snap);
+  }
+
+  // 7. Convect.
+  std::vector<Vec3> nodes = wake_.Nodes();
+  std::vector<Vec3> vel;
+  if (options_.wake.rollup) {
+    vel = InducedVelocity(nodes);
+  } else {
+    vel.assign(nodes.size(), motion_.options().freestream_inertial);
+  }
+  const double limit = options_.max_node_step_chords * options_.reference.chord;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const Vec3 dx = vel[i] * dt;
+    if (!dx.allFinite() || dx.norm() > limit) {
+      r.ok = false;
+      std::ostringstream msg;
+      msg << "non-physical state at step " << step_ << ": a wake node would move "
+          << dx.norm() << " m in one step (limit " << limit << " m = "
+          << options_.max_node_step_chords << " reference chord)";
+      r.message = msg.str();
+      return r;
+    }
+    nodes[i] += dx;
+  }
+  wake_.SetNodes(nodes);
+  wake_.Age(dt);
+  wake_.Truncate(options_.wake.max_rows);
+  r.timings.rollup = Seconds(t3, Clock::now());
+  return r;
+}
+
+SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& on_step) {
+  SimulationSummary s;
+  const auto start = Clock::now();
+  s.panels = mesh_.PanelCount();
+  for (int i = 0; i < options_.steps; ++i) {
+    StepResult r = Step();
+    s.max_linear_residual = std::max(s.max_linear_residual, r.linear_residual);
+    s.max_kelvin_residual = std::max(s.max_kelvin_residual, r.kelvin_residual);
+    if (!r.ok) {
+      s.termination = Termination::kNonPhysical;
+      s.message = r.message;
+      s.last = r;
+      break;
+    }
+    s.steps = r.step;
+    s.last = r;
+    if (on_step) on_step(r);
+  }
+  s.wake_panels = wake_.PanelCount();
+  s.wall_time = Seconds(start, Clock::now());
+  return s;
+}
+
+std::vector<SectionLoad> Simulation::SectionLoads() const {
+  return loads_.Sections(state_, cp_, options_.reference);
+}
+
+std::vector<ChordwiseCut> Simulation::Chordwise(const std::vector<double>& stations) const {
+  return loads_.Chordwise(cp_, stations);
+}
+
+SimulationSnapshot Simulation::Snapshot() const {
+  SimulationSnapshot s;
+  s.step = step_;
+  s.time = state_.time;
+  s.state = state_;
+  s.body_nodes_inertial = nodes_inertial_;
+  s.body_panels = mesh_.panels;
+  s.panel_component.assign(mesh_.PanelCount(), 0);
+  for (int c = 0; c < static_cast<int>(mesh_.components.size()); ++c) {
+    const Component& comp = mesh_.components[c];
+    for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) s.panel_component[p] = c;
+  }
+  s.mu.assign(mu_.data(), mu_.data() + mu_.size());
+  s.sigma.assign(sigma_.data(), sigma_.data() + sigma_.size());
+  s.cp = cp_;
+  const Mat3& rot = state_.body_to_inertial;
+  for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rot * velocity_[i]);
+  for (const Panel& p : panels_body_) s.normal_inertial.push_back(rot * p.normal);
+  for (const WakeSheet& sheet : wake_.sheets()) {
+    const int base = static_cast<int>(s.wake_nodes_inertial.size());
+    const int cols = sheet.Edges() + 1;
+    for (const auto& row : sheet.node_rows)
+      s.wake_nodes_inertial.insert(s.wake_nodes_inertial.end(), row.begin(), row.end());
+    for (int r = 0; r < sheet.PanelRows(); ++r) {
+      for (int k = 0; k < sheet.Edges(); ++k) {
+        const int a = base + r * cols + k;
+        s.wake_panels.push_back({a, a + cols, a + cols + 1, a + 1});
+        s.wake_mu.push_back(sheet.mu[r][k]);
+        s.wake_age.push_back(sheet.age[r]);
+      }
+    }
+  }
+  s.coefficients = total_;
+  return s;
+}
+
+}  // namespace upanel

@@ -1,0 +1,147 @@
+// Simulation: the time-stepping panel method of Katz & Maskew (1988) for one body and its wakes.
+// Options in (SimulationOptions), one StepResult per step out, a SimulationSummary at the end.
+// Called by the case runner (tools/cli) and by tests; it never prints or exits.
+//
+// What one Step() does, in this order (t_n = n dt, the body at rest before t = 0):
+//   1. Motion: G1(t_n), G2(t_n) -> body placement, v0_body, omega_body (Eqs. 1, 2, 9, 17).
+//   2. Shed: every shedding line gets a new wake node row at its current (inertial) position;
+//      the newest panel row spans from there to the row convected last step.
+//   3. Right-hand side: sigma = n.v_onset - v_N (Eq. 14 with transpiration, Eq. 11b) and the
+//      frozen wake's doublet potential at every collocation point (Eq. 16).
+//   4. Solve: the factored body matrix with the newest row as a low-rank Kutta update
+//      (see BodySystem); the newest row's doublet = mu_upper - mu_lower, then frozen (Kelvin).
+//   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments.
+//   6. Observers get a snapshot.
+//   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
+//      body and the whole wake (rollup) or by the freestream only (frozen wake); truncation.
+// A non-physical state (NaN, a wake node moving more than a reference chord in a step) ends the
+// run: Step() returns ok = false with a message and Run() stops, leaving earlier results valid.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "solver/geometry/mesh.h"
+#include "solver/geometry/mesh_topology.h"
+#include "solver/geometry/panel.h"
+#include "solver/kinematics/motion.h"
+#include "solver/linear_system/body_system.h"
+#include "solver/loads/surface_loads.h"
+#include "solver/simulation/snapshot.h"
+#include "solver/wake/wake.h"
+
+namespace upanel {
+
+struct WakeOptions {
+  bool rollup = true;            // false: frozen wake (nodes move with the freestream only)
+  int max_rows = 0;              // keep at most this many panel rows per sheet (0: no limit)
+  double core_radius = 0.0;      // Vatistas n=2 core [m]; 0 -> 0.1 x (mean shed row length)
+};
+
+struct SimulationOptions {
+  double time_step = 0.0;        // [s]; 0 -> a shed row as long as a mean chordwise bound panel
+  int steps = 100;
+  ReferenceValues reference;     // zero entries are derived from the mesh and motion
+  WakeOptions wake;
+  double far_field_factor = 5.0; // point singularities beyond this many panel diameters
+  double max_node_step_chords = 1.0;  // a wake node moving further than this in a step stops the run
+
+  bool IsValid(std::string* error) const;
+};
+
+struct StepTimings {
+  double rhs = 0.0, solve = 0.0, loads = 0.0, rollup = 0.0;  // [s]
+};
+
+struct StepResult {
+  bool ok = true;
+  std::string message;           // why the step failed, when !ok
+  int step = 0;
+  double time = 0.0;
+  MotionState state;
+  Coefficients total;
+  std::vector<Coefficients> components;
+  int wake_panels = 0;
+  double linear_residual = 0.0;  // |A mu - b| / |b| of the full (Kutta-coupled) system
+  double kelvin_residual = 0.0;  // max |bound + shed circulation| over shedding edges [m^2/s]
+  double max_bound_circulation = 0.0;
+  StepTimings timings;
+};
+
+enum class Termination { kCompleted, kNonPhysical };
+
+struct SimulationSummary {
+  Termination termination = Termination::kCompleted;
+  std::string message;
+  int steps = 0;
+  double wall_time = 0.0;        // [s]
+  int panels = 0, wake_panels = 0;
+  double max_linear_residual = 0.0;
+  double max_kelvin_residual = 0.0;
+  StepResult last;
+  std::string BriefReport() const;
+};
+
+class Simulation {
+ public:
+  // Validates the options, resolves every default, builds and factors the body system.
+  // Throws std::invalid_argument for invalid options or an unusable mesh/motion.
+  Simulation(Mesh mesh, Motion motion, SimulationOptions options);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  StepResult Step();
+  // Runs options().steps steps (or until a non-physical state); `on_step` may be null.
+  SimulationSummary Run(const std::function<void(const StepResult&)>& on_step = nullptr);
+
+  void AddObserver(SimulationObserver* observer) { observers_.push_back(observer); }
+
+  const SimulationOptions& options() const { return options_; }  // defaults resolved
+  const Mesh& mesh() const { return mesh_; }
+  const Motion& motion() const { return motion_; }
+  const Wake& wake() const { return wake_; }
+  const std::vector<Panel>& panels_body() const { return panels_body_; }
+  const BodySystem& system() const { return system_; }
+  int step() const { return step_; }
+
+  // Results of the latest step.
+  const Eigen::VectorXd& mu() const { return mu_; }
+  const Eigen::VectorXd& sigma() const { return sigma_; }
+  const std::vector<double>& cp() const { return cp_; }
+  const std::vector<Vec3>& surface_velocity_body() const { return velocity_; }
+  std::vector<SectionLoad> SectionLoads() const;
+  std::vector<ChordwiseCut> Chordwise(const std::vector<double>& stations) const;
+  SimulationSnapshot Snapshot() const;
+
+  // Velocity induced at inertial points by the body and the wake (plus the inertial freestream).
+  std::vector<Vec3> InducedVelocity(const std::vector<Vec3>& x_inertial) const;
+
+ private:
+  void ResolveDefaults();
+  std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
+
+  Mesh mesh_;
+  Motion motion_;
+  SimulationOptions options_;
+  MeshTopology topology_;
+  std::vector<Panel> panels_body_;
+  BodySystem system_;
+  SurfaceLoads loads_;
+  Wake wake_;
+  std::vector<KuttaPair> kutta_;
+  std::vector<SimulationObserver*> observers_;
+
+  int step_ = 0;
+  MotionState state_;
+  std::vector<Vec3> nodes_inertial_;
+  std::vector<Panel> panels_inertial_;
+  Eigen::VectorXd mu_, sigma_;
+  std::vector<Eigen::VectorXd> mu_history_;  // previous two steps, newest last
+  std::vector<double> cp_;
+  std::vector<Vec3> velocity_;
+  Coefficients total_;
+};
+
+}  // namespace upanel

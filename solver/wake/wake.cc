@@ -1,0 +1,142 @@
+#include "solver/wake/wake.h"
+
+#include <stdexcept>
+
+namespace upanel {
+
+void Wake::Start(int line, const std::vector<Vec3>& edge_nodes) {
+  WakeSheet& s = sheets_.at(line);
+  s.node_rows.assign(1, edge_nodes);
+  s.mu.clear();
+  s.age.clear();
+}
+
+void Wake::Shed(int line, const std::vector<Vec3>& edge_nodes) {
+  WakeSheet& s = sheets_.at(line);
+  if (s.node_rows.empty()) throw std::logic_error("Wake::Shed before Start");
+  s.node_rows.insert(s.node_rows.begin(), edge_nodes);
+  s.mu.insert(s.mu.begin(), std::vector<double>(edge_nodes.size() - 1, 0.0));
+  s.age.insert(s.age.begin(), 0.0);
+}
+
+void Wake::SetNewestStrengths(int line, const std::vector<double>& mu) {
+  WakeSheet& s = sheets_.at(line);
+  s.mu.at(0) = mu;
+}
+
+void Wake::Truncate(int max_rows) {
+  if (max_rows <= 0) return;
+  for (WakeSheet& s : sheets_) {
+    while (s.PanelRows() > max_rows) {
+      s.mu.pop_back();
+      s.age.pop_back();
+      s.node_rows.pop_back();
+    }
+  }
+}
+
+void Wake::Age(double dt) {
+  for (WakeSheet& s : sheets_)
+    for (double& a : s.age) a += dt;
+}
+
+namespace {
+Panel SheetPanel(const WakeSheet& s, int r, int k) {
+  return Panel::FromCorners(
+      {s.node_rows[r][k], s.node_rows[r + 1][k], s.node_rows[r + 1][k + 1], s.node_rows[r][k + 1]});
+}
+}  // namespace
+
+std::vector<Panel> Wake::NewestPanels() const {
+  std::vector<Panel> out;
+  for (const WakeSheet& s : sheets_) {
+    if (s.PanelRows() == 0) continue;
+    for (int k = 0; k < s.Edges(); ++k) out.push_back(SheetPanel(s, 0, k));
+  }
+  return out;
+}
+
+void Wake::FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const {
+  panels->clear();
+  mu->clear();
+  for (const WakeSheet& s : sheets_) {
+    for (int r = 1; r < s.PanelRows(); ++r) {
+      for (int k = 0; k < s.Edges(); ++k) {
+        panels->push_back(SheetPanel(s, r, k));
+        mu->push_back(s.mu[r][k]);
+      }
+    }
+  }
+}
+
+std::vector<VortexSegment> Wake::Segments() const {
+  // A panel's ring carries -mu along its corner order (kernels' convention). Streamwise segment
+  // N[r][k] -> N[r+1][k]: -mu(r,k) + mu(r,k-1). Spanwise segment N[r][k] -> N[r][k+1]:
+  // +mu(r,k) - mu(r-1,k).
+  std::vector<VortexSegment> out;
+  for (const WakeSheet& s : sheets_) {
+    const int rows = s.PanelRows(), m = s.Edges();
+    if (rows == 0) continue;
+    for (int r = 0; r < rows; ++r) {
+      for (int k = 0; k <= m; ++k) {
+        double g = 0.0;
+        if (k < m) g -= s.mu[r][k];
+        if (k > 0) g += s.mu[r][k - 1];
+        out.push_back({s.node_rows[r][k], s.node_rows[r + 1][k], g});
+      }
+    }
+    for (int r = 0; r <= rows; ++r) {
+      for (int k = 0; k < m; ++k) {
+        double g = 0.0;
+        if (r < rows) g += s.mu[r][k];
+        if (r > 0) g -= s.mu[r - 1][k];
+        out.push_back({s.node_rows[r][k], s.node_rows[r][k + 1], g});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> Wake::ShedCirculation() const {
+  std::vector<std::vector<double>> out;
+  for (const WakeSheet& s : sheets_) {
+    std::vector<double> g(s.Edges(), 0.0);
+    for (int r = 1; r <= s.PanelRows(); ++r) {
+      for (int k = 0; k < s.Edges(); ++k) {
+        if (r < s.PanelRows()) g[k] += s.mu[r][k];
+        g[k] -= s.mu[r - 1][k];
+      }
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<Vec3> Wake::Nodes() const {
+  std::vector<Vec3> out;
+  for (const WakeSheet& s : sheets_)
+    for (const auto& row : s.node_rows) out.insert(out.end(), row.begin(), row.end());
+  return out;
+}
+
+void Wake::SetNodes(const std::vector<Vec3>& nodes) {
+  size_t i = 0;
+  for (WakeSheet& s : sheets_)
+    for (auto& row : s.node_rows)
+      for (Vec3& x : row) x = nodes.at(i++);
+}
+
+int Wake::PanelCount() const {
+  int n = 0;
+  for (const WakeSheet& s : sheets_) n += s.PanelRows() * s.Edges();
+  return n;
+}
+
+int Wake::NodeCount() const {
+  int n = 0;
+  for (const WakeSheet& s : sheets_)
+    n += static_cast<int>(s.node_rows.size()) * (s.Edges() + 1);
+  return n;
+}
+
+}  // namespace upanel

@@ -1,0 +1,71 @@
+// Wake: the vortex sheets shed from the body's shedding lines (Eq. 12), one structured sheet per
+// line, in the inertial frame. Owned by Simulation, which each step calls, in order:
+//   Shed(te_nodes)          a new node row at the shedding edges; the newest panel row (unknown
+//                           strengths, set by the Kutta condition) now spans old -> new edge;
+//   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on (Kelvin);
+//   Convect(velocities, dt) every node moves with the local velocity (rollup), or with the
+//                           freestream only when frozen;
+//   Truncate(rows)          drops the oldest rows beyond the limit.
+// Panel (r, k) of a sheet lies between node rows r and r+1 (row 0 at the shedding edge, r grows
+// with age) and nodes k, k+1; its corners (N[r][k], N[r+1][k], N[r+1][k+1], N[r][k+1]) give a
+// normal toward the upper side when the line's nodes are ordered as Mesh requires.
+#pragma once
+
+#include <vector>
+
+#include "solver/geometry/panel.h"
+
+namespace upanel {
+
+struct WakeSheet {
+  std::vector<std::vector<Vec3>> node_rows;   // [row][k], inertial [m]
+  std::vector<std::vector<double>> mu;        // [panel row][k]
+  std::vector<double> age;                    // [panel row] time since shed [s]
+  int Edges() const { return node_rows.empty() ? 0 : static_cast<int>(node_rows[0].size()) - 1; }
+  int PanelRows() const { return static_cast<int>(mu.size()); }
+};
+
+// A straight vortex segment with the net circulation of the panels on either side.
+struct VortexSegment {
+  Vec3 a, b;
+  double gamma = 0.0;
+};
+
+class Wake {
+ public:
+  explicit Wake(int lines) : sheets_(lines) {}
+
+  // Starts sheet `line` at its shedding-edge nodes at t = 0.
+  void Start(int line, const std::vector<Vec3>& edge_nodes);
+  // Adds a node row at the current edge position (row 0) and an unknown-strength panel row.
+  void Shed(int line, const std::vector<Vec3>& edge_nodes);
+  void SetNewestStrengths(int line, const std::vector<double>& mu);
+  void Truncate(int max_panel_rows);
+  void Age(double dt);
+
+  // Newest-row panels of every sheet, line by line (the Kutta unknowns).
+  std::vector<Panel> NewestPanels() const;
+  // All frozen panels (rows >= 1) with their strengths.
+  void FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const;
+  // Vortex segments of the whole wake with net circulations (the newest row included), for
+  // velocities. The segments along the shedding edges themselves (row 0) are included too; they
+  // cancel the body's trailing-edge segments.
+  std::vector<VortexSegment> Segments() const;
+
+  // All node positions, flattened line by line, row by row; and the inverse.
+  std::vector<Vec3> Nodes() const;
+  void SetNodes(const std::vector<Vec3>& nodes);
+
+  // Per line and edge k: the circulation of the shed (spanwise) segments behind the edge, taken
+  // positive along +k, i.e. -mu_newest when Kelvin holds.
+  std::vector<std::vector<double>> ShedCirculation() const;
+
+  const std::vector<WakeSheet>& sheets() const { return sheets_; }
+  int PanelCount() const;
+  int NodeCount() const;
+
+ private:
+  std::vector<WakeSheet> sheets_;
+};
+
+}  // namespace upanel
