@@ -80,6 +80,14 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   for (size_t i = 0; i < nodes_inertial_.size(); ++i)
     nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
+  // Over the first step the flow has no perturbation yet (mu = 0 at rest), so the starting nodes
+  // drift with the inertial freestream only; this keeps a fixed body in a wind identical to a
+  // body moving through still air.
+  {
+    std::vector<Vec3> nodes = wake_.Nodes();
+    for (Vec3& x : nodes) x += motion_.options().freestream_inertial * options_.time_step;
+    wake_.SetNodes(nodes);
+  }
   mu_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
   sigma_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
 }
@@ -331,6 +339,54 @@ StepResult Simulation::Step() {
   wake_.Age(dt);
   wake_.Truncate(options_.wake.max_rows);
   r.timings.rollup = Seconds(t3, Clock::now());
+  return r;
+}
+
+StepResult Simulation::SolveSteady(double t, double wake_length) {
+  StepResult r;
+  r.time = t;
+  const MotionState state = motion_.At(t);
+  r.state = state;
+  if (wake_length <= 0.0) wake_length = 200.0 * options_.reference.span;
+  const int n = mesh_.PanelCount();
+  Eigen::VectorXd sigma(n);
+  for (int i = 0; i < n; ++i) {
+    const Panel& p = panels_body_[i];
+    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
+    sigma(i) = p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
+  }
+  std::vector<Panel> trailing;
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    std::vector<Vec3> far(line.nodes.size());
+    for (size_t k = 0; k < line.nodes.size(); ++k) {
+      const Vec3& x = mesh_.nodes_body[line.nodes[k]];
+      far[k] = x + wake_length * state.OnsetVelocity(x).normalized();
+    }
+    for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
+      trailing.push_back(Panel::FromCorners({mesh_.nodes_body[line.nodes[k]], far[k], far[k + 1],
+                                             mesh_.nodes_body[line.nodes[k + 1]]}));
+    }
+  }
+  const int m = static_cast<int>(trailing.size());
+  Eigen::MatrixXd u(n, m);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < m; ++k) {
+      u(i, k) = DoubletPotential(trailing[k], panels_body_[i].centroid, options_.far_field_factor);
+    }
+  }
+  const Eigen::VectorXd b = -(system_.source_matrix() * sigma);
+  mu_ = system_.Solve(b, u, kutta_);
+  sigma_ = sigma;
+  r.linear_residual = system_.last_relative_residual();
+  state_ = state;
+  loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration, &velocity_,
+                 &cp_);
+  total_ = loads_.Integrate(state_, cp_, options_.reference);
+  r.total = total_;
+  for (const Component& c : mesh_.components) {
+    r.components.push_back(loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
+  }
   return r;
 }
 

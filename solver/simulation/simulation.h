@@ -93,6 +93,11 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   StepResult Step();
+  // The steady solution for the motion state at time t (a translating body): each shedding edge
+  // trails one straight panel along the local relative wind, `wake_length` long [m; 0 -> 200
+  // reference spans], with mu = mu_upper - mu_lower, and Cp without a dmu/dt term. Leaves the
+  // time-stepping state (wake, history) untouched apart from the latest-results accessors.
+  StepResult SolveSteady(double t = 0.0, double wake_length = 0.0);
   // Runs options().steps steps (or until a non-physical state); `on_step` may be null.
   SimulationSummary Run(const std::function<void(const StepResult&)>& on_step = nullptr);
 

@@ -1,0 +1,100 @@
+// Time-stepping checks on a coarse rectangular wing: the impulsive start's approach to the steady
+// solution, Kelvin's theorem, symmetry, and frame invariance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/geometry/wing_builder.h"
+#include "solver/simulation/simulation.h"
+
+namespace upanel {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+Mesh Ar6Wing(int chordwise = 8, int spanwise_half = 8) {
+  WingPlanform p;
+  p.span = 6.0;
+  p.root_chord = 1.0;
+  p.airfoil = Airfoil::Naca4("0012", 40);
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = chordwise;
+  o.spanwise_intervals = {spanwise_half};
+  return WingBuilder(o).Build();
+}
+
+TEST(ImpulsiveStart, LateTimeLiftEqualsSteadySolutionWithinHalfPercent) {
+  MotionOptions mo;
+  mo.speed = 10.0;
+  mo.alpha = 5.0 * kDeg;
+  SimulationOptions so;
+  so.time_step = 0.25 / mo.speed;  // a quarter chord per step
+  so.steps = 120;                  // V t / c = 30
+  so.wake.rollup = false;          // the wake stays on the flight path, as the steady wake does
+  Simulation sim(Ar6Wing(), Motion(mo), so);
+  const SimulationSummary s = sim.Run();
+  ASSERT_EQ(s.termination, Termination::kCompleted) << s.message;
+  const double cl_unsteady = s.last.total.CL;
+  const double cl_steady = sim.SolveSteady().total.CL;
+  std::printf("AR 6 impulsive start: CL(Vt/c=30) %.5f, steady %.5f (%+.3f %%)\n", cl_unsteady,
+              cl_steady, 100 * (cl_unsteady / cl_steady - 1));
+  EXPECT_NEAR(cl_unsteady, cl_steady, 0.005 * cl_steady);
+}
+
+TEST(ImpulsiveStart, KelvinHoldsToRoundOffAtEveryStepWithRollup) {
+  MotionOptions mo;
+  mo.speed = 10.0;
+  mo.alpha = 8.0 * kDeg;
+  SimulationOptions so;
+  so.steps = 20;
+  Simulation sim(Ar6Wing(6, 6), Motion(mo), so);
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_GT(r.max_bound_circulation, 0.0);
+    EXPECT_LT(r.kelvin_residual, 1e-13 * r.max_bound_circulation) << "step " << r.step;
+    EXPECT_LT(r.linear_residual, 1e-10) << "step " << r.step;
+  }
+}
+
+TEST(ImpulsiveStart, SymmetricWingAtZeroSideslipHasNoSideForceRollOrYaw) {
+  MotionOptions mo;
+  mo.speed = 10.0;
+  mo.alpha = 10.0 * kDeg;
+  SimulationOptions so;
+  so.steps = 15;
+  so.reference.point_body = Vec3(0.25, 0.0, 0.0);
+  Simulation sim(Ar6Wing(6, 6), Motion(mo), so);
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_LT(std::abs(r.total.CY), 1e-10) << "step " << r.step;
+    EXPECT_LT(std::abs(r.total.Cl), 1e-10) << "step " << r.step;
+    EXPECT_LT(std::abs(r.total.Cn), 1e-10) << "step " << r.step;
+    EXPECT_GT(r.total.CL, 0.1);  // and it does lift
+  }
+}
+
+TEST(FrameInvariance, TranslatingThroughStillAirEqualsFixedInAFreestream) {
+  const double speed = 10.0, alpha = 6.0 * kDeg;
+  MotionOptions moving;
+  moving.speed = speed;
+  moving.alpha = alpha;
+  MotionOptions fixed;
+  fixed.freestream_inertial = speed * Vec3(std::cos(alpha), 0.0, std::sin(alpha));
+  SimulationOptions so;
+  so.steps = 12;
+  so.time_step = 0.02;
+  Simulation a(Ar6Wing(6, 6), Motion(moving), so);
+  Simulation b(Ar6Wing(6, 6), Motion(fixed), so);
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult ra = a.Step(), rb = b.Step();
+    ASSERT_TRUE(ra.ok && rb.ok);
+    EXPECT_NEAR(ra.total.CL, rb.total.CL, 1e-9 * std::abs(ra.total.CL)) << "step " << ra.step;
+    EXPECT_NEAR(ra.total.CD, rb.total.CD, 1e-9) << "step " << ra.step;
+    EXPECT_NEAR(ra.total.Cm, rb.total.Cm, 1e-9) << "step " << ra.step;
+  }
+}
+
+}  // namespace
+}  // namespace upanel
