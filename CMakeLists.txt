@@ -23,12 +23,15 @@ if(UPANEL_NATIVE)
   target_compile_options(upanel_build_options INTERFACE -march=native)
 endif()
 
+if(UPANEL_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(solver)
 add_subdirectory(tools)
 add_subdirectory(gallery)
 
 if(UPANEL_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

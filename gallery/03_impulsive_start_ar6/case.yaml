@@ -1,0 +1,24 @@
+# Paper Fig. 3: rectangular wing of aspect ratio 6 set impulsively into motion.
+name: impulsive_start_ar6
+geometry:
+  - wing:
+      name: wing
+      airfoil: naca0012
+      span: 6.0
+      root_chord: 1.0
+      mirror: true
+      chordwise_panels: 10
+      spanwise_panels: 12
+motion:
+  speed: 10.0
+  alpha_deg: 5
+reference:
+  point: [0.25, 0, 0]
+simulation:
+  steps: 80
+  time_step: 0.025
+  wake:
+    rollup: true
+outputs:
+  sections: true
+  chordwise_stations: [0.0, 2.5]

@@ -1,0 +1,121 @@
+// upanel-bench: where the time of a step goes, against panel count and wake size, and what
+// factoring the body matrix once saves over refactoring it every step.
+//
+//   upanel-bench [--quick]
+//
+// For rectangular AR 6 wings of increasing panel count it runs an impulsive start with rollup
+// and reports the mean per-step seconds of the four phases (wake influence on the right-hand
+// side, solve, loads, rollup) at growing wake sizes; then, at each panel count, the time of one
+// Woodbury-updated solve against a fresh LU factorisation of the Kutta-coupled matrix, as a ratio
+// measured in the same run. Speeds are ratios; absolute seconds depend on the machine.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include <Eigen/Dense>
+
+#include "solver/geometry/wing_builder.h"
+#include "solver/kernels/panel_kernels.h"
+#include "solver/simulation/simulation.h"
+
+using namespace upanel;
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Mesh Wing(int chordwise, int spanwise_half) {
+  WingPlanform p;
+  p.span = 6.0;
+  p.root_chord = 1.0;
+  p.airfoil = Airfoil::Naca4("0012", 60);
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = chordwise;
+  o.spanwise_intervals = {spanwise_half};
+  return WingBuilder(o).Build();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const int sizes[][2] = {{6, 6}, {10, 10}, {14, 16}};
+  const int n_sizes = quick ? 2 : 3;
+  const int steps = quick ? 20 : 40;
+  std::printf("# upanel-bench: AR 6 NACA 0012 wing, impulsive start at 5 deg, rollup on\n");
+  std::printf("# per-step seconds by phase, averaged over blocks of steps (wake grows each step)\n");
+  std::printf("%8s %8s %12s %10s %10s %10s %10s\n", "panels", "steps", "wake_panels", "rhs_s",
+              "solve_s", "loads_s", "rollup_s");
+  for (int s = 0; s < n_sizes; ++s) {
+    MotionOptions mo;
+    mo.speed = 10.0;
+    mo.alpha = 5.0 * kPi / 180.0;
+    SimulationOptions so;
+    so.steps = steps;
+    Simulation sim(Wing(sizes[s][0], sizes[s][1]), Motion(mo), so);
+    const int block = steps / 4;
+    StepTimings acc;
+    for (int i = 1; i <= steps; ++i) {
+      const StepResult r = sim.Step();
+      if (!r.ok) {
+        std::fprintf(stderr, "upanel-bench: %s\n", r.message.c_str());
+        return 1;
+      }
+      acc.rhs += r.timings.rhs;
+      acc.solve += r.timings.solve;
+      acc.loads += r.timings.loads;
+      acc.rollup += r.timings.rollup;
+      if (i % block == 0) {
+        std::printf("%8d %8d %12d %10.5f %10.5f %10.5f %10.5f\n", sim.mesh().PanelCount(), i,
+                    r.wake_panels, acc.rhs / block, acc.solve / block, acc.loads / block,
+                    acc.rollup / block);
+        acc = StepTimings();
+      }
+    }
+  }
+
+  std::printf("\n# one step's solve: Woodbury update of the factored body matrix vs refactoring\n");
+  std::printf("%8s %10s %14s %14s %10s\n", "panels", "kutta_m", "woodbury_s", "refactor_s",
+              "speedup");
+  for (int s = 0; s < n_sizes; ++s) {
+    MotionOptions mo;
+    mo.speed = 10.0;
+    mo.alpha = 5.0 * kPi / 180.0;
+    SimulationOptions so;
+    so.steps = 2;
+    Simulation sim(Wing(sizes[s][0], sizes[s][1]), Motion(mo), so);
+    sim.Step();
+    const int n = sim.mesh().PanelCount();
+    const std::vector<Panel> newest = sim.wake().NewestPanels();
+    const int m = static_cast<int>(newest.size());
+    Eigen::MatrixXd u(n, m);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < m; ++k) u(i, k) = DoubletPotential(newest[k], sim.panels_body()[i].centroid);
+    std::vector<KuttaPair> kutta;
+    for (const SheddingLine& line : sim.mesh().shedding_lines)
+      for (size_t k = 0; k < line.upper_panels.size(); ++k)
+        kutta.push_back({line.upper_panels[k], line.lower_panels[k]});
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    const int reps = 5;
+    double t0 = Now();
+    Eigen::VectorXd x1;
+    for (int r = 0; r < reps; ++r) x1 = sim.system().Solve(b, u, kutta);
+    const double woodbury = (Now() - t0) / reps;
+    t0 = Now();
+    Eigen::VectorXd x2;
+    for (int r = 0; r < reps; ++r) {
+      Eigen::MatrixXd full = sim.system().doublet_matrix();
+      for (int k = 0; k < m; ++k) {
+        full.col(kutta[k].upper) += u.col(k);
+        full.col(kutta[k].lower) -= u.col(k);
+      }
+      x2 = full.partialPivLu().solve(b);
+    }
+    const double refactor = (Now() - t0) / reps;
+    std::printf("%8d %10d %14.5f %14.5f %10.1f   (|x1-x2|/|x2| = %.1e)\n", n, m, woodbury, refactor,
+                refactor / woodbury, (x1 - x2).norm() / x2.norm());
+  }
+  return 0;
+}
