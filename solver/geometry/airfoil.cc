@@ -69,8 +69,10 @@ Airfoil Airfoil::Naca4(const std::string& digits, int points_per_side, Spacing s
     upper[i] = Vec2(xu, zu);
     lower[i] = Vec2(xl, zl);
   }
-  // The closed-TE polynomial gives exactly zero thickness at x = 1; make the TE one point.
-  upper.back() = lower.back() = Vec2(1.0, upper.back().y());
+  // The closed-TE polynomial gives zero thickness at x = 1 and the mean line ends at z = 0, but
+  // evaluated in floating point they leave about 1e-17; make the TE exactly (1, 0), one point, so
+  // a symmetric section stays exactly symmetric about z = 0.
+  upper.back() = lower.back() = Vec2(1.0, 0.0);
   lower.front() = upper.front() = Vec2(0.0, 0.0);
   for (int i = points_per_side; i >= 0; --i) a.points.push_back(upper[i]);
   for (int i = 1; i <= points_per_side; ++i) a.points.push_back(lower[i]);

@@ -1,0 +1,208 @@
+// Airfoil: the NACA 4-digit generator against its defining formula, resampling, and the Selig
+// reader's handling of good and malformed files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "solver/geometry/airfoil.h"
+
+namespace upanel {
+namespace {
+
+// NACA 4-digit half thickness with the closed-TE coefficient (-0.1036), as Naca4 uses.
+double NacaHalfThickness(double t, double x) {
+  return 5.0 * t *
+         (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+          0.1036 * x * x * x * x);
+}
+
+// z of a polyline surface (points in increasing x) at x, by linear interpolation.
+double SurfaceAt(const std::vector<Vec2>& surface, double x) {
+  for (size_t i = 1; i < surface.size(); ++i) {
+    if (surface[i].x() >= x) {
+      const double w = (x - surface[i - 1].x()) / (surface[i].x() - surface[i - 1].x());
+      return (1.0 - w) * surface[i - 1].y() + w * surface[i].y();
+    }
+  }
+  return surface.back().y();
+}
+
+// Thickness of a contour (Selig order) at x/c.
+double ThicknessAt(const Airfoil& a, double x) {
+  const int le = a.LeadingEdgeIndex();
+  std::vector<Vec2> upper(a.points.begin(), a.points.begin() + le + 1);
+  std::reverse(upper.begin(), upper.end());
+  std::vector<Vec2> lower(a.points.begin() + le, a.points.end());
+  return SurfaceAt(upper, x) - SurfaceAt(lower, x);
+}
+
+TEST(Naca4, ThicknessAtThirtyPercentChordIsTheDesignationThickness) {
+  // Uniform spacing with 10 intervals puts a node at x = 0.3: the contour there is the formula.
+  const Airfoil a = Airfoil::Naca4("0012", 10, Spacing::kUniform);
+  const double formula = 2.0 * NacaHalfThickness(0.12, 0.3);
+  EXPECT_NEAR(ThicknessAt(a, 0.3), formula, 1e-12);
+  // The formula gives 0.12002 at x = 0.3 (the maximum, 0.12, is at x = 0.2998): 1e-4 tolerance.
+  EXPECT_NEAR(ThicknessAt(a, 0.3), 0.12, 1e-4);
+  // With cosine spacing x = 0.3 falls between nodes; 60 intervals interpolate it to 1e-4.
+  const Airfoil c = Airfoil::Naca4("0012", 60, Spacing::kCosine);
+  EXPECT_NEAR(ThicknessAt(c, 0.3), 0.12, 1e-4);
+}
+
+TEST(Naca4, ContourIsClosedAndRunsUpperTrailingEdgeToLowerTrailingEdge) {
+  const Airfoil a = Airfoil::Naca4("2412", 20);
+  ASSERT_EQ(a.points.size(), 41u);
+  EXPECT_EQ(a.points.front(), a.points.back());
+  EXPECT_EQ(a.points.front(), Vec2(1.0, a.points.front().y()));
+  EXPECT_GT(a.points[10].y(), a.points[30].y());  // upper half first
+  EXPECT_EQ(a.name, "NACA 2412");
+}
+
+TEST(Naca4, SymmetricSectionIsExactlySymmetricAboutTheChord) {
+  const Airfoil a = Airfoil::Naca4("0012", 30);
+  const int n = 30;
+  EXPECT_EQ(a.points[0], Vec2(1.0, 0.0));
+  EXPECT_EQ(a.points[n], Vec2(0.0, 0.0));
+  for (int i = 0; i <= n; ++i) {
+    EXPECT_EQ(a.points[i].x(), a.points[2 * n - i].x());
+    EXPECT_EQ(a.points[i].y(), -a.points[2 * n - i].y());
+  }
+}
+
+TEST(Naca4, RejectsMalformedDesignations) {
+  EXPECT_THROW(Airfoil::Naca4("012", 10), std::invalid_argument);
+  EXPECT_THROW(Airfoil::Naca4("00a2", 10), std::invalid_argument);
+  EXPECT_THROW(Airfoil::Naca4("0000", 10), std::invalid_argument);
+  EXPECT_THROW(Airfoil::Naca4("2012", 10), std::invalid_argument);  // camber without position
+}
+
+TEST(Airfoil, ResampledKeepsLeadingAndTrailingEdges) {
+  const Airfoil fine = Airfoil::Naca4("0012", 200);
+  const Airfoil r = fine.Resampled(16, Spacing::kCosine);
+  ASSERT_EQ(r.points.size(), 33u);
+  EXPECT_EQ(r.LeadingEdgeIndex(), 16);
+  EXPECT_EQ(r.points[16], fine.points[fine.LeadingEdgeIndex()]);
+  EXPECT_EQ(r.points.front(), fine.points.front());
+  EXPECT_EQ(r.points.back(), fine.points.back());
+  // Resampled points lie on the fine contour: the thickness at 30 % chord is still 0.12.
+  EXPECT_NEAR(ThicknessAt(fine.Resampled(80, Spacing::kCosine), 0.3), 0.12, 2e-4);
+}
+
+// A fresh temporary directory per test, removed afterwards.
+class SeligFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("upanel_selig_") + info->name() + "_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  std::filesystem::path dir_;
+};
+
+constexpr const char* kSmallSection =
+    "Test section\n"
+    "1.0  0.0\n"
+    "0.5  0.06\n"
+    "0.0  0.0\n"
+    "0.5 -0.06\n"
+    "1.0  0.0\n";
+
+TEST_F(SeligFile, ReadsTitleAndPoints) {
+  const Airfoil a = Airfoil::FromSeligFile(Write("ok.dat", kSmallSection));
+  EXPECT_EQ(a.name, "Test section");
+  ASSERT_EQ(a.points.size(), 5u);
+  EXPECT_EQ(a.LeadingEdgeIndex(), 2);
+  EXPECT_EQ(a.points[1], Vec2(0.5, 0.06));
+}
+
+TEST_F(SeligFile, AcceptsWindowsLineEndingsAndBlankLines) {
+  const Airfoil a = Airfoil::FromSeligFile(
+      Write("crlf.dat", "Test section\r\n1 0\r\n\r\n0.5 0.06\r\n0 0\r\n0.5 -0.06\r\n1 0\r\n"));
+  EXPECT_EQ(a.name, "Test section");
+  EXPECT_EQ(a.points.size(), 5u);
+}
+
+TEST_F(SeligFile, NamesFileAndLineOfAMalformedLine) {
+  const std::string path =
+      Write("bad.dat", "Test section\n1.0 0.0\n0.5 0.06\nzero zero\n0.5 -0.06\n1.0 0.0\n");
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":4: expected two numbers 'x z', got 'zero zero'");
+  }
+}
+
+TEST_F(SeligFile, NamesExtraTextOnALine) {
+  const std::string path =
+      Write("extra.dat", "Test section\n1.0 0.0\n0.5 0.06 0.1\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n");
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":3: expected two numbers 'x z', got extra text '0.1'");
+  }
+}
+
+TEST_F(SeligFile, RejectsTooFewPoints) {
+  const std::string path = Write("short.dat", "Test section\n1 0\n0 0\n1 0\n");
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": expected at least 5 coordinate lines in Selig format, got 3");
+  }
+}
+
+TEST_F(SeligFile, RejectsLowerSurfaceFirst) {
+  const std::string path =
+      Write("lednicer.dat", "Test section\n1 0\n0.5 -0.06\n0 0\n0.5 0.06\n1 0\n");
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": the first half of the points lies below the second half; Selig order is "
+                  "upper TE -> LE -> lower TE");
+  }
+}
+
+TEST_F(SeligFile, RejectsAContourThatDoesNotTurnAtTheLeadingEdge) {
+  const std::string path =
+      Write("le.dat", "Test section\n0 0\n0.2 0.05\n0.5 0.06\n0.8 0.03\n1 0\n");
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": points must run upper TE -> LE -> lower TE (Selig order)");
+  }
+}
+
+TEST_F(SeligFile, ReportsAMissingFile) {
+  const std::string path = (dir_ / "missing.dat").string();
+  try {
+    Airfoil::FromSeligFile(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": cannot open airfoil file");
+  }
+}
+
+}  // namespace
+}  // namespace upanel
