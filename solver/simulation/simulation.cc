@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/geometry/mesh_check.h"
 #include "solver/kernels/panel_kernels.h"
 
 namespace upanel {
@@ -17,6 +18,7 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 
 Mesh Validated(Mesh mesh) {
   if (mesh.panels.empty()) throw std::invalid_argument("simulation: the mesh has no panels");
+  CheckMesh(mesh);  // throws MeshError naming the component, panel and what is wrong
   if (!mesh.transpiration.empty() && mesh.transpiration.size() != mesh.panels.size()) {
     throw std::invalid_argument("simulation: transpiration has " +
                                 std::to_string(mesh.transpiration.size()) + " values for " +

@@ -87,7 +87,8 @@ struct SimulationSummary {
 class Simulation {
  public:
   // Validates the options, resolves every default, builds and factors the body system.
-  // Throws std::invalid_argument for invalid options or an unusable mesh/motion.
+  // Throws std::invalid_argument for invalid options or an unusable motion, MeshError (from
+  // CheckMesh) for a mesh with zero-area or inverted panels, inconsistent normals or open bodies.
   Simulation(Mesh mesh, Motion motion, SimulationOptions options);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -98,3 +98,36 @@ TEST(FrameInvariance, TranslatingThroughStillAirEqualsFixedInAFreestream) {
 
 }  // namespace
 }  // namespace upanel
+
+namespace upanel {
+namespace {
+
+TEST(SectionLoads, SpanwiseIntegralOfSectionLiftEqualsTheWingLift) {
+  // Sum of cl_ref c dy over the strips is the lift of the strips; the tip caps carry almost none,
+  // so it equals CL S within 0.5 %, and the loading is symmetric and falls toward the tips.
+  MotionOptions mo;
+  mo.speed = 10.0;
+  mo.alpha = 4.0 * kDeg;
+  SimulationOptions so;
+  Simulation sim(Ar6Wing(10, 10), Motion(mo), so);
+  const StepResult r = sim.SolveSteady();
+  const auto sections = sim.SectionLoads();
+  ASSERT_EQ(sections.size(), 20u);
+  double lift = 0.0;
+  for (size_t s = 0; s < sections.size(); ++s) {
+    lift += sections[s].cl_ref * sections[s].chord * sim.mesh().components[0].strips[s].width;
+    EXPECT_NEAR(sections[s].cl, sections[sections.size() - 1 - s].cl, 1e-10);
+  }
+  EXPECT_NEAR(lift / sim.options().reference.area, r.total.CL, 0.005 * r.total.CL);
+  EXPECT_GT(sections[9].cl, sections[0].cl * 1.3);
+  // Chordwise cut at the root: suction on the upper surface near the leading edge.
+  const auto cuts = sim.Chordwise({0.0});
+  ASSERT_EQ(cuts.size(), 1u);
+  double min_upper = 1e9;
+  for (const ChordwisePoint& p : cuts[0].points)
+    if (p.upper) min_upper = std::min(min_upper, p.cp);
+  EXPECT_LT(min_upper, -0.5);
+}
+
+}  // namespace
+}  // namespace upanel
