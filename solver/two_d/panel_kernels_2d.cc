@@ -22,6 +22,25 @@ double DoubletSegmentPotential(const Vec2& a, const Vec2& b, const Vec2& x) {
   return std::atan2(Cross2(rb, ra), rb.dot(ra)) / (2.0 * kPi);
 }
 
+LinearDoubletPotential LinearDoubletSegmentPotential(const Vec2& a, const Vec2& b,
+                                                     const Vec2& x) {
+  // phi = 1/(2 pi) Int_0^l mu(s) eta / ((xi - s)^2 + eta^2) ds in the segment's local frame, with
+  // Int s eta / (...) ds = xi A - eta ln(r_a / r_b), A the subtended angle.
+  const Vec2 ra = x - a, rb = x - b;
+  const double l = (b - a).norm();
+  const Vec2 t = (b - a) / l;
+  const Vec2 n(t.y(), -t.x());
+  const double xi = ra.dot(t), eta = ra.dot(n);
+  const double angle = std::atan2(Cross2(rb, ra), rb.dot(ra));
+  const double na = ra.norm(), nb = rb.norm();
+  const double log_term = na > 0.0 && nb > 0.0 ? eta * std::log(na / nb) : 0.0;
+  const double first_moment = (xi * angle - log_term) / l;  // Int (s/l) kernel ds
+  LinearDoubletPotential p;
+  p.at_a = (angle - first_moment) / (2.0 * kPi);
+  p.at_b = first_moment / (2.0 * kPi);
+  return p;
+}
+
 double SemiInfiniteDoubletPotential(const Vec2& start, const Vec2& direction, const Vec2& x) {
   // The far end a = start + L direction, L -> infinity: x - a points along -direction.
   const Vec2 rb = x - start;

@@ -53,6 +53,14 @@ inline double DoubletPanelPotential(const LinePanel& p, const Vec2& x) {
   return DoubletSegmentPotential(p.a, p.b, x);
 }
 
+// Potential at x of the doublet segment a -> b whose strength varies linearly from mu_a at a to
+// mu_b at b (a uniform vortex sheet of strength (mu_b - mu_a)/|b - a| plus end vortices), as the
+// two coefficients: phi = at_a * mu_a + at_b * mu_b.
+struct LinearDoubletPotential {
+  double at_a = 0.0, at_b = 0.0;
+};
+LinearDoubletPotential LinearDoubletSegmentPotential(const Vec2& a, const Vec2& b, const Vec2& x);
+
 // Potential at x of a semi-infinite doublet sheet that starts at `start` and runs to infinity
 // along the unit vector `direction`, oriented as the segment (far end) -> start, per unit mu.
 double SemiInfiniteDoubletPotential(const Vec2& start, const Vec2& direction, const Vec2& x);
