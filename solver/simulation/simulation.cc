@@ -41,6 +41,8 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("reference area, chord, span and speed must be >= 0 (0 derives them)");
   if (wake.max_rows < 0) return fail("wake.max_rows must be >= 0 (0: no truncation)");
   if (wake.core_radius < 0.0) return fail("wake.core_radius must be >= 0 (0 derives it)");
+  if (!(wake.newest_row_fraction > 0.0 && wake.newest_row_fraction <= 1.0))
+    return fail("wake.newest_row_fraction must be in (0, 1]");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
   if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
   return true;
@@ -226,7 +228,9 @@ StepResult Simulation::Step() {
   panels_inertial_ = BuildPanels(mesh_, nodes_inertial_);
 
   // 2. Shed.
-  for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Shed(l, EdgeNodes(l));
+  for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
+    wake_.Shed(l, EdgeNodes(l), options_.wake.newest_row_fraction);
+  }
 
   // 3. Right-hand side.
   auto t0 = Clock::now();

@@ -38,6 +38,10 @@ struct WakeOptions {
   bool rollup = true;            // false: frozen wake (nodes move with the freestream only)
   int max_rows = 0;              // keep at most this many panel rows per sheet (0: no limit)
   double core_radius = 0.0;      // Vatistas n=2 core [m]; 0 -> 0.1 x (mean shed row length)
+  // Length of the newest row as a fraction of one step's travel: 0.5 puts the vorticity shed
+  // during a step at the middle of the stretch it was shed over, which makes the unsteady lift
+  // converge much faster in dt than the plain old-edge-to-new-edge row (1.0); see the tests.
+  double newest_row_fraction = 0.5;
 };
 
 struct SimulationOptions {

@@ -11,9 +11,13 @@ void Wake::Start(int line, const std::vector<Vec3>& edge_nodes) {
   s.age.clear();
 }
 
-void Wake::Shed(int line, const std::vector<Vec3>& edge_nodes) {
+void Wake::Shed(int line, const std::vector<Vec3>& edge_nodes, double fraction) {
   WakeSheet& s = sheets_.at(line);
   if (s.node_rows.empty()) throw std::logic_error("Wake::Shed before Start");
+  std::vector<Vec3>& previous = s.node_rows.front();
+  for (size_t k = 0; k < previous.size(); ++k) {
+    previous[k] = edge_nodes[k] + fraction * (previous[k] - edge_nodes[k]);
+  }
   s.node_rows.insert(s.node_rows.begin(), edge_nodes);
   s.mu.insert(s.mu.begin(), std::vector<double>(edge_nodes.size() - 1, 0.0));
   s.age.insert(s.age.begin(), 0.0);

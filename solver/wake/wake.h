@@ -1,7 +1,8 @@
 // Wake: the vortex sheets shed from the body's shedding lines (Eq. 12), one structured sheet per
 // line, in the inertial frame. Owned by Simulation, which each step calls, in order:
-//   Shed(te_nodes)          a new node row at the shedding edges; the newest panel row (unknown
-//                           strengths, set by the Kutta condition) now spans old -> new edge;
+//   Shed(te_nodes, f)       a new node row at the shedding edges; the newest panel row (unknown
+//                           strengths, set by the Kutta condition) spans from the edge to f of
+//                           the way to where the previous row's edge nodes were convected;
 //   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on (Kelvin);
 //   Convect(velocities, dt) every node moves with the local velocity (rollup), or with the
 //                           freestream only when frozen;
@@ -37,8 +38,11 @@ class Wake {
 
   // Starts sheet `line` at its shedding-edge nodes at t = 0.
   void Start(int line, const std::vector<Vec3>& edge_nodes);
-  // Adds a node row at the current edge position (row 0) and an unknown-strength panel row.
-  void Shed(int line, const std::vector<Vec3>& edge_nodes);
+  // Adds a node row at the current edge position (row 0) and an unknown-strength panel row. The
+  // previous newest row's leading nodes (convected one step) are pulled toward the edge to
+  // `fraction` of their distance, so that the vorticity shed during the last step sits at the
+  // centre of the interval it was shed over (fraction 0.5) rather than at its old end (1.0).
+  void Shed(int line, const std::vector<Vec3>& edge_nodes, double fraction = 1.0);
   void SetNewestStrengths(int line, const std::vector<double>& mu);
   void Truncate(int max_panel_rows);
   void Age(double dt);
