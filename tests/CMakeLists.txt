@@ -22,3 +22,6 @@ endfunction()
 upanel_test_suite(upanel_solver_tests solver)
 upanel_test_suite(upanel_validation_tests validation)
 upanel_test_suite(upanel_cli_tests cli)
+if(TARGET upanel AND TARGET upanel_cli_tests)
+  add_dependencies(upanel_cli_tests upanel)  # the CLI tests run the upanel binary
+endif()

@@ -1,0 +1,852 @@
+#include "solver/case_io/case_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "solver/case_io/case_node.h"
+#include "solver/geometry/body_of_revolution.h"
+#include "solver/geometry/mesh_check.h"
+#include "solver/geometry/wing_builder.h"
+#include "solver/two_d/body_2d.h"
+
+// The case-file schema. Lengths in m, times in s, angles in degrees (keys say so: *_deg),
+// rates in deg/s, omega in rad/s. "derived" means 0 or absent lets the solver choose and the
+// resolved case.yaml records its choice.
+//
+// name: [A-Za-z0-9_-]+ (required)            mode: 3d (default) | 2d
+// 3-D
+//   geometry: a list; each entry one of
+//     - wing: name (wing), airfoil (nacaXXXX | {file: PATH}), and either the planform keys
+//             span, root_chord (required), taper (1), sweep_deg, dihedral_deg, twist_deg (0)
+//             or sections: [{le: [x, y, z], chord, twist_deg (0), airfoil (the wing's)}, ...];
+//             incidence_deg (0), position [0, 0, 0], mirror (true), chordwise_panels (12),
+//             spanwise_panels (10), chordwise_spacing (cosine), spanwise_spacing (uniform)
+//     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
+//             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
+//   motion: speed (0), alpha_deg, beta_deg (0), pivot, freestream ([0, 0, 0]),
+//           heave: {amplitude [m], reduced_frequency | omega, phase_deg},
+//           pitch: {mean_deg, amplitude_deg, reduced_frequency | omega, phase_deg},
+//           rotation: {rates_deg_s: [p, q, r]} | {rpm, axis (z)}, coning: {rate_deg_s},
+//           table: PATH (replaces speed, angles and every law)
+//   reference: area, chord, span, speed (derived), point ([0, 0, 0])
+//   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
+//               core_radius (derived)}, far_field_factor (5), max_node_step_chords (1)
+//   outputs: sections (false), chordwise_stations ([]), sections_every (0)
+// 2-D
+//   geometry: {airfoil (required), panels (100, even), chord (1)}
+//   motion: speed (1), alpha_deg (0), pivot_x (0.25; also accepted inside pitch), heave, pitch
+//   reference: point_x (0.25)
+//   simulation: steps (required), time_step (derived), wake: {rollup (true), core_radius}
+// Paths are relative to the case file's folder. A reduced frequency k gives omega = 2 k V / c
+// with V the flight speed and c reference.chord, else the first wing's root chord (3-D) or the
+// chord (2-D).
+
+namespace upanel {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+const char kNumber[] = "a number";
+const char kPositive[] = "a number > 0";
+const char kNonNegative[] = "a number >= 0";
+const char kVector3[] = "a list of 3 numbers [x, y, z]";
+
+bool Positive(double v) { return v > 0.0; }
+bool NonNegative(double v) { return v >= 0.0; }
+bool Angle(double v) { return std::abs(v) < 90.0; }
+
+bool IsName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char ch : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
+  }
+  return true;
+}
+
+std::string ReadName(const CaseNode& n) {
+  const std::string expected = "a name of letters, digits, '_' and '-'";
+  const std::string s = n.String(expected);
+  if (!IsName(s)) n.Fail(expected);
+  return s;
+}
+
+Spacing ReadSpacing(const CaseNode& n, Spacing fallback) {
+  if (n.missing()) return fallback;
+  const std::string s = n.IsScalar() ? n.yaml().Scalar() : "";
+  if (s == "cosine") return Spacing::kCosine;
+  if (s == "uniform") return Spacing::kUniform;
+  n.Fail("cosine or uniform");
+}
+
+// Everything one load shares: the source for messages and the folder relative paths start in.
+struct Loader {
+  CaseSource source;
+  fs::path folder;
+
+  std::string ExistingFile(const CaseNode& n, const std::string& what) const {
+    const std::string given = n.String("a file name (" + what + ")");
+    fs::path p(given);
+    if (p.is_relative()) p = folder / p;
+    p = fs::absolute(p).lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+      n.Fail("an existing " + what, "'" + given + "' (" + p.string() + " does not exist)");
+    }
+    return p.string();
+  }
+
+  CaseAirfoil ReadAirfoil(const CaseNode& n) const {
+    const std::string expected = "nacaXXXX (four digits) or {file: PATH}";
+    CaseAirfoil a;
+    if (n.IsMap()) {
+      n.CheckKeys({"file"});
+      const CaseNode file = n["file"];
+      if (file.missing()) n.Fail(expected);
+      a.file = ExistingFile(file, "Selig airfoil file");
+      return a;
+    }
+    if (!n.IsScalar()) n.Fail(expected);
+    const std::string s = n.yaml().Scalar();
+    std::string prefix = s.substr(0, 4);
+    for (char& ch : prefix) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const std::string digits = s.size() > 4 ? s.substr(4) : "";
+    if (prefix != "naca" || digits.size() != 4 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      n.Fail(expected);
+    }
+    try {
+      Airfoil::Naca4(digits, 8);
+    } catch (const std::invalid_argument& e) {
+      n.Fail("a NACA 4-digit section that exists", "'" + s + "' (" + e.what() + ")");
+    }
+    a.naca = digits;
+    return a;
+  }
+
+  // The section contour; a file that cannot be read fails at `at`.
+  Airfoil MakeAirfoil(const CaseAirfoil& a, int points_per_side, Spacing spacing,
+                      const CaseNode& at) const {
+    if (!a.naca.empty()) return Airfoil::Naca4(a.naca, points_per_side, spacing);
+    try {
+      return Airfoil::FromSeligFile(a.file);
+    } catch (const std::exception& e) {
+      at.Fail("a readable Selig airfoil file", e.what());
+    }
+  }
+};
+
+// --- overrides ------------------------------------------------------------------------------
+
+// Puts `value` at `path` in the tree, creating maps on the way; list entries must exist.
+void SetAt(YAML::Node node, const std::vector<std::string>& path, size_t i,
+           const YAML::Node& value, const CaseSource& source) {
+  const std::string& part = path[i];
+  const bool last = i + 1 == path.size();
+  std::vector<std::string> here(path.begin(), path.begin() + i + 1);
+  auto fail = [&](const std::string& expected, const std::string& got) {
+    const CaseNode at(YAML::Node(), here, here, YAML::Mark::null_mark(), &source);
+    at.Fail(expected, got);
+  };
+  if (node.IsSequence()) {
+    long long index = -1;
+    if (!ParseInteger(part, &index) || index < 0 || index >= static_cast<long long>(node.size())) {
+      const std::string n = std::to_string(node.size());
+      fail("a list index from 0 to " + std::to_string(node.size() - 1) + " (the list has " + n +
+               (node.size() == 1 ? " entry)" : " entries)"),
+           "'" + part + "'");
+    }
+    if (last) {
+      node[static_cast<size_t>(index)] = value;
+    } else {
+      SetAt(node[static_cast<size_t>(index)], path, i + 1, value, source);
+    }
+    return;
+  }
+  if (node.IsScalar()) {
+    std::vector<std::string> parent(path.begin(), path.begin() + i);
+    const CaseNode at(node, parent, parent, YAML::Mark::null_mark(), &source);
+    at.Fail("a map or a list to set '" + part + "' in", at.Describe());
+  }
+  if (!node.IsMap()) node = YAML::Node(YAML::NodeType::Map);
+  if (last) {
+    node[part] = value;
+    return;
+  }
+  if (!node[part].IsDefined() || node[part].IsNull()) node[part] = YAML::Node(YAML::NodeType::Map);
+  SetAt(node[part], path, i + 1, value, source);
+}
+
+void ApplyOverride(YAML::Node root, const std::string& text, CaseSource* source) {
+  const std::string label = "--set " + text;
+  const size_t eq = text.find('=');
+  std::vector<std::string> path;
+  if (eq != std::string::npos) {
+    std::stringstream ss(text.substr(0, eq));
+    std::string part;
+    while (std::getline(ss, part, '.')) path.push_back(part);
+  }
+  bool ok = eq != std::string::npos && !path.empty() && text[eq - 1] != '.';
+  for (const std::string& p : path) ok = ok && !p.empty();
+  if (!ok) throw CaseError(label + ": expected key.path=value, got '" + text + "'");
+  source->overrides.push_back({path, label});
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw CaseError(label + ": expected a YAML value after '=', got a syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) return;  // the root check reports it
+  SetAt(root, path, 0, value, *source);
+}
+
+// --- geometry -------------------------------------------------------------------------------
+
+CaseWing ReadWing(const Loader& L, const CaseNode& n) {
+  n.RequireMap("a map of wing settings");
+  n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
+               "twist_deg", "incidence_deg", "position", "mirror", "chordwise_panels",
+               "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections"});
+  CaseWing w;
+  if (n.Has("name")) w.name = ReadName(n["name"]);
+  const bool has_airfoil = n.Has("airfoil");
+  if (has_airfoil) w.airfoil = L.ReadAirfoil(n["airfoil"]);
+  w.use_sections = n.Has("sections");
+  if (w.use_sections) {
+    for (const char* key : {"span", "root_chord", "taper", "sweep_deg", "dihedral_deg", "twist_deg"}) {
+      if (n.Has(key)) {
+        n[key].Fail("either sections or the planform keys (span, root_chord, taper, sweep_deg, "
+                    "dihedral_deg, twist_deg)",
+                    "both");
+      }
+    }
+    const CaseNode list = n["sections"];
+    const std::string expected = "a list of at least 2 sections {le, chord, twist_deg, airfoil}";
+    if (!list.IsList() || list.size() < 2) list.Fail(expected);
+    for (int i = 0; i < list.size(); ++i) {
+      const CaseNode s = list[i];
+      s.RequireMap("a map {le, chord, twist_deg, airfoil}");
+      s.CheckKeys({"le", "chord", "twist_deg", "airfoil"});
+      CaseWingSection sec;
+      sec.leading_edge = s["le"].Vector3(kVector3);
+      sec.chord = s["chord"].Number(kPositive, Positive);
+      sec.twist_deg = s.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+      if (s.Has("airfoil")) {
+        sec.airfoil = L.ReadAirfoil(s["airfoil"]);
+      } else if (has_airfoil) {
+        sec.airfoil = w.airfoil;
+      } else {
+        s["airfoil"].Fail("an airfoil (nacaXXXX or {file: PATH}) here or for the whole wing");
+      }
+      w.sections.push_back(sec);
+    }
+  } else {
+    if (!has_airfoil) n["airfoil"].Fail("nacaXXXX (four digits) or {file: PATH}");
+    w.span = n["span"].Number(kPositive, Positive);
+    w.root_chord = n["root_chord"].Number(kPositive, Positive);
+    w.taper = n.NumberOr("taper", 1.0, kPositive, Positive);
+    w.sweep_deg = n.NumberOr("sweep_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+    w.dihedral_deg = n.NumberOr("dihedral_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+    w.twist_deg = n.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  }
+  w.incidence_deg = n.NumberOr("incidence_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  w.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
+  w.mirror = n.BoolOr("mirror", true);
+  if (w.mirror && w.position.y() != 0.0) {
+    n["position"].Fail("y = 0 for a mirrored wing (its root lies on the symmetry plane)");
+  }
+  if (w.mirror && w.use_sections && w.sections.front().leading_edge.y() != 0.0) {
+    n["sections"][0]["le"].Fail("y = 0 for the root section of a mirrored wing");
+  }
+  w.chordwise_panels = n.IntegerOr("chordwise_panels", 12, "an integer >= 2",
+                                   [](int v) { return v >= 2; });
+  w.spanwise_panels = n.IntegerOr("spanwise_panels", 10, "an integer >= 1",
+                                  [](int v) { return v >= 1; });
+  w.chordwise_spacing = ReadSpacing(n["chordwise_spacing"], Spacing::kCosine);
+  w.spanwise_spacing = ReadSpacing(n["spanwise_spacing"], Spacing::kUniform);
+  return w;
+}
+
+CaseBody ReadBody(const CaseNode& n) {
+  n.RequireMap("a map of body settings");
+  n.CheckKeys({"name", "profile", "ellipsoid", "sphere", "position", "axial_panels",
+               "circumferential_panels"});
+  CaseBody b;
+  if (n.Has("name")) b.name = ReadName(n["name"]);
+  std::vector<std::string> shapes;
+  for (const char* key : {"profile", "ellipsoid", "sphere"}) {
+    if (n.Has(key)) shapes.push_back(key);
+  }
+  if (shapes.empty()) n.Fail("one of profile, ellipsoid or sphere", "none");
+  if (shapes.size() > 1) {
+    n[shapes[1]].Fail("only one of profile, ellipsoid or sphere",
+                      "both " + shapes[0] + " and " + shapes[1]);
+  }
+  if (shapes[0] == "profile") {
+    b.shape = CaseBody::Shape::kProfile;
+    const CaseNode p = n["profile"];
+    if (!p.IsList() || p.size() < 3) p.Fail("a list of at least 3 points [x, r]");
+    for (int i = 0; i < p.size(); ++i) b.profile.push_back(p[i].Vector2("a point [x, r]"));
+  } else if (shapes[0] == "ellipsoid") {
+    b.shape = CaseBody::Shape::kEllipsoid;
+    const CaseNode e = n["ellipsoid"];
+    e.RequireMap("a map {a, b}");
+    e.CheckKeys({"a", "b"});
+    b.semi_axis_x = e["a"].Number(kPositive, Positive);
+    b.semi_axis_r = e["b"].Number(kPositive, Positive);
+  } else {
+    b.shape = CaseBody::Shape::kSphere;
+    const CaseNode s = n["sphere"];
+    s.RequireMap("a map {radius}");
+    s.CheckKeys({"radius"});
+    b.radius = s["radius"].Number(kPositive, Positive);
+  }
+  b.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
+  b.axial_panels = n.IntegerOr("axial_panels", 24, "an integer >= 2", [](int v) { return v >= 2; });
+  b.circumferential_panels = n.IntegerOr("circumferential_panels", 24, "an integer >= 3",
+                                         [](int v) { return v >= 3; });
+  return b;
+}
+
+Mesh BuildWing(const Loader& L, const CaseWing& w, const CaseNode& at) {
+  WingOptions o;
+  if (w.use_sections) {
+    o.name = w.name;
+    o.mirror = w.mirror;
+    for (size_t i = 0; i < w.sections.size(); ++i) {
+      const CaseWingSection& s = w.sections[i];
+      WingSection sec;
+      sec.leading_edge_body = s.leading_edge + w.position;
+      sec.chord = s.chord;
+      sec.twist = s.twist_deg * kDeg;
+      sec.airfoil = L.MakeAirfoil(s.airfoil, w.chordwise_panels, w.chordwise_spacing,
+                                  at["sections"][static_cast<int>(i)]["airfoil"]);
+      o.sections.push_back(sec);
+    }
+  } else {
+    WingPlanform p;
+    p.name = w.name;
+    p.span = w.span;
+    p.root_chord = w.root_chord;
+    p.taper_ratio = w.taper;
+    p.le_sweep = w.sweep_deg * kDeg;
+    p.dihedral = w.dihedral_deg * kDeg;
+    p.tip_twist = w.twist_deg * kDeg;
+    p.airfoil = L.MakeAirfoil(w.airfoil, w.chordwise_panels, w.chordwise_spacing, at["airfoil"]);
+    p.root_leading_edge_body = w.position;
+    p.mirror = w.mirror;
+    std::string error;
+    if (!p.IsValid(&error)) at.Fail("a wing planform the builder accepts", error);
+    o = p.ToWingOptions();
+  }
+  o.chordwise_intervals = w.chordwise_panels;
+  o.spanwise_intervals = {w.spanwise_panels};
+  o.chordwise_spacing = w.chordwise_spacing;
+  o.spanwise_spacing = w.spanwise_spacing;
+  Mesh mesh;
+  try {
+    mesh = WingBuilder(o).Build();
+  } catch (const std::exception& e) {
+    at.Fail("a wing the builder accepts", e.what());
+  }
+  if (w.incidence_deg != 0.0) {
+    const Vec3 root_le = o.sections.front().leading_edge_body;
+    const Vec3 pivot = root_le + Vec3(0.25 * o.sections.front().chord, 0.0, 0.0);
+    const Mat3 rotation = Eigen::AngleAxisd(w.incidence_deg * kDeg, Vec3::UnitY()).toRotationMatrix();
+    mesh.Transform(rotation, pivot, Vec3::Zero());
+  }
+  return mesh;
+}
+
+Mesh BuildBody(const CaseBody& b, const CaseNode& at) {
+  BodyOfRevolutionOptions o;
+  switch (b.shape) {
+    case CaseBody::Shape::kProfile:
+      o.profile = b.profile;
+      o.axial_intervals = b.axial_panels;
+      o.circumferential_intervals = b.circumferential_panels;
+      break;
+    case CaseBody::Shape::kEllipsoid:
+      o = BodyOfRevolution::EllipsoidOptions(b.semi_axis_x, b.semi_axis_r, b.axial_panels,
+                                             b.circumferential_panels);
+      break;
+    case CaseBody::Shape::kSphere:
+      o = BodyOfRevolution::EllipsoidOptions(b.radius, b.radius, b.axial_panels,
+                                             b.circumferential_panels);
+      break;
+  }
+  o.name = b.name;
+  o.origin_body = b.position;
+  try {
+    return BodyOfRevolution(o).Build();
+  } catch (const std::exception& e) {
+    at.Fail("a body of revolution the builder accepts", e.what());
+  }
+}
+
+// --- motion ---------------------------------------------------------------------------------
+
+// A heave or pitch law; the frequency stays unresolved (omega = 0 when k is given) until the
+// reference chord is known.
+CaseOscillation ReadOscillation(const CaseNode& n, bool pitch, bool allow_pivot_x) {
+  n.RequireMap(pitch ? "a map {mean_deg, amplitude_deg, reduced_frequency or omega, phase_deg}"
+                     : "a map {amplitude, reduced_frequency or omega, phase_deg}");
+  std::vector<std::string> keys = {"reduced_frequency", "omega", "phase_deg"};
+  if (pitch) {
+    keys.insert(keys.begin(), {"mean_deg", "amplitude_deg"});
+  } else {
+    keys.insert(keys.begin(), "amplitude");
+  }
+  if (allow_pivot_x) keys.push_back("pivot_x");
+  n.CheckKeys(keys);
+  CaseOscillation o;
+  o.present = true;
+  if (pitch) {
+    o.mean = n.NumberOr("mean_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+    o.amplitude = n.NumberOr("amplitude_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  } else {
+    o.amplitude = n.NumberOr("amplitude", 0.0, "a number [m]");
+  }
+  const bool has_k = n.Has("reduced_frequency"), has_omega = n.Has("omega");
+  if (has_k && has_omega) n["omega"].Fail("reduced_frequency or omega, not both", "both");
+  if (has_k) {
+    o.from_reduced_frequency = true;
+    o.reduced_frequency = n["reduced_frequency"].Number(kPositive, Positive);
+  } else if (has_omega) {
+    o.omega = n["omega"].Number("a number > 0 [rad/s]", Positive);
+  } else if (o.amplitude != 0.0) {
+    n.Fail("reduced_frequency or omega with a nonzero amplitude", "neither");
+  }
+  o.phase_deg = n.NumberOr("phase_deg", 0.0, kNumber);
+  return o;
+}
+
+// omega = 2 k V / c for a law given by its reduced frequency.
+void ResolveFrequency(CaseOscillation* o, double speed, double chord, const CaseNode& at) {
+  if (!o->present || !o->from_reduced_frequency) return;
+  const CaseNode k = at["reduced_frequency"];
+  if (!(speed > 0.0)) {
+    k.Fail("omega [rad/s] instead when motion.speed is 0 (k = omega c / (2 V) needs a speed)",
+           k.Describe());
+  }
+  if (!(chord > 0.0)) {
+    k.Fail("omega [rad/s] or reference.chord (no wing gives the chord of k = omega c / (2 V))",
+           k.Describe());
+  }
+  o->omega = 2.0 * o->reduced_frequency * speed / chord;
+}
+
+CaseRotation ReadRotation(const CaseNode& n) {
+  n.RequireMap("a map {rates_deg_s: [p, q, r]} or {rpm, axis}");
+  n.CheckKeys({"rates_deg_s", "rpm", "axis"});
+  CaseRotation r;
+  r.present = true;
+  const bool has_rates = n.Has("rates_deg_s"), has_rpm = n.Has("rpm");
+  if (has_rates && has_rpm) n["rpm"].Fail("rates_deg_s or rpm, not both", "both");
+  if (!has_rates && !has_rpm) n.Fail("rates_deg_s or rpm", "neither");
+  if (has_rates) {
+    if (n.Has("axis")) n["axis"].Fail("axis only with rpm", n["axis"].Describe());
+    r.rates_deg_s = n["rates_deg_s"].Vector3("a list of 3 Euler-angle rates [deg/s]");
+    return r;
+  }
+  r.from_rpm = true;
+  r.rpm = n["rpm"].Number(kNumber);
+  if (n.Has("axis")) {
+    const CaseNode a = n["axis"];
+    const std::string s = a.IsScalar() ? a.yaml().Scalar() : "";
+    if (s != "x" && s != "y" && s != "z") a.Fail("x, y or z");
+    r.axis = s[0];
+  }
+  r.rates_deg_s = Vec3::Zero();
+  r.rates_deg_s(r.axis - 'x') = r.rpm * 6.0;  // rev/min -> deg/s
+  return r;
+}
+
+void ReadMotion3D(const Loader& L, const CaseNode& n, CaseMotion* m) {
+  if (n.missing()) return;
+  n.RequireMap("a map of motion settings");
+  n.CheckKeys({"speed", "alpha_deg", "beta_deg", "pivot", "freestream", "heave", "pitch",
+               "rotation", "coning", "table"});
+  if (n.Has("table")) {
+    for (const char* key : {"speed", "alpha_deg", "beta_deg", "heave", "pitch", "rotation", "coning"}) {
+      if (n.Has(key)) {
+        n[key].Fail("no motion law together with motion.table (the table replaces them)",
+                    n[key].Describe());
+      }
+    }
+    m->table = L.ExistingFile(n["table"], "motion table (CSV)");
+  }
+  m->speed = n.NumberOr("speed", 0.0, "a number >= 0 [m/s]", NonNegative);
+  m->alpha_deg = n.NumberOr("alpha_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  m->beta_deg = n.NumberOr("beta_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  m->pivot = n.Vector3Or("pivot", Vec3::Zero(), kVector3);
+  m->freestream = n.Vector3Or("freestream", Vec3::Zero(), "a list of 3 numbers [m/s]");
+  if (n.Has("heave")) m->heave = ReadOscillation(n["heave"], false, false);
+  if (n.Has("pitch")) m->pitch = ReadOscillation(n["pitch"], true, false);
+  if (n.Has("rotation")) m->rotation = ReadRotation(n["rotation"]);
+  if (n.Has("coning")) {
+    const CaseNode c = n["coning"];
+    c.RequireMap("a map {rate_deg_s}");
+    c.CheckKeys({"rate_deg_s"});
+    m->coning = true;
+    m->coning_rate_deg_s = c["rate_deg_s"].Number("a number [deg/s]");
+  }
+}
+
+void ReadMotion2D(const CaseNode& n, CaseMotion* m) {
+  m->speed = 1.0;
+  if (n.missing()) return;
+  n.RequireMap("a map of motion settings");
+  n.CheckKeys({"speed", "alpha_deg", "pivot_x", "heave", "pitch"});
+  m->speed = n.NumberOr("speed", 1.0, "a number > 0 [m/s]", Positive);
+  m->alpha_deg = n.NumberOr("alpha_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  m->pivot_x = n.NumberOr("pivot_x", 0.25, "a number [chords from the leading edge]");
+  if (n.Has("heave")) m->heave = ReadOscillation(n["heave"], false, false);
+  if (n.Has("pitch")) {
+    const CaseNode p = n["pitch"];
+    m->pitch = ReadOscillation(p, true, true);
+    if (p.Has("pivot_x")) {
+      if (n.Has("pivot_x")) p["pivot_x"].Fail("pivot_x once, in motion or in motion.pitch", "both");
+      m->pivot_x = p["pivot_x"].Number("a number [chords from the leading edge]");
+    }
+  }
+}
+
+// --- simulation, reference, outputs ---------------------------------------------------------
+
+void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
+  if (n.missing()) n.Fail("a map with at least steps", "nothing");
+  n.RequireMap("a map of simulation settings");
+  if (three_d) {
+    n.CheckKeys({"steps", "time_step", "wake", "far_field_factor", "max_node_step_chords"});
+  } else {
+    n.CheckKeys({"steps", "time_step", "wake"});
+  }
+  s->steps = n["steps"].Integer("an integer >= 1", [](int v) { return v >= 1; });
+  s->time_step = n.NumberOr("time_step", 0.0, "a number >= 0 [s] (0 derives it)", NonNegative);
+  if (n.Has("wake")) {
+    const CaseNode w = n["wake"];
+    w.RequireMap("a map of wake settings");
+    if (three_d) {
+      w.CheckKeys({"rollup", "max_rows", "core_radius"});
+    } else {
+      w.CheckKeys({"rollup", "core_radius"});
+    }
+    s->rollup = w.BoolOr("rollup", true);
+    if (three_d) {
+      s->max_rows = w.IntegerOr("max_rows", 0, "an integer >= 0 (0: no limit)",
+                                [](int v) { return v >= 0; });
+    }
+    s->core_radius = w.NumberOr("core_radius", 0.0, "a number >= 0 [m] (0 derives it)",
+                                NonNegative);
+  }
+  if (three_d) {
+    s->far_field_factor = n.NumberOr("far_field_factor", 5.0, "a number >= 1",
+                                     [](double v) { return v >= 1.0; });
+    s->max_node_step_chords = n.NumberOr("max_node_step_chords", 1.0, kPositive, Positive);
+  }
+}
+
+void ReadReference(const CaseNode& n, bool three_d, CaseReference* r) {
+  if (n.missing()) return;
+  n.RequireMap("a map of reference values");
+  if (!three_d) {
+    n.CheckKeys({"point_x"});
+    r->point_x = n.NumberOr("point_x", 0.25, "a number [chords from the leading edge]");
+    return;
+  }
+  n.CheckKeys({"area", "chord", "span", "speed", "point"});
+  const std::string derived = " (0 derives it)";
+  r->area = n.NumberOr("area", 0.0, "a number >= 0 [m^2]" + derived, NonNegative);
+  r->chord = n.NumberOr("chord", 0.0, "a number >= 0 [m]" + derived, NonNegative);
+  r->span = n.NumberOr("span", 0.0, "a number >= 0 [m]" + derived, NonNegative);
+  r->speed = n.NumberOr("speed", 0.0, "a number >= 0 [m/s]" + derived, NonNegative);
+  r->point = n.Vector3Or("point", Vec3::Zero(), kVector3);
+}
+
+void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
+  if (n.missing()) return;
+  n.RequireMap("a map of output settings");
+  n.CheckKeys({"sections", "chordwise_stations", "sections_every"});
+  o->sections = n.BoolOr("sections", false);
+  if (n.Has("chordwise_stations")) {
+    const CaseNode list = n["chordwise_stations"];
+    if (!list.IsList()) list.Fail("a list of span stations [m]");
+    for (int i = 0; i < list.size(); ++i) o->chordwise_stations.push_back(list[i].Number(kNumber));
+  }
+  o->sections_every = n.IntegerOr("sections_every", 0, "an integer >= 0 (0: never)",
+                                  [](int v) { return v >= 0; });
+  if (!has_wing) {
+    const std::string why = " (only wings have section strips)";
+    if (o->sections) n["sections"].Fail("false" + why);
+    if (!o->chordwise_stations.empty()) n["chordwise_stations"].Fail("no stations" + why);
+    if (o->sections_every > 0) n["sections_every"].Fail("0" + why);
+  }
+}
+
+// --- the two modes --------------------------------------------------------------------------
+
+void Load3D(const Loader& L, const CaseNode& root, Case* c) {
+  const CaseNode geometry = root["geometry"];
+  const std::string expected = "a list of components (- wing: ... or - body: ...)";
+  if (!geometry.IsList() || geometry.size() == 0) geometry.Fail(expected);
+  std::vector<std::string> names;
+  for (int i = 0; i < geometry.size(); ++i) {
+    const CaseNode item = geometry[i];
+    if (!item.IsMap() || item.Keys().empty()) item.Fail("a map with one key, wing or body");
+    const std::vector<std::string> kinds = item.Keys();
+    if (kinds.size() > 1) {
+      item[kinds[1]].Fail("one component per list entry (- wing: ... or - body: ...)",
+                          "'" + kinds[1] + "' besides '" + kinds[0] + "'");
+    }
+    const std::string kind = kinds.front();
+    const CaseNode spec = item[kind];
+    if (kind == "wing") {
+      c->components.push_back(ReadWing(L, spec));
+    } else if (kind == "body") {
+      c->components.push_back(ReadBody(spec));
+    } else {
+      const CaseNode key(item.yaml(), spec.path_parts(), spec.path_parts(),
+                         item.yaml().begin()->first.Mark(), &L.source);
+      std::string got = "'" + kind + "'";
+      if (kind == "blade" || kind == "rotor") {
+        got += " (not available yet)";
+      } else if (!ClosestName(kind, {"wing", "body"}).empty()) {
+        got += " (did you mean '" + ClosestName(kind, {"wing", "body"}) + "'?)";
+      }
+      key.Fail("wing or body", got);
+    }
+    const std::string name = std::visit([](const auto& x) { return x.name; }, c->components.back());
+    for (const std::string& other : names) {
+      if (other == name) {
+        const CaseNode at = spec.Has("name") ? spec["name"] : spec;
+        at.Fail("a component name used once", "'" + name + "' a second time");
+      }
+    }
+    names.push_back(name);
+  }
+
+  ReadMotion3D(L, root["motion"], &c->motion);
+  ReadReference(root["reference"], true, &c->reference);
+  ReadSimulation(root["simulation"], true, &c->simulation);
+  bool has_wing = false;
+  double root_chord = 0.0;
+  for (const CaseComponent& comp : c->components) {
+    if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
+      if (!has_wing) root_chord = w->RootChord();
+      has_wing = true;
+    }
+  }
+  ReadOutputs(root["outputs"], has_wing, &c->outputs);
+  const double chord = c->reference.chord > 0.0 ? c->reference.chord : root_chord;
+  ResolveFrequency(&c->motion.heave, c->motion.speed, chord, root["motion"]["heave"]);
+  ResolveFrequency(&c->motion.pitch, c->motion.speed, chord, root["motion"]["pitch"]);
+
+  // Mesh.
+  for (size_t i = 0; i < c->components.size(); ++i) {
+    const CaseNode item = geometry[static_cast<int>(i)];
+    if (const CaseWing* w = std::get_if<CaseWing>(&c->components[i])) {
+      c->mesh.Append(BuildWing(L, *w, item["wing"]));
+    } else {
+      c->mesh.Append(BuildBody(std::get<CaseBody>(c->components[i]), item["body"]));
+    }
+  }
+  try {
+    CheckMesh(c->mesh);
+  } catch (const MeshError& e) {
+    geometry.Fail("a closed, consistently oriented panel mesh", e.what());
+  }
+
+  // Motion.
+  const CaseMotion& m = c->motion;
+  MotionOptions& mo = c->motion_options;
+  mo.pivot_body = m.pivot;
+  mo.freestream_inertial = m.freestream;
+  mo.speed = m.speed;
+  mo.alpha = m.alpha_deg * kDeg;
+  mo.beta = m.beta_deg * kDeg;
+  mo.heave_amplitude = m.heave.amplitude;
+  mo.heave_omega = m.heave.omega;
+  mo.heave_phase = m.heave.phase_deg * kDeg;
+  mo.pitch_mean = m.pitch.mean * kDeg;
+  mo.pitch_amplitude = m.pitch.amplitude * kDeg;
+  mo.pitch_omega = m.pitch.omega;
+  mo.pitch_phase = m.pitch.phase_deg * kDeg;
+  mo.rotation_rates = m.rotation.rates_deg_s * kDeg;
+  mo.coning_rate = m.coning_rate_deg_s * kDeg;
+  if (!m.table.empty()) {
+    const CaseNode at = root["motion"]["table"];
+    try {
+      mo.table = MotionTable::FromCsv(m.table);
+    } catch (const std::exception& e) {
+      at.Fail("a motion table (time_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg)", e.what());
+    }
+  }
+  try {
+    Motion check(mo);
+  } catch (const std::exception& e) {
+    root["motion"].Fail("a motion the solver accepts", e.what());
+  }
+
+  // Simulation.
+  SimulationOptions& so = c->simulation_options;
+  so.time_step = c->simulation.time_step;
+  so.steps = c->simulation.steps;
+  so.reference.area = c->reference.area;
+  so.reference.chord = c->reference.chord;
+  so.reference.span = c->reference.span;
+  so.reference.speed = c->reference.speed;
+  so.reference.point_body = c->reference.point;
+  so.wake.rollup = c->simulation.rollup;
+  so.wake.max_rows = c->simulation.max_rows;
+  so.wake.core_radius = c->simulation.core_radius;
+  so.far_field_factor = c->simulation.far_field_factor;
+  so.max_node_step_chords = c->simulation.max_node_step_chords;
+  std::string error;
+  if (!so.IsValid(&error)) root["simulation"].Fail("settings the solver accepts", error);
+}
+
+void Load2D(const Loader& L, const CaseNode& root, Case* c) {
+  const CaseNode g = root["geometry"];
+  g.RequireMap("a map {airfoil, panels, chord}");
+  g.CheckKeys({"airfoil", "panels", "chord"});
+  CaseGeometry2D& geo = c->geometry_2d;
+  if (!g.Has("airfoil")) g["airfoil"].Fail("nacaXXXX (four digits) or {file: PATH}");
+  geo.airfoil = L.ReadAirfoil(g["airfoil"]);
+  geo.panels = g.IntegerOr("panels", 100, "an even integer >= 4",
+                           [](int v) { return v >= 4 && v % 2 == 0; });
+  geo.chord = g.NumberOr("chord", 1.0, "a number > 0 [m]", Positive);
+
+  ReadMotion2D(root["motion"], &c->motion);
+  ReadReference(root["reference"], false, &c->reference);
+  ReadSimulation(root["simulation"], false, &c->simulation);
+  const CaseNode outputs = root["outputs"];
+  if (!outputs.missing() && !(outputs.IsMap() && outputs.Keys().empty())) {
+    outputs.Fail("no outputs settings in 2-D (history.csv is always written)");
+  }
+  ResolveFrequency(&c->motion.heave, c->motion.speed, geo.chord, root["motion"]["heave"]);
+  ResolveFrequency(&c->motion.pitch, c->motion.speed, geo.chord, root["motion"]["pitch"]);
+
+  const int per_side = geo.panels / 2;
+  if (!geo.airfoil.naca.empty()) {
+    c->airfoil_2d = Airfoil::Naca4(geo.airfoil.naca, per_side, Spacing::kCosine);
+  } else {
+    c->airfoil_2d = L.MakeAirfoil(geo.airfoil, per_side, Spacing::kCosine, g["airfoil"]);
+    try {
+      c->airfoil_2d = c->airfoil_2d.Resampled(per_side, Spacing::kCosine);
+    } catch (const std::exception& e) {
+      g["airfoil"].Fail("an airfoil contour that can be resampled", e.what());
+    }
+  }
+  try {
+    two_d::Body2D check(c->airfoil_2d, geo.chord);
+  } catch (const std::exception& e) {
+    g.Fail("an airfoil the 2-D solver can panel", e.what());
+  }
+
+  const CaseMotion& m = c->motion;
+  two_d::Motion2DOptions& mo = c->motion_2d;
+  mo.speed = m.speed;
+  mo.alpha0 = m.alpha_deg * kDeg;
+  mo.heave_amplitude = m.heave.amplitude;
+  mo.heave_omega = m.heave.omega;
+  mo.heave_phase = m.heave.phase_deg * kDeg;
+  mo.pitch_mean = m.pitch.mean * kDeg;
+  mo.pitch_amplitude = m.pitch.amplitude * kDeg;
+  mo.pitch_omega = m.pitch.omega;
+  mo.pitch_phase = m.pitch.phase_deg * kDeg;
+  mo.pivot_x = m.pivot_x;
+  mo.impulsive_start = true;
+  std::string error;
+  if (!mo.IsValid(&error)) root["motion"].Fail("a motion the 2-D solver accepts", error);
+
+  two_d::Simulation2DOptions& so = c->simulation_2d;
+  so.chord = geo.chord;
+  so.time_step = c->simulation.time_step;
+  so.steps = c->simulation.steps;
+  so.rollup = c->simulation.rollup;
+  so.core_radius = c->simulation.core_radius;
+  so.moment_reference_x = c->reference.point_x;
+  if (!so.IsValid(&error)) root["simulation"].Fail("settings the 2-D solver accepts", error);
+}
+
+Case Load(const std::string& text, const std::string& path,
+          const std::vector<std::string>& overrides) {
+  Loader L;
+  L.source.file = path;
+  L.folder = fs::absolute(fs::path(path)).parent_path();
+  YAML::Node tree;
+  try {
+    tree = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw CaseError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                    std::to_string(e.mark.column + 1) +
+                    ": expected valid YAML, got a syntax error: " + e.msg);
+  }
+  for (const std::string& o : overrides) ApplyOverride(tree, o, &L.source);
+
+  const CaseNode root = CaseNode::Root(tree, &L.source);
+  root.RequireMap("a map of case settings (name, geometry, motion, simulation, ...)");
+  root.CheckKeys({"name", "mode", "geometry", "motion", "reference", "simulation", "outputs"});
+  Case c;
+  c.path = path;
+  c.name = ReadName(root["name"]);
+  if (root.Has("mode")) {
+    const CaseNode mode = root["mode"];
+    const std::string s = mode.IsScalar() ? mode.yaml().Scalar() : "";
+    if (s == "3d") {
+      c.mode = CaseMode::k3D;
+    } else if (s == "2d") {
+      c.mode = CaseMode::k2D;
+    } else {
+      mode.Fail("3d or 2d");
+    }
+  }
+  if (c.mode == CaseMode::k3D) {
+    Load3D(L, root, &c);
+  } else {
+    Load2D(L, root, &c);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::string> Case::ComponentNames() const {
+  std::vector<std::string> names;
+  for (const Component& comp : mesh.components) names.push_back(comp.name);
+  return names;
+}
+
+bool Case::RotationDominated() const {
+  return mode == CaseMode::k3D && (motion.rotation.present || motion.coning);
+}
+
+double Case::RevolutionRate() const {
+  if (motion.rotation.present) return motion.rotation.rates_deg_s.norm() * kDeg;
+  if (motion.coning) return std::abs(motion.coning_rate_deg_s) * kDeg;
+  return 0.0;
+}
+
+Case LoadCase(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || fs::is_directory(path, ec)) {
+    throw CaseError(path + ": expected a readable case file, got " +
+                    (fs::exists(path, ec) ? "one that cannot be read" : "no such file"));
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return Load(text.str(), path, overrides);
+}
+
+Case LoadCaseFromString(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides) {
+  return Load(text, path, overrides);
+}
+
+}  // namespace upanel

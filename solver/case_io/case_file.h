@@ -1,0 +1,189 @@
+// Case: one run as a case file (YAML) describes it, validated and with the solver inputs built.
+// LoadCase reads and checks the whole file before anything runs; RunCase (run_driver.h) runs it.
+// The YAML library stays inside the .cc files: nothing here needs it.
+//
+// The schema (every key, its default and its unit) is written down once, in the comment at the
+// top of case_file.cc. Two groups of fields:
+// - the specification (name, components, motion, reference, simulation, outputs) as the file
+//   states it, every default filled in, angles in degrees as written, file paths made absolute;
+//   WriteResolvedCase writes exactly this back, so a written case loads to the same Case;
+// - the solver inputs built from it (a Mesh, MotionOptions and SimulationOptions for 3-D, an
+//   Airfoil and the two_d options for 2-D), in SI units and radians.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "solver/case_io/case_error.h"
+#include "solver/geometry/airfoil.h"
+#include "solver/geometry/mesh.h"
+#include "solver/kinematics/motion.h"
+#include "solver/simulation/simulation.h"
+#include "solver/two_d/motion_2d.h"
+#include "solver/two_d/simulation_2d.h"
+
+namespace upanel {
+
+enum class CaseMode { k3D, k2D };
+
+// A section shape: a NACA 4-digit designation or a Selig-format file.
+struct CaseAirfoil {
+  std::string naca;  // the four digits ("0012"), or empty when `file` is used
+  std::string file;  // absolute path of a Selig file
+};
+
+struct CaseWingSection {
+  Vec3 leading_edge = Vec3::Zero();  // [m], before `position` is added
+  double chord = 1.0;                // [m]
+  double twist_deg = 0.0;            // about the section quarter chord, nose up +
+  CaseAirfoil airfoil;
+};
+
+struct CaseWing {
+  std::string name = "wing";
+  // Either a straight-tapered planform (use_sections false) or explicit sections.
+  bool use_sections = false;
+  CaseAirfoil airfoil;
+  double span = 0.0;        // [m], tip to tip when mirror
+  double root_chord = 0.0;  // [m]
+  double taper = 1.0;
+  double sweep_deg = 0.0;   // leading edge
+  double dihedral_deg = 0.0;
+  double twist_deg = 0.0;   // tip twist, linear from zero at the root
+  std::vector<CaseWingSection> sections;
+  // Both forms.
+  double incidence_deg = 0.0;        // whole wing about its root quarter chord (y axis), nose up +
+  Vec3 position = Vec3::Zero();      // root leading edge [m]
+  bool mirror = true;
+  int chordwise_panels = 12;         // per surface
+  int spanwise_panels = 10;          // per half (mirror) or per segment
+  Spacing chordwise_spacing = Spacing::kCosine;
+  Spacing spanwise_spacing = Spacing::kUniform;
+
+  // Chord the reduced frequencies refer to when reference.chord is not given.
+  double RootChord() const { return use_sections ? sections.front().chord : root_chord; }
+};
+
+struct CaseBody {
+  enum class Shape { kProfile, kEllipsoid, kSphere };
+  std::string name = "body";
+  Shape shape = Shape::kProfile;
+  std::vector<Vec2> profile;         // (x, r) [m], kProfile
+  double semi_axis_x = 0.0;          // ellipsoid a [m]
+  double semi_axis_r = 0.0;          // ellipsoid b [m]
+  double radius = 0.0;               // sphere [m]
+  Vec3 position = Vec3::Zero();      // profile x = 0 on the axis, or the centre [m]
+  int axial_panels = 24;
+  int circumferential_panels = 24;
+};
+
+using CaseComponent = std::variant<CaseWing, CaseBody>;
+
+// A harmonic law, heave (amplitude in m) or pitch (mean and amplitude in degrees). The frequency
+// is kept as given: a reduced frequency k (omega = 2 k V / c_ref) or omega itself; `omega` is
+// always the resolved value [rad/s].
+struct CaseOscillation {
+  bool present = false;
+  double mean = 0.0;                 // pitch only [deg]
+  double amplitude = 0.0;            // [m] or [deg]
+  bool from_reduced_frequency = false;
+  double reduced_frequency = 0.0;
+  double omega = 0.0;                // [rad/s]
+  double phase_deg = 0.0;
+};
+
+struct CaseRotation {
+  bool present = false;
+  bool from_rpm = false;
+  Vec3 rates_deg_s = Vec3::Zero();   // (phi', theta', psi'), resolved also from rpm
+  double rpm = 0.0;
+  char axis = 'z';                   // rpm about body x, y or z
+};
+
+struct CaseMotion {
+  double speed = 0.0;                // flight speed [m/s]; 2-D default 1
+  double alpha_deg = 0.0, beta_deg = 0.0;
+  Vec3 pivot = Vec3::Zero();         // body point rotations act about [m] (3-D)
+  Vec3 freestream = Vec3::Zero();    // inertial wind [m/s] (3-D)
+  double pivot_x = 0.25;             // pitch axis [chords from the LE] (2-D)
+  CaseOscillation heave, pitch;
+  CaseRotation rotation;             // 3-D
+  bool coning = false;
+  double coning_rate_deg_s = 0.0;
+  std::string table;                 // absolute path of a motion CSV (3-D), or empty
+};
+
+struct CaseReference {
+  // 3-D: zero means "derived by Simulation"; after RunCase the resolved values.
+  double area = 0.0, chord = 0.0, span = 0.0, speed = 0.0;
+  Vec3 point = Vec3::Zero();         // moment reference, body axes [m]
+  double point_x = 0.25;             // 2-D moment reference [chords from the LE]
+};
+
+struct CaseSimulation {
+  int steps = 0;
+  double time_step = 0.0;            // [s], 0 -> derived
+  bool rollup = true;
+  int max_rows = 0;                  // 3-D
+  double core_radius = 0.0;          // [m], 0 -> derived
+  double far_field_factor = 5.0;     // 3-D
+  double max_node_step_chords = 1.0; // 3-D
+};
+
+struct CaseOutputs {
+  bool sections = false;
+  std::vector<double> chordwise_stations;  // [m]
+  int sections_every = 0;
+};
+
+struct CaseGeometry2D {
+  CaseAirfoil airfoil;
+  int panels = 100;                  // total, split evenly between the two surfaces
+  double chord = 1.0;                // [m]
+};
+
+struct Case {
+  std::string path;                  // the case file as it was named (for messages)
+  std::string name;
+  CaseMode mode = CaseMode::k3D;
+  std::vector<CaseComponent> components;  // 3-D
+  CaseGeometry2D geometry_2d;             // 2-D
+  CaseMotion motion;
+  CaseReference reference;
+  CaseSimulation simulation;
+  CaseOutputs outputs;
+
+  // Solver inputs, built by LoadCase from the fields above.
+  Mesh mesh;
+  MotionOptions motion_options;
+  SimulationOptions simulation_options;
+  Airfoil airfoil_2d;
+  two_d::Motion2DOptions motion_2d;
+  two_d::Simulation2DOptions simulation_2d;
+
+  // Names of the components in mesh order (3-D).
+  std::vector<std::string> ComponentNames() const;
+  // True when the motion has a rotation or coning law (history.csv then counts revolutions),
+  // and the rate used to count them [rad/s].
+  bool RotationDominated() const;
+  double RevolutionRate() const;
+};
+
+// Reads, overrides, validates and builds a case. `overrides` are "key.path=value" strings
+// (list entries by index, the value parsed as YAML) applied to the YAML tree before validation.
+// Throws CaseError (message format in case_error.h) for any problem; never writes anything.
+Case LoadCase(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same for YAML text already in memory; `path` names it in messages and anchors relative
+// file names (its folder).
+Case LoadCaseFromString(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides = {});
+
+// Writes the case's specification as a YAML case file, every default present, numbers in the
+// shortest form that reads back to the same double, so LoadCase of the result gives the same
+// solver inputs.
+void WriteResolvedCase(const Case& c, std::ostream& out);
+
+}  // namespace upanel

@@ -1,0 +1,84 @@
+// RunCase: runs a loaded Case and writes its outputs into a folder. Library code: it prints
+// nothing and never exits; progress goes to a callback (the CLI draws its progress line from it)
+// and the outcome comes back as a RunSummary.
+//
+// Order, so that a case that cannot run leaves the output folder untouched:
+//   1. Build the solver (Simulation or two_d::Simulation2D); it resolves every derived default.
+//      A case the solver rejects throws CaseError, and nothing has been written.
+//   2. Create the folder (and its parents) if missing; write case.yaml, the fully resolved case
+//      (derived reference values, time step and core radius read back from the solver), so that
+//      `upanel run DIR/case.yaml` repeats the run exactly.
+//   3. Step; after every completed step a row goes to history.csv (streamed, flushed), section
+//      loads to sections_history.csv every outputs.sections_every steps, and on_progress is
+//      called. A non-physical state ends the run early: the rows so far stay valid.
+//   4. On completion only: sections.csv and chordwise.csv of the last step, when asked for.
+//   5. summary.json: how the run ended and why, sizes, times, final coefficients, residuals.
+// Every file is written as DIR/.NAME.tmp and renamed when complete (AtomicFile), history.csv
+// included, also when the run ends on a non-physical state. I/O failures throw
+// std::runtime_error; the temporary files are then removed.
+//
+// Files (numbers %.10g, units in the column names, '#' lines are comments):
+//   history.csv (3-D)  step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,
+//                      phi_rate_deg_s,theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,
+//                      CD_wind,CY_wind,CX_body,CY_body,CZ_body,Cl_roll,Cm_pitch,Cn_yaw,
+//                      wake_panels,linear_residual,kelvin_residual, CL_wind[NAME] per component,
+//                      and revolutions when the motion has a rotation or coning law.
+//   history.csv (2-D)  step,time_s,Vt_over_c,alpha_deg,heave_m,CL,CD,Cm,bound_circulation,
+//                      wake_circulation
+//   sections.csv, sections_history.csv  step,time_s,component,span_station_m,chord_m,
+//                      local_speed_m_s,cl,cd,cm_c4,cl_ref
+//   chordwise.csv      step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/case_io/case_file.h"
+#include "solver/simulation/snapshot.h"
+
+namespace upanel {
+
+struct RunProgress {
+  int step = 0;            // steps completed
+  int steps = 0;           // steps asked for
+  int wake_elements = 0;   // wake panels (3-D) or wake vortices (2-D)
+  double elapsed_s = 0.0;  // wall time since the first step began
+};
+
+struct RunOptions {
+  std::string out_dir;
+  // Called after every completed step; may be empty.
+  std::function<void(const RunProgress&)> on_progress;
+  // 3-D runs: subscribed to the Simulation (each gets every step's snapshot); not owned.
+  std::vector<SimulationObserver*> observers;
+};
+
+enum class RunTermination { kCompleted, kNonPhysical };
+
+struct RunSummary {
+  RunTermination termination = RunTermination::kCompleted;
+  std::string message;                 // why the run stopped early
+  std::string case_name;
+  CaseMode mode = CaseMode::k3D;
+  int steps_requested = 0;
+  int steps = 0;                       // steps completed (rows in history.csv)
+  int panels = 0;
+  int wake_elements = 0;               // wake panels (3-D) or wake vortices (2-D) at the end
+  double time_step = 0.0;              // [s], resolved
+  double wall_time = 0.0;              // [s], building the solver and stepping
+  ReferenceValues reference;           // resolved; 2-D: chord and speed, point on the chord
+  double max_linear_residual = 0.0;
+  double max_kelvin_residual = 0.0;    // 3-D: [m^2/s]; 2-D: relative to the bound circulation
+  // The last completed step's coefficients, named as in history.csv; empty if none completed.
+  std::vector<std::pair<std::string, double>> final_coefficients;
+  std::vector<std::string> files;      // written into out_dir, in order
+
+  // One line: "completed 120 steps ..." or "stopped at step 41: <message>".
+  std::string BriefReport() const;
+};
+
+RunSummary RunCase(const Case& c, const RunOptions& options);
+
+}  // namespace upanel

@@ -1,0 +1,187 @@
+// Malformed case files: each must be rejected with one exact, positioned message, by LoadCase
+// and by `upanel run` (exit status 1, the message alone on stderr), and nothing may be written:
+// an absent output folder stays absent, an existing one keeps exactly what it held.
+#include <gtest/gtest.h>
+
+#include "solver/case_io/case_file.h"
+#include "tests/cli/cli_test_util.h"
+
+namespace upanel {
+namespace {
+
+using namespace cli_test;
+
+// A valid 3-D case; the malformed ones below edit it. Line numbers, for the expected messages:
+//  1 name   2 geometry   3 - wing   4 airfoil   5 span   6 root_chord   7 chordwise_panels
+//  8 spanwise_panels   9 motion   10 speed   11 alpha_deg   12 simulation   13 steps
+const char kValid3D[] =
+    "name: bad_case\n"
+    "geometry:\n"
+    "  - wing:\n"
+    "      airfoil: naca0012\n"
+    "      span: 6\n"
+    "      root_chord: 1\n"
+    "      chordwise_panels: 4\n"
+    "      spanwise_panels: 2\n"
+    "motion:\n"
+    "  speed: 10\n"
+    "  alpha_deg: 5\n"
+    "simulation:\n"
+    "  steps: 5\n";
+
+// A valid 2-D case: 1 name  2 mode  3 geometry  4 airfoil  5 panels  6 motion  7 speed
+// 8 simulation  9 steps
+const char kValid2D[] =
+    "name: bad_2d\n"
+    "mode: 2d\n"
+    "geometry:\n"
+    "  airfoil: naca0012\n"
+    "  panels: 40\n"
+    "motion:\n"
+    "  speed: 1\n"
+    "simulation:\n"
+    "  steps: 5\n";
+
+// `text` with its first `from` replaced by `to`.
+std::string Edit(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "no '" << from << "' in the case to edit";
+  else text.replace(at, from.size(), to);
+  return text;
+}
+
+struct Malformed {
+  std::string name;
+  std::string yaml;
+  // The message after the case file's path; "{DIR}" stands for the folder holding the case.
+  std::string expected;
+};
+
+std::string ReplaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+std::vector<Malformed> MalformedCases() {
+  const std::string v = kValid3D;
+  return {
+      {"UnknownTopLevelKeySuggestsTheClosest", Edit(v, "simulation:", "simulaton:"),
+       ":12:1: simulaton: expected one of name, mode, geometry, motion, reference, simulation, "
+       "outputs, got unknown key 'simulaton' (did you mean 'simulation'?)"},
+      {"UnknownSimulationKeySuggestsSteps", Edit(v, "steps: 5", "stepz: 5"),
+       ":13:3: simulation.stepz: expected one of steps, time_step, wake, far_field_factor, "
+       "max_node_step_chords, got unknown key 'stepz' (did you mean 'steps'?)"},
+      {"UnknownWingKeySuggestsRootChord", Edit(v, "root_chord: 1", "chord: 1"),
+       ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
+       "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, chordwise_panels, "
+       "spanwise_panels, chordwise_spacing, spanwise_spacing, sections, got unknown key 'chord' "
+       "(did you mean 'root_chord'?)"},
+      {"MissingNameIsRequired", Edit(v, "name: bad_case\n", ""),
+       ":1:1: name: expected a name of letters, digits, '_' and '-', got nothing"},
+      {"NameWithSpacesIsRejected", Edit(v, "name: bad_case", "name: bad case!"),
+       ":1:7: name: expected a name of letters, digits, '_' and '-', got 'bad case!'"},
+      {"MissingStepsIsRequired", Edit(v, "steps: 5", "time_step: 0.1"),
+       ":12:1: simulation.steps: expected an integer >= 1, got nothing"},
+      {"StepsMustBeAnInteger", Edit(v, "steps: 5", "steps: ten"),
+       ":13:10: simulation.steps: expected an integer >= 1, got 'ten'"},
+      {"ZeroStepsAreRejected", Edit(v, "steps: 5", "steps: 0"),
+       ":13:10: simulation.steps: expected an integer >= 1, got 0"},
+      {"SpanMustBeANumber", Edit(v, "span: 6", "span: six"),
+       ":5:13: geometry.0.wing.span: expected a number > 0, got 'six'"},
+      {"NegativeChordIsRejected", Edit(v, "root_chord: 1", "root_chord: -1"),
+       ":6:19: geometry.0.wing.root_chord: expected a number > 0, got -1"},
+      {"OneChordwisePanelIsTooFew", Edit(v, "chordwise_panels: 4", "chordwise_panels: 1"),
+       ":7:25: geometry.0.wing.chordwise_panels: expected an integer >= 2, got 1"},
+      {"ZeroTaperIsRejected", Edit(v, "root_chord: 1\n", "root_chord: 1\n      taper: 0\n"),
+       ":7:14: geometry.0.wing.taper: expected a number > 0, got 0"},
+      {"NacaNeedsFourDigits", Edit(v, "naca0012", "naca00123"),
+       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits) or {file: PATH}, got "
+       "'naca00123'"},
+      {"AirfoilFileMustExist", Edit(v, "naca0012", "{file: missing.dat}"),
+       ":4:23: geometry.0.wing.airfoil.file: expected an existing Selig airfoil file, got "
+       "'missing.dat' ({DIR}/missing.dat does not exist)"},
+      {"MotionTableMustExist",
+       Edit(Edit(v, "  speed: 10\n", "  table: nope.csv\n"), "  alpha_deg: 5\n", ""),
+       ":10:10: motion.table: expected an existing motion table (CSV), got 'nope.csv' "
+       "({DIR}/nope.csv does not exist)"},
+      {"YamlSyntaxErrorHasAPosition", Edit(v, "alpha_deg: 5", "alpha_deg: [5, 3"),
+       ":12:11: expected valid YAML, got a syntax error: end of sequence flow not found"},
+      {"ModeIs3dOr2d", Edit(v, "name: bad_case\n", "name: bad_case\nmode: 4d\n"),
+       ":2:7: mode: expected 3d or 2d, got '4d'"},
+      {"MisspelledComponentSuggestsWing", Edit(v, "- wing:", "- wnig:"),
+       ":3:5: geometry.0.wnig: expected wing or body, got 'wnig' (did you mean 'wing'?)"},
+      {"BladesAreNotAvailableYet", Edit(v, "- wing:", "- blade:"),
+       ":3:5: geometry.0.blade: expected wing or body, got 'blade' (not available yet)"},
+      {"PivotNeedsThreeNumbers", Edit(v, "  speed: 10\n", "  speed: 10\n  pivot: [0.25, 0]\n"),
+       ":11:3: motion.pivot: expected a list of 3 numbers [x, y, z], got a list of 2 items"},
+      {"HeaveAmplitudeNeedsAFrequency",
+       Edit(v, "  speed: 10\n", "  speed: 10\n  heave: {amplitude: 0.1}\n"),
+       ":11:3: motion.heave: expected reduced_frequency or omega with a nonzero amplitude, got "
+       "neither"},
+      {"DuplicateKeyIsRejected", Edit(v, "  steps: 5\n", "  steps: 5\n  steps: 6\n"),
+       ":14:3: simulation.steps: expected each key once, got 'steps' a second time"},
+      {"NegativeReferenceAreaIsRejected", v + "reference:\n  area: -2\n",
+       ":15:9: reference.area: expected a number >= 0 [m^2] (0 derives it), got -2"},
+      {"SectionsAndPlanformKeysExcludeEachOther",
+       Edit(v, "  - wing:\n",
+            "  - wing:\n      sections: [{le: [0, 0, 0], chord: 1}, {le: [0, 3, 0], chord: 1}]\n"),
+       ":6:13: geometry.0.wing.span: expected either sections or the planform keys (span, "
+       "root_chord, taper, sweep_deg, dihedral_deg, twist_deg), got both"},
+      {"TwoDimensionalPanelsMustBeEven", Edit(kValid2D, "panels: 40", "panels: 41"),
+       ":5:11: geometry.panels: expected an even integer >= 4, got 41"},
+      {"TwoDimensionalMotionHasNoPivotVector",
+       Edit(kValid2D, "  speed: 1\n", "  speed: 1\n  pivot: [0, 0, 0]\n"),
+       ":8:3: motion.pivot: expected one of speed, alpha_deg, pivot_x, heave, pitch, got unknown "
+       "key 'pivot' (did you mean 'pivot_x'?)"},
+  };
+}
+
+class MalformedCaseTest : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(MalformedCaseTest, IsRejectedWithItsExactMessageAndWritesNothing) {
+  const Malformed& m = GetParam();
+  ScratchDir scratch;
+  const std::string path = (scratch / "case.yaml").string();
+  WriteFile(path, m.yaml);
+  const std::string expected = path + ReplaceAll(m.expected, "{DIR}", scratch.path().string());
+
+  try {
+    LoadCase(path);
+    ADD_FAILURE() << "LoadCase accepted the malformed case";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.what(), expected);
+  }
+
+  // An absent output folder stays absent.
+  const fs::path out = scratch / "out";
+  const CommandResult absent = RunUpanel({"run", path, "--out", out.string()}, scratch);
+  EXPECT_EQ(absent.exit_code, 1);
+  EXPECT_EQ(absent.err, expected + "\n");
+  EXPECT_FALSE(fs::exists(out));
+
+  // An existing one keeps exactly what it held.
+  fs::create_directories(out);
+  WriteFile(out / "history.csv", "an earlier run\n");
+  const auto before = FolderContents(out);
+  const CommandResult existing = RunUpanel({"run", path, "--out", out.string()}, scratch);
+  EXPECT_EQ(existing.exit_code, 1);
+  EXPECT_EQ(existing.err, expected + "\n");
+  EXPECT_EQ(FolderContents(out), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(CaseFile, MalformedCaseTest, ::testing::ValuesIn(MalformedCases()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(CaseFile, MissingCaseFileIsReported) {
+  ScratchDir scratch;
+  const std::string path = (scratch / "nowhere.yaml").string();
+  const CommandResult r = RunUpanel({"run", path, "--out", (scratch / "out").string()}, scratch);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, path + ": expected a readable case file, got no such file\n");
+  EXPECT_FALSE(fs::exists(scratch / "out"));
+}
+
+}  // namespace
+}  // namespace upanel

@@ -1,0 +1,252 @@
+// `upanel run` end to end: the files a 3-D and a 2-D run write and their columns, the resolved
+// case.yaml repeating a run exactly, a run stopped on a non-physical state, the exit statuses,
+// and RunCase's progress and observer hooks.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "solver/case_io/case_file.h"
+#include "solver/case_io/run_driver.h"
+#include "tests/cli/cli_test_util.h"
+
+namespace upanel {
+namespace {
+
+using namespace cli_test;
+
+const char kHistoryColumns3D[] =
+    "step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,phi_rate_deg_s,"
+    "theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CY_wind,CX_body,CY_body,"
+    "CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual,kelvin_residual";
+
+int Column(const std::string& header, const std::string& name) {
+  const std::vector<std::string> cols = Split(header);
+  for (size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i] == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+double Cell(const std::string& row, int column) {
+  return std::strtod(Split(row).at(column).c_str(), nullptr);
+}
+
+TEST(Command, PrintsItsVersion) {
+  ScratchDir scratch;
+  const CommandResult r = RunUpanel({"--version"}, scratch);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, std::string("upanel ") + UPANEL_VERSION + "\n");
+}
+
+TEST(Command, RunHelpListsTheOptions) {
+  ScratchDir scratch;
+  const CommandResult r = RunUpanel({"run", "--help"}, scratch);
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"CASE", "--out", "--set", "--threads", "--quiet"}) {
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(Command, UsageErrorsExitWithTwo) {
+  ScratchDir scratch;
+  EXPECT_EQ(RunUpanel({}, scratch).exit_code, 2);
+  EXPECT_EQ(RunUpanel({"run", CaseData("coarse_wing.yaml")}, scratch).exit_code, 2);  // no --out
+  EXPECT_EQ(RunUpanel({"run", CaseData("coarse_wing.yaml"), "--out", (scratch / "o").string(),
+                       "--threads", "0"},
+                      scratch)
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(scratch / "o"));
+}
+
+TEST(Run3D, WritesHistorySummaryResolvedCaseAndSections) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "nested" / "out";  // created with its parent
+  const CommandResult r = RunUpanel(
+      {"run", CaseData("coarse_wing.yaml"), "--out", out.string(), "--threads", "1", "--quiet"},
+      scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // --quiet, and a short run draws no progress line anyway
+
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"case.yaml", "chordwise.csv", "history.csv",
+                                              "sections.csv", "sections_history.csv",
+                                              "summary.json"}));  // no .tmp left behind
+
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  ASSERT_EQ(history.size(), 1u + 10u);  // the column header and one row per step
+  EXPECT_EQ(history[0], std::string(kHistoryColumns3D) + ",CL_wind[wing],CL_wind[pod]");
+  const std::string comments = ReadFile(out / "history.csv");
+  EXPECT_EQ(comments.rfind("# upanel ", 0), 0u);
+  EXPECT_NE(comments.find("Cm (pitch) = +M_y / (q S c): nose up positive"), std::string::npos);
+  EXPECT_NE(comments.find("speed V_ref = 10 m/s"), std::string::npos);
+  const int cl = Column(history[0], "CL_wind");
+  const int alpha = Column(history[0], "alpha_deg");
+  for (size_t i = 1; i < history.size(); ++i) {
+    EXPECT_EQ(Split(history[i]).size(), Split(history[0]).size()) << history[i];
+    EXPECT_EQ(Split(history[i])[0], std::to_string(i));
+    EXPECT_GT(Cell(history[i], cl), 0.0) << "step " << i;  // alpha = 5 deg
+    EXPECT_NEAR(Cell(history[i], alpha), 5.0, 1e-9);
+  }
+
+  const std::string summary = ReadFile(out / "summary.json");
+  for (const char* key : {"upanel_version", "case", "mode", "termination", "message", "panels",
+                          "wake_panels", "steps", "time_step_s", "wall_time_s", "reference",
+                          "final_coefficients", "max_linear_residual", "max_kelvin_residual",
+                          "files"}) {
+    std::string quoted(1, '"');
+    quoted += key;
+    quoted += "\":";
+    EXPECT_NE(summary.find(quoted), std::string::npos) << key;
+  }
+  EXPECT_EQ(JsonValue(summary, "termination"), "\"completed\"");
+  EXPECT_EQ(JsonValue(summary, "case"), "\"coarse_wing\"");
+  EXPECT_EQ(JsonValue(summary, "steps"), "10");
+
+  const std::vector<std::string> sections = CsvLines(out / "sections.csv");
+  ASSERT_GE(sections.size(), 2u);
+  EXPECT_EQ(sections[0],
+            "step,time_s,component,span_station_m,chord_m,local_speed_m_s,cl,cd,cm_c4,cl_ref");
+  EXPECT_EQ(Split(sections[1])[0], "10");
+  // Every 5 steps: steps 5 and 10, one row per strip each.
+  EXPECT_EQ(CsvLines(out / "sections_history.csv").size(), 1 + 2 * (sections.size() - 1));
+  const std::vector<std::string> chordwise = CsvLines(out / "chordwise.csv");
+  EXPECT_EQ(chordwise[0], "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp");
+  EXPECT_EQ(chordwise.size(), 1u + 2u * 8u);  // two stations, 2 x 4 panels round each strip
+
+  const std::string resolved = ReadFile(out / "case.yaml");
+  for (const char* key : {"time_step: ", "core_radius: ", "area: ", "chord: ", "span: ",
+                          "taper: 1\n", "mirror: true\n", "far_field_factor: 5\n"}) {
+    EXPECT_NE(resolved.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(Run3D, ResolvedCaseRepeatsTheRunExactly) {
+  ScratchDir scratch;
+  const fs::path first = scratch / "first", second = scratch / "second";
+  ASSERT_EQ(RunUpanel({"run", CaseData("coarse_wing.yaml"), "--out", first.string(), "--quiet"},
+                      scratch)
+                .exit_code,
+            0);
+  const CommandResult again = RunUpanel(
+      {"run", (first / "case.yaml").string(), "--out", second.string(), "--quiet"}, scratch);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(ReadFile(second / "history.csv"), ReadFile(first / "history.csv"));
+  EXPECT_EQ(ReadFile(second / "sections.csv"), ReadFile(first / "sections.csv"));
+  EXPECT_EQ(ReadFile(second / "case.yaml"), ReadFile(first / "case.yaml"));
+}
+
+TEST(Run3D, NonPhysicalStateExitsThreeAndKeepsAValidHistory) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const CommandResult r = RunUpanel(
+      {"run", CaseData("heave_nonphysical.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("non-physical state at step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a wake node would move"), std::string::npos) << r.err;
+
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_EQ(JsonValue(summary, "termination"), "\"non-physical\"");
+  EXPECT_NE(JsonValue(summary, "message").find("non-physical state at step"), std::string::npos);
+  const int steps = std::atoi(JsonValue(summary, "steps").c_str());
+  EXPECT_LT(steps, 12);
+
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  ASSERT_EQ(history.size(), 1u + static_cast<size_t>(steps));
+  for (size_t i = 1; i < history.size(); ++i) {
+    EXPECT_EQ(Split(history[i]).size(), Split(history[0]).size());
+  }
+  EXPECT_FALSE(fs::exists(out / ".history.csv.tmp"));
+}
+
+TEST(Run2D, WritesTheTwoDimensionalHistory) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const CommandResult r =
+      RunUpanel({"run", CaseData("coarse_2d.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  ASSERT_EQ(history.size(), 1u + 20u);
+  EXPECT_EQ(history[0],
+            "step,time_s,Vt_over_c,alpha_deg,heave_m,CL,CD,Cm,bound_circulation,wake_circulation");
+  const std::string& last = history.back();
+  EXPECT_EQ(Split(last)[0], "20");
+  EXPECT_NEAR(Cell(last, 1), 20 * 0.05, 1e-12);  // time_s
+  EXPECT_GT(Cell(last, 5), 0.0);                  // CL at about 5 deg
+  // Kelvin: the bound and the wake circulation cancel.
+  EXPECT_NEAR(Cell(last, 8) + Cell(last, 9), 0.0, 1e-9);
+
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_EQ(JsonValue(summary, "mode"), "\"2d\"");
+  EXPECT_EQ(JsonValue(summary, "termination"), "\"completed\"");
+  EXPECT_EQ(JsonValue(summary, "panels"), "40");
+
+  // The resolved case repeats the run exactly (the pitch law written as omega).
+  const fs::path again = scratch / "again";
+  ASSERT_EQ(
+      RunUpanel({"run", (out / "case.yaml").string(), "--out", again.string(), "--quiet"}, scratch)
+          .exit_code,
+      0);
+  EXPECT_EQ(ReadFile(again / "history.csv"), ReadFile(out / "history.csv"));
+}
+
+TEST(RunCase, ReportsProgressAfterEveryStep) {
+  ScratchDir scratch;
+  const Case c = LoadCase(CaseData("coarse_2d.yaml"));
+  RunOptions options;
+  options.out_dir = (scratch / "out").string();
+  std::vector<RunProgress> seen;
+  options.on_progress = [&](const RunProgress& p) { seen.push_back(p); };
+  const RunSummary s = RunCase(c, options);
+  EXPECT_EQ(s.termination, RunTermination::kCompleted);
+  ASSERT_EQ(seen.size(), 20u);
+  EXPECT_EQ(seen.back().step, 20);
+  EXPECT_EQ(seen.back().steps, 20);
+  EXPECT_GT(seen.back().wake_elements, 0);
+  EXPECT_EQ(s.files, (std::vector<std::string>{"case.yaml", "history.csv", "summary.json"}));
+}
+
+class CountingObserver : public SimulationObserver {
+ public:
+  void OnStep(const SimulationSnapshot& snapshot) override {
+    ++calls;
+    last_step = snapshot.step;
+  }
+  int calls = 0, last_step = 0;
+};
+
+TEST(RunCase, ObserversSeeEveryStep) {
+  ScratchDir scratch;
+  const Case c = LoadCase(CaseData("coarse_wing.yaml"), {"simulation.steps=4"});
+  CountingObserver observer;
+  RunOptions options;
+  options.out_dir = (scratch / "out").string();
+  options.observers = {&observer};
+  const RunSummary s = RunCase(c, options);
+  EXPECT_EQ(s.steps, 4);
+  EXPECT_EQ(observer.calls, 4);
+  EXPECT_EQ(observer.last_step, 4);
+}
+
+TEST(CaseFile, AirfoilFromASeligFileGivesTheSameWing) {
+  ScratchDir scratch;
+  // A Selig file of the NACA 0012 contour the builder would make itself.
+  const Airfoil naca = Airfoil::Naca4("0012", 4, Spacing::kCosine);
+  std::string selig = "NACA 0012\n";
+  for (const Vec2& p : naca.points) selig += std::to_string(p.x()) + " " + std::to_string(p.y()) + "\n";
+  WriteFile(scratch / "n0012.dat", selig);
+  std::string text = ReadFile(CaseData("coarse_wing.yaml"));
+  text.replace(text.find("naca0012"), 8, "{file: n0012.dat}");
+  WriteFile(scratch / "case.yaml", text);
+  const Case from_file = LoadCase((scratch / "case.yaml").string());
+  const Case from_naca = LoadCase(CaseData("coarse_wing.yaml"));
+  EXPECT_EQ(from_file.mesh.PanelCount(), from_naca.mesh.PanelCount());
+  EXPECT_EQ(std::get<CaseWing>(from_file.components[0]).airfoil.file,
+            (scratch / "n0012.dat").string());
+}
+
+}  // namespace
+}  // namespace upanel
