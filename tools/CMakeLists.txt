@@ -1,13 +1,21 @@
 # The upanel command and the bench command.
 file(GLOB UPANEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+# The fit and render subcommands come with their libraries.
 if(NOT TARGET upanel::fit)
   list(REMOVE_ITEM UPANEL_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_command.cc)
+endif()
+if(NOT TARGET upanel::render)
+  list(REMOVE_ITEM UPANEL_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_command.cc)
 endif()
 add_executable(upanel ${UPANEL_CLI_SOURCES})
 target_link_libraries(upanel PRIVATE upanel::solver upanel_build_options CLI11::CLI11 OpenMP::OpenMP_CXX)
 if(TARGET upanel::fit)
   target_link_libraries(upanel PRIVATE upanel::fit)
   target_compile_definitions(upanel PRIVATE UPANEL_HAVE_FIT)
+endif()
+if(TARGET upanel::render)
+  target_link_libraries(upanel PRIVATE upanel::render)
+  target_compile_definitions(upanel PRIVATE UPANEL_HAVE_RENDER)
 endif()
 
 add_executable(upanel-bench bench/upanel_bench.cc)
