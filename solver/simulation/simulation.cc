@@ -235,11 +235,7 @@ StepResult Simulation::Step() {
   // 3. Right-hand side.
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
-  for (int i = 0; i < n; ++i) {
-    const Panel& p = panels_body_[i];
-    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    sigma_(i) = p.normal.dot(state_.OnsetVelocity(p.centroid)) - vn;
-  }
+  sigma_ = Sources(state_);
   Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
   std::vector<Panel> frozen;
   std::vector<double> frozen_mu;
@@ -304,11 +300,7 @@ StepResult Simulation::Step() {
                  &velocity_, &cp_);
   mu_history_.push_back(mu_ = mu);
   if (mu_history_.size() > 2) mu_history_.erase(mu_history_.begin());
-  total_ = loads_.Integrate(state_, cp_, options_.reference);
-  r.total = total_;
-  for (const Component& c : mesh_.components) {
-    r.components.push_back(loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
-  }
+  IntegrateLoads(&r);
   r.wake_panels = wake_.PanelCount();
   auto t3 = Clock::now();
   r.timings.loads = Seconds(t2, t3);
@@ -355,12 +347,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   r.state = state;
   if (wake_length <= 0.0) wake_length = 200.0 * options_.reference.span;
   const int n = mesh_.PanelCount();
-  Eigen::VectorXd sigma(n);
-  for (int i = 0; i < n; ++i) {
-    const Panel& p = panels_body_[i];
-    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    sigma(i) = p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
-  }
+  const Eigen::VectorXd sigma = Sources(state);
   std::vector<Panel> trailing;
   for (const SheddingLine& line : mesh_.shedding_lines) {
     std::vector<Vec3> far(line.nodes.size());
@@ -388,12 +375,28 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   state_ = state;
   loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration, &velocity_,
                  &cp_);
-  total_ = loads_.Integrate(state_, cp_, options_.reference);
-  r.total = total_;
-  for (const Component& c : mesh_.components) {
-    r.components.push_back(loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
-  }
+  IntegrateLoads(&r);
   return r;
+}
+
+Eigen::VectorXd Simulation::Sources(const MotionState& state) const {
+  // Eq. 14 with transpiration (Eq. 11b): sigma = n.v_onset - v_N, v_N outward.
+  Eigen::VectorXd sigma(mesh_.PanelCount());
+  for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    const Panel& p = panels_body_[i];
+    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
+    sigma(i) = p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
+  }
+  return sigma;
+}
+
+void Simulation::IntegrateLoads(StepResult* r) {
+  total_ = loads_.Integrate(state_, cp_, options_.reference);
+  r->total = total_;
+  for (const Component& c : mesh_.components) {
+    r->components.push_back(
+        loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
+  }
 }
 
 SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& on_step) {

@@ -131,6 +131,8 @@ class Simulation {
  private:
   void ResolveDefaults();
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
+  Eigen::VectorXd Sources(const MotionState& state) const;
+  void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
 
   Mesh mesh_;
   Motion motion_;
