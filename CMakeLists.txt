@@ -28,6 +28,7 @@ if(UPANEL_BUILD_TESTS)
 endif()
 
 add_subdirectory(solver)
+add_subdirectory(fit)     # before tools: the upanel command links it when present
 add_subdirectory(tools)
 add_subdirectory(gallery)
 

@@ -25,3 +25,9 @@ upanel_test_suite(upanel_cli_tests cli)
 if(TARGET upanel AND TARGET upanel_cli_tests)
   add_dependencies(upanel_cli_tests upanel)  # the CLI tests run the upanel binary
 endif()
+
+if(TARGET upanel::fit)
+  upanel_test_suite(upanel_fit_tests fit upanel::fit CLI11::CLI11)
+  # `upanel fit` is tested through its CLI11 binding, AddFitCommand.
+  target_sources(upanel_fit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/fit_command.cc)
+endif()

@@ -9,7 +9,8 @@ packages=(
   libyaml-cpp-dev        # case files
   libcli11-dev           # the upanel command line
   libgtest-dev libgmock-dev googletest   # tests
-  libbenchmark-dev       # tools/upanel_bench
+  libbenchmark-dev       # benchmarks
+  libceres-dev           # fit/: stability-derivative and response fits
 )
 
 missing=()

@@ -1,0 +1,740 @@
+#include "fit/fit_command_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <system_error>
+
+#include "fit/fit_error.h"
+#include "fit/history_table.h"
+#include "fit/indicial_fit.h"
+#include "fit/json_writer.h"
+#include "fit/lift_curve_fit.h"
+#include "fit/line_fit.h"
+#include "fit/oscillation_derivatives.h"
+#include "fit/oscillation_fit.h"
+#include "fit/run_case_values.h"
+
+namespace upanel::fit {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kRad = std::numbers::pi / 180.0;
+constexpr int kReportVersion = 1;
+
+// One INPUT: its history and, for a run directory, its case values.
+struct RunInput {
+  std::string label;
+  HistoryTable table;
+  std::optional<RunCaseValues> run_case;
+};
+
+RunInput ReadInput(const std::string& path) {
+  RunInput in;
+  in.label = path;
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) {
+    const fs::path history = p / "history.csv";
+    if (!fs::is_regular_file(history, ec)) {
+      throw FitError(path + ": a run directory needs a history.csv, and there is none");
+    }
+    in.table = HistoryTable::Read(history.string());
+    const fs::path case_file = p / "case.yaml";
+    if (fs::is_regular_file(case_file, ec)) in.run_case = RunCaseValues::Read(case_file.string());
+  } else if (fs::is_regular_file(p, ec)) {
+    in.table = HistoryTable::Read(path);
+  } else {
+    throw FitError(path + ": no such run directory or history file");
+  }
+  return in;
+}
+
+// A value from the command line, else the case file, else a FitError saying how to give it.
+double Need(const std::optional<double>& option, const std::optional<double>& from_case,
+            const RunInput& in, const std::string& what, const std::string& flag) {
+  if (option) return *option;
+  if (from_case) return *from_case;
+  throw FitError(in.label + ": the " + what + " is needed: give " + flag +
+                 (in.run_case ? " (the case file " + in.run_case->path + " does not say)"
+                              : " or a run directory with a case.yaml"));
+}
+
+std::optional<double> CaseValue(const RunInput& in, std::optional<double> RunCaseValues::*member) {
+  if (!in.run_case) return std::nullopt;
+  return (*in.run_case).*member;
+}
+
+std::optional<double> CaseOscillation(const RunInput& in, RunCaseValues::Oscillation RunCaseValues::*which,
+                                      std::optional<double> RunCaseValues::Oscillation::*member) {
+  if (!in.run_case) return std::nullopt;
+  return ((*in.run_case).*which).*member;
+}
+
+bool IsTwoD(const HistoryTable& t) { return t.Has("CL") && !t.Has("CL_wind"); }
+
+std::string LiftColumn(const HistoryTable& t) { return t.FirstPresent({"CL", "CL_wind"}, "lift"); }
+
+// A run's final value: the mean of its last `rows` rows.
+double TailMean(const HistoryTable& t, const std::string& column, int rows) {
+  const std::vector<double>& c = t.Column(column);
+  if (c.empty()) throw FitError(t.source() + ": the history has no rows");
+  const std::size_t n = std::min<std::size_t>(c.size(), static_cast<std::size_t>(std::max(rows, 1)));
+  double sum = 0.0;
+  for (std::size_t i = c.size() - n; i < c.size(); ++i) sum += c[i];
+  return sum / static_cast<double>(n);
+}
+
+std::string Plus(const Estimate& e, const char* unit = "") {
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), "%.6g +- %.2g%s", e.value, e.sigma, unit);
+  return buffer;
+}
+
+// --- report pieces -------------------------------------------------------------------------
+
+void WriteEstimate(JsonWriter& j, const std::string& key, const Estimate& e, const std::string& units) {
+  j.Key(key);
+  j.BeginObject();
+  j.Field("value", e.value);
+  j.Field("sigma", e.sigma);
+  j.Field("units", units);
+  j.EndObject();
+}
+
+// A derivative with respect to an angle or an angular rate, per rad and per deg.
+void WriteAngleDerivative(JsonWriter& j, const std::string& name, const std::string& definition,
+                          const std::string& axes, const std::string& sign, const Estimate& fit,
+                          const Estimate* integral) {
+  j.BeginObject();
+  j.Field("name", name);
+  j.Field("definition", definition);
+  j.Field("axes", axes);
+  j.Field("sign_convention", sign);
+  j.Field("value", fit.value);
+  j.Field("sigma", fit.sigma);
+  j.Field("units", "1/rad");
+  WriteEstimate(j, "per_rad", fit, "1/rad");
+  WriteEstimate(j, "per_deg", fit.PerDegree(), "1/deg");
+  j.Field("method", "Ceres harmonic fit; sigma from ceres::Covariance scaled by RSS/(n-p)");
+  if (integral) {
+    j.Key("eq22_integration");
+    j.BeginObject();
+    j.Field("method", "trapezoid integral over the window's whole cycles (paper Eq. 22); "
+                      "sigma = cycle-to-cycle scatter / sqrt(cycles)");
+    WriteEstimate(j, "per_rad", *integral, "1/rad");
+    WriteEstimate(j, "per_deg", integral->PerDegree(), "1/deg");
+    j.EndObject();
+  }
+  j.EndObject();
+}
+
+void WriteFitQuality(JsonWriter& j, const LeastSquaresResult& r) {
+  j.Key("fit");
+  j.BeginObject();
+  j.Field("points", r.points);
+  j.Field("parameters", r.parameters);
+  j.Field("iterations", r.iterations);
+  j.Field("converged", r.converged);
+  j.Field("termination", r.termination);
+  j.Field("residual_rms", r.residual_rms);
+  j.Field("residual_sigma", r.residual_sigma);
+  j.Key("parameters_fitted");
+  j.BeginObject();
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    j.Key(r.names[i]);
+    j.BeginObject();
+    j.Field("value", r.values[i]);
+    j.Field("sigma", r.sigmas[i]);
+    j.EndObject();
+  }
+  j.EndObject();
+  j.EndObject();
+}
+
+void WriteWindow(JsonWriter& j, const CycleWindow& w) {
+  j.Key("window");
+  j.BeginObject();
+  j.Field("cycles_available", w.cycles_available);
+  j.Field("cycles_skipped", w.cycles_skipped);
+  j.Field("skip_detected", w.detected);
+  j.Field("cycles_used", w.cycles_used);
+  j.Field("t_begin_s", w.t_begin);
+  j.Field("t_end_s", w.t_end);
+  j.Field("samples", static_cast<int>(w.count));
+  j.EndObject();
+}
+
+void WriteHeader(JsonWriter& j, const FitCommandOptions& o) {
+  j.Field("kind", o.kind);
+  j.Field("report_version", kReportVersion);
+}
+
+// --- the oscillation kinds --------------------------------------------------------------------
+
+struct OscillationSetup {
+  double omega = 0.0, speed = 0.0, chord = 0.0, k = 0.0;
+  std::string motion_column;     // empty when the history has none
+  HarmonicMotion motion;         // amplitude (rad for pitch, m for heave), phase [rad]
+  std::string amplitude_source, phase_source;
+  std::optional<HarmonicMotion> from_history;
+};
+
+OscillationSetup SetUpOscillation(const FitCommandOptions& o, const RunInput& in, bool pitch) {
+  OscillationSetup s;
+  const auto which = pitch ? &RunCaseValues::pitch : &RunCaseValues::heave;
+  const HistoryTable& t = in.table;
+  s.speed = Need(o.speed, CaseValue(in, &RunCaseValues::speed), in, "flight speed", "--speed");
+  s.chord = Need(o.chord, CaseValue(in, &RunCaseValues::chord), in, "reference chord", "--chord");
+  if (o.omega) {
+    s.omega = *o.omega;
+  } else if (o.reduced_frequency) {
+    s.omega = 2.0 * *o.reduced_frequency * s.speed / s.chord;
+  } else {
+    s.omega = Need(std::nullopt, CaseOscillation(in, which, &RunCaseValues::Oscillation::omega), in,
+                   std::string(pitch ? "pitch" : "heave") + " frequency", "--omega or --reduced-frequency");
+  }
+  if (!(s.omega > 0.0)) throw FitError(in.label + ": the motion frequency must be positive");
+  s.k = s.omega * s.chord / (2.0 * s.speed);
+
+  if (!o.motion_column.empty()) {
+    t.Column(o.motion_column);  // a named column must exist
+    s.motion_column = o.motion_column;
+  } else if (pitch) {
+    s.motion_column = t.Has("theta_deg") ? "theta_deg" : (t.Has("alpha_deg") ? "alpha_deg" : "");
+  } else {
+    s.motion_column = t.Has("heave_m") ? "heave_m" : (t.Has("z0_m") ? "z0_m" : "");
+  }
+  const double unit = pitch ? kRad : 1.0;  // the motion in radians (pitch) or metres (heave)
+  if (!s.motion_column.empty()) {
+    std::vector<double> x = t.Column(s.motion_column);
+    for (double& v : x) v *= unit;
+    s.from_history = FitHarmonicMotion(t.Column("time_s"), x, s.omega,
+                                       t.source() + ": motion column '" + s.motion_column + "'");
+  }
+  const std::optional<double> option_amplitude =
+      pitch ? (o.amplitude_deg ? std::optional<double>(*o.amplitude_deg * kRad) : std::nullopt) : o.amplitude_m;
+  std::optional<double> case_amplitude = CaseOscillation(in, which, &RunCaseValues::Oscillation::amplitude);
+  if (case_amplitude) *case_amplitude *= unit;
+  if (option_amplitude) {
+    s.motion.amplitude = *option_amplitude;
+    s.amplitude_source = "command line";
+  } else if (s.from_history) {
+    s.motion.amplitude = s.from_history->amplitude;
+    s.amplitude_source = "history column " + s.motion_column;
+  } else {
+    s.motion.amplitude = Need(std::nullopt, case_amplitude, in, "motion amplitude",
+                              pitch ? "--amplitude-deg" : "--amplitude-m");
+    s.amplitude_source = "case file";
+  }
+  const auto case_phase = CaseOscillation(in, which, &RunCaseValues::Oscillation::phase_deg);
+  if (o.phase_deg) {
+    s.motion.phase = *o.phase_deg * kRad;
+    s.phase_source = "command line";
+  } else if (s.from_history) {
+    s.motion.phase = s.from_history->phase;
+    s.phase_source = "history column " + s.motion_column;
+  } else {
+    s.motion.phase = case_phase.value_or(0.0) * kRad;
+    s.phase_source = case_phase ? "case file" : "default 0";
+  }
+  if (!(s.motion.amplitude > 0.0)) throw FitError(in.label + ": the motion amplitude must be positive");
+  s.motion.omega = s.omega;
+  return s;
+}
+
+// Fits every column over one common window (the largest detected skip), so that the report's
+// columns and the CSV rows line up.
+std::vector<OscillationFit> FitColumns(const FitCommandOptions& o, const RunInput& in,
+                                       const OscillationSetup& s, const std::vector<std::string>& columns) {
+  OscillationOptions options;
+  options.omega = s.omega;
+  options.phase = s.motion.phase;
+  options.harmonics = o.harmonics;
+  options.fit_omega = o.fit_omega;
+  options.cycles_skip = o.cycles_skip;
+  const std::vector<double>& t = in.table.Column("time_s");
+  if (options.cycles_skip < 0) {
+    int skip = 0;
+    for (const auto& c : columns) {
+      try {
+        skip = std::max(skip, FindCycleWindow(t, in.table.Column(c), options).cycles_skipped);
+      } catch (const FitError& e) {
+        throw FitError(in.label + ": column '" + c + "': " + e.what());
+      }
+    }
+    options.cycles_skip = skip;
+  }
+  std::vector<OscillationFit> fits;
+  for (const auto& c : columns) {
+    try {
+      fits.push_back(FitOscillation(t, in.table.Column(c), options));
+    } catch (const FitError& e) {
+      throw FitError(in.label + ": column '" + c + "': " + e.what());
+    }
+    fits.back().window.detected = o.cycles_skip < 0;
+  }
+  return fits;
+}
+
+void WriteMotion(JsonWriter& j, const OscillationSetup& s, bool pitch) {
+  j.Key("motion");
+  j.BeginObject();
+  j.Field("form", pitch ? "alpha(t) = alpha0 + alpha1 sin(omega t + phase), nose-up positive"
+                        : "Z(t) = Z0 + h0 sin(omega t + phase), displacement positive UP");
+  j.Field("column", s.motion_column.empty() ? std::string("(none)") : s.motion_column);
+  if (pitch) {
+    j.Field("amplitude_deg", s.motion.amplitude * kDeg);
+  } else {
+    j.Field("amplitude_m", s.motion.amplitude);
+  }
+  j.Field("amplitude_source", s.amplitude_source);
+  j.Field("phase_deg", s.motion.phase * kDeg);
+  j.Field("phase_source", s.phase_source);
+  if (s.from_history) {
+    if (pitch) {
+      j.Field("history_mean_deg", s.from_history->mean * kDeg);
+      j.Field("history_amplitude_deg", s.from_history->amplitude * kDeg);
+    } else {
+      j.Field("history_mean_m", s.from_history->mean);
+      j.Field("history_amplitude_m", s.from_history->amplitude);
+    }
+    j.Field("history_phase_deg", s.from_history->phase * kDeg);
+  }
+  j.Field("omega_rad_s", s.omega);
+  j.Field("speed_m_s", s.speed);
+  j.Field("chord_m", s.chord);
+  j.Field("reduced_frequency", s.k);
+  j.Field("reduced_frequency_definition", "k = omega c / (2 V)");
+  j.EndObject();
+}
+
+// CSV rows for one run of an oscillation kind: time, motion, and each column with its fit.
+void WriteOscillationCsv(std::ostream& csv, bool first_run, int run, const RunInput& in,
+                         const OscillationSetup& s, const std::vector<std::string>& columns,
+                         const std::vector<OscillationFit>& fits) {
+  if (first_run) {
+    csv << "run,time_s";
+    if (!s.motion_column.empty()) csv << ',' << s.motion_column;
+    for (const auto& c : columns) csv << ',' << c << ',' << c << "_fit";
+    csv << '\n';
+  }
+  const CycleWindow& w = fits.front().window;
+  const std::vector<double>& t = in.table.Column("time_s");
+  for (std::size_t i = 0; i < w.count; ++i) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%d,%.10g", run, t[w.first + i]);
+    csv << buffer;
+    if (!s.motion_column.empty()) {
+      std::snprintf(buffer, sizeof(buffer), ",%.10g", in.table.Column(s.motion_column)[w.first + i]);
+      csv << buffer;
+    }
+    for (const auto& f : fits) {
+      std::snprintf(buffer, sizeof(buffer), ",%.10g,%.10g", f.data[i], f.fitted[i]);
+      csv << buffer;
+    }
+    csv << '\n';
+  }
+}
+
+std::string CoefficientAxes(const std::string& column, bool two_d) {
+  if (column.rfind("Cm", 0) == 0) {
+    return two_d ? "pitching moment " + column + " about the case's reference point (reference.point_x), "
+                   "per unit span, on c; body y axis"
+                 : "pitching moment " + column + " about the case's reference point, body y axis";
+  }
+  if (column.rfind("CL", 0) == 0) return "lift " + column + ", wind axes (perpendicular to the flight path)";
+  return "history column " + column;
+}
+
+std::string CoefficientSign(const std::string& column) {
+  if (column.rfind("Cm", 0) == 0) return "nose-up positive (alpha and Cm)";
+  if (column.rfind("CL", 0) == 0) return "nose-up alpha positive; lift up positive";
+  return "nose-up alpha positive; as the history column";
+}
+
+void RunPitchDamping(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+                     std::ostream& csv, std::ostream& out) {
+  j.Field("sign_convention", "nose-up positive: alpha, pitching moment and pitch rate");
+  j.Field("rate_normalisation", "alpha_dot c / (2 V)");
+  j.Key("runs");
+  j.BeginArray();
+  for (std::size_t r = 0; r < inputs.size(); ++r) {
+    const RunInput& in = inputs[r];
+    const OscillationSetup s = SetUpOscillation(o, in, true);
+    std::vector<std::string> columns = o.columns;
+    if (columns.empty()) {
+      for (const char* c : {"Cm", "Cm_pitch", "CL", "CL_wind"}) {
+        if (in.table.Has(c)) columns.push_back(c);
+      }
+      if (columns.empty()) in.table.FirstPresent({"Cm", "Cm_pitch", "CL", "CL_wind"}, "coefficient");
+    }
+    const std::vector<OscillationFit> fits = FitColumns(o, in, s, columns);
+    const bool two_d = IsTwoD(in.table);
+
+    j.BeginObject();
+    j.Field("input", in.label);
+    j.Field("history", in.table.source());
+    if (in.run_case) j.Field("case", in.run_case->path);
+    WriteMotion(j, s, true);
+    WriteWindow(j, fits.front().window);
+    j.Key("coefficients");
+    j.BeginArray();
+    out << in.label << " (k = " << s.k << ", " << fits.front().window.cycles_used << " cycles after skipping "
+        << fits.front().window.cycles_skipped << "):\n";
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const RateDerivatives d = ComputeRateDerivatives(fits[c], s.motion.amplitude, s.k);
+      const std::string& col = columns[c];
+      const std::string axes = CoefficientAxes(col, two_d);
+      const std::string sign = CoefficientSign(col);
+      j.BeginObject();
+      j.Field("column", col);
+      WriteEstimate(j, "mean", d.mean, "1");
+      j.Key("derivatives");
+      j.BeginArray();
+      WriteAngleDerivative(j, col + "_alpha", "d" + col + "/d alpha = in-phase first harmonic / alpha1",
+                           axes, sign, d.static_derivative, &d.static_integral);
+      WriteAngleDerivative(j, col + "_q+" + col + "_alphadot",
+                           "d" + col + "/d(alpha_dot c/(2V)) = out-of-phase first harmonic / (alpha1 k) (Eq. 22)",
+                           axes, sign, d.rate_derivative, &d.rate_integral);
+      j.EndArray();
+      WriteFitQuality(j, fits[c].least_squares);
+      j.EndObject();
+      out << "  " << col << "_alpha = " << Plus(d.static_derivative, " 1/rad") << "; " << col << "_q+"
+          << col << "_alphadot = " << Plus(d.rate_derivative, " 1/rad") << " = "
+          << Plus(d.rate_derivative.PerDegree(), " 1/deg") << " (Eq. 22 integration "
+          << d.rate_integral.value << " 1/rad)\n";
+    }
+    j.EndArray();
+    j.EndObject();
+    WriteOscillationCsv(csv, r == 0, static_cast<int>(r), in, s, columns, fits);
+  }
+  j.EndArray();
+}
+
+void RunHeave(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+              std::ostream& csv, std::ostream& out) {
+  j.Field("sign_convention",
+          "displacement positive UP in the history (heave_m, z0_m); lift positive up. phase_vs_up_deg is "
+          "the lift's phase relative to the upward displacement; phase_vs_down_deg relative to the "
+          "DOWNWARD displacement h = -Z, the convention of Theodorsen and of the reference table "
+          "theodorsen_function_and_heave_lift.csv (= phase_vs_up_deg - 180, wrapped); positive = lift leads");
+  j.Key("runs");
+  j.BeginArray();
+  for (std::size_t r = 0; r < inputs.size(); ++r) {
+    const RunInput& in = inputs[r];
+    const OscillationSetup s = SetUpOscillation(o, in, false);
+    std::vector<std::string> columns = o.columns;
+    if (columns.empty()) columns.push_back(LiftColumn(in.table));
+    const std::vector<OscillationFit> fits = FitColumns(o, in, s, columns);
+    j.BeginObject();
+    j.Field("input", in.label);
+    j.Field("history", in.table.source());
+    if (in.run_case) j.Field("case", in.run_case->path);
+    WriteMotion(j, s, false);
+    WriteWindow(j, fits.front().window);
+    j.Key("coefficients");
+    j.BeginArray();
+    out << in.label << " (k = " << s.k << ", h0 = " << s.motion.amplitude << " m):\n";
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const HeaveResponse h = ComputeHeaveResponse(fits[c], s.motion.amplitude, s.chord);
+      j.BeginObject();
+      j.Field("column", columns[c]);
+      WriteEstimate(j, "mean", fits[c].mean, "1");
+      WriteEstimate(j, "amplitude", h.magnitude, "1");
+      WriteEstimate(j, "amplitude_per_h0_over_b", h.magnitude_per_h0_over_b, "1 (b = c/2)");
+      WriteEstimate(j, "phase_vs_up_deg", h.phase_vs_up_deg, "deg");
+      WriteEstimate(j, "phase_vs_down_deg", h.phase_vs_down_deg, "deg");
+      WriteEstimate(j, "in_phase_vs_up", h.in_phase, "1");
+      WriteEstimate(j, "out_of_phase_vs_up", h.out_of_phase, "1");
+      j.Key("integration");
+      j.BeginObject();
+      j.Field("amplitude", h.magnitude_integral);
+      j.Field("phase_vs_down_deg", h.phase_vs_down_integral_deg);
+      j.EndObject();
+      WriteFitQuality(j, fits[c].least_squares);
+      j.EndObject();
+      out << "  " << columns[c] << ": |C1|/(h0/b) = " << Plus(h.magnitude_per_h0_over_b)
+          << ", phase vs downward displacement = " << Plus(h.phase_vs_down_deg, " deg") << '\n';
+    }
+    j.EndArray();
+    j.EndObject();
+    WriteOscillationCsv(csv, r == 0, static_cast<int>(r), in, s, columns, fits);
+  }
+  j.EndArray();
+}
+
+// --- lift curve, indicial, rate slope ------------------------------------------------------------
+
+void WritePointsCsv(std::ostream& csv, const std::string& x_name, const std::string& y_name,
+                    const std::vector<double>& x, const std::vector<double>& y,
+                    const std::vector<double>& fitted) {
+  csv << x_name << ',' << y_name << ',' << y_name << "_fit\n";
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof(buffer), "%.10g,%.10g,%.10g\n", x[i], y[i], fitted[i]);
+    csv << buffer;
+  }
+}
+
+void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+                  std::ostream& csv, std::ostream& out) {
+  std::vector<double> alpha, cl;
+  std::string cl_column;
+  const bool ramp = inputs.size() == 1;
+  for (const RunInput& in : inputs) {
+    const std::string col = o.columns.empty() ? LiftColumn(in.table) : o.columns.front();
+    if (cl_column.empty()) cl_column = col;
+    if (ramp) {
+      alpha = in.table.Column(o.alpha_column);
+      cl = in.table.Column(col);
+    } else {
+      alpha.push_back(TailMean(in.table, o.alpha_column, o.tail_rows));
+      cl.push_back(TailMean(in.table, col, o.tail_rows));
+    }
+  }
+  AlphaRange range;
+  if (o.alpha_min_deg) range.min_deg = *o.alpha_min_deg;
+  if (o.alpha_max_deg) range.max_deg = *o.alpha_max_deg;
+  j.Field("source", ramp ? "every row of one history (a slow ramp)"
+                         : "each run's final value (mean of the last tail_rows rows)");
+  j.Field("tail_rows", o.tail_rows);
+  j.Field("alpha_column", o.alpha_column);
+  j.Field("column", cl_column);
+  j.Field("sign_convention", "alpha nose-up positive; lift up positive");
+  j.Key("inputs");
+  j.BeginArray();
+  for (const RunInput& in : inputs) j.Value(in.label);
+  j.EndArray();
+  j.Key("range_deg");
+  j.BeginArray();
+  j.Value(range.min_deg);
+  j.Value(range.max_deg);
+  j.EndArray();
+  j.Field("model", o.model);
+  if (o.model == "linear") {
+    const LinearLiftCurve c = FitLinearLiftCurve(alpha, cl, range);
+    j.Field("form", "CL = CL_alpha (alpha - alpha0)");
+    j.Key("derivatives");
+    j.BeginArray();
+    WriteAngleDerivative(j, cl_column + "_alpha", "d" + cl_column + "/d alpha, lift-curve slope",
+                         "lift " + cl_column + ", wind axes", "nose-up alpha positive; lift up positive",
+                         c.slope_per_rad, nullptr);
+    j.EndArray();
+    WriteEstimate(j, "alpha0", c.alpha0_deg, "deg");
+    WriteFitQuality(j, c.least_squares);
+    WritePointsCsv(csv, "alpha_deg", cl_column, c.alpha_deg, c.cl, c.fitted);
+    out << cl_column << "_alpha = " << Plus(c.slope_per_rad, " 1/rad") << " = "
+        << Plus(c.SlopePerDeg(), " 1/deg") << ", alpha0 = " << Plus(c.alpha0_deg, " deg") << '\n';
+  } else {
+    const PolhamusLiftCurve c = FitPolhamusLiftCurve(alpha, cl, range);
+    j.Field("form", "CL = Kp sin(alpha) cos^2(alpha) + Kv cos(alpha) sin^2(alpha) (Polhamus suction analogy)");
+    WriteEstimate(j, "Kp", c.kp, "1");
+    WriteEstimate(j, "Kv", c.kv, "1");
+    WriteFitQuality(j, c.least_squares);
+    WritePointsCsv(csv, "alpha_deg", cl_column, c.alpha_deg, c.cl, c.fitted);
+    out << "Kp = " << Plus(c.kp) << ", Kv = " << Plus(c.kv) << '\n';
+  }
+}
+
+void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+                 std::ostream& csv, std::ostream& out) {
+  IndicialOptions options;
+  if (o.s_min) options.s_min = *o.s_min;
+  if (o.s_max) options.s_max = *o.s_max;
+  j.Field("form", "CL(s) = CL_inf (1 - A1 exp(-b1 s) - A2 exp(-b2 s)), s = 2 V t / c (semi-chords), b1 <= b2");
+  j.Key("runs");
+  j.BeginArray();
+  for (std::size_t r = 0; r < inputs.size(); ++r) {
+    const RunInput& in = inputs[r];
+    const HistoryTable& t = in.table;
+    std::vector<double> s;
+    std::string s_source;
+    if (!o.s_column.empty()) {
+      s = t.Column(o.s_column);
+      s_source = "column " + o.s_column;
+    } else if (t.Has("Vt_over_c")) {
+      s = t.Column("Vt_over_c");
+      for (double& v : s) v *= 2.0;
+      s_source = "2 * Vt_over_c";
+    } else {
+      const double v = Need(o.speed, CaseValue(in, &RunCaseValues::speed), in, "flight speed", "--speed");
+      const double c = Need(o.chord, CaseValue(in, &RunCaseValues::chord), in, "reference chord", "--chord");
+      s = t.Column("time_s");
+      for (double& x : s) x *= 2.0 * v / c;
+      s_source = "2 V time_s / c";
+    }
+    const std::string col = o.columns.empty() ? LiftColumn(t) : o.columns.front();
+    IndicialFit f;
+    try {
+      f = FitIndicialResponse(s, t.Column(col), options);
+    } catch (const FitError& e) {
+      throw FitError(in.label + ": column '" + col + "': " + e.what());
+    }
+    j.BeginObject();
+    j.Field("input", in.label);
+    j.Field("column", col);
+    j.Field("s_source", s_source);
+    j.Field("s_min", options.s_min);
+    j.Field("s_max", options.s_max);
+    WriteEstimate(j, "CL_inf", f.cl_inf, "1");
+    WriteEstimate(j, "A1", f.a1, "1");
+    WriteEstimate(j, "b1", f.b1, "1/semichord");
+    WriteEstimate(j, "A2", f.a2, "1");
+    WriteEstimate(j, "b2", f.b2, "1/semichord");
+    j.Field("phi_at_s0", f.Phi(0.0));
+    WriteFitQuality(j, f.least_squares);
+    j.EndObject();
+    // One header for all runs: the lift column is named in the JSON (CL or CL_wind).
+    if (r == 0) csv << "run,s,CL,CL_fit,CL_over_CL_inf,CL_over_CL_inf_fit\n";
+    for (std::size_t i = 0; i < f.s.size(); ++i) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer), "%d,%.10g,%.10g,%.10g,%.10g,%.10g\n", static_cast<int>(r), f.s[i],
+                    f.cl[i], f.fitted[i], f.cl[i] / f.cl_inf.value, f.fitted[i] / f.cl_inf.value);
+      csv << buffer;
+    }
+    out << in.label << ": CL_inf = " << Plus(f.cl_inf) << ", A1 = " << Plus(f.a1) << ", b1 = " << Plus(f.b1)
+        << ", A2 = " << Plus(f.a2) << ", b2 = " << Plus(f.b2) << '\n';
+  }
+  j.EndArray();
+}
+
+void RunRateSlope(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+                  std::ostream& csv, std::ostream& out) {
+  if (!o.rates_deg_s.empty() && o.rates_deg_s.size() != inputs.size()) {
+    throw FitError("--rates gives " + std::to_string(o.rates_deg_s.size()) + " rates for " +
+                   std::to_string(inputs.size()) + " inputs");
+  }
+  const std::string col = o.columns.empty() ? "Cl_roll" : o.columns.front();
+  std::vector<double> rate, moment;
+  std::vector<std::string> rate_source;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const RunInput& in = inputs[i];
+    moment.push_back(TailMean(in.table, col, o.tail_rows));
+    const auto coning = CaseValue(in, &RunCaseValues::coning_rate_deg_s);
+    if (!o.rates_deg_s.empty()) {
+      rate.push_back(o.rates_deg_s[i]);
+      rate_source.push_back("--rates");
+    } else if (coning) {
+      rate.push_back(*coning);
+      rate_source.push_back("case coning rate");
+    } else {
+      rate.push_back(TailMean(in.table, o.rate_column, o.tail_rows));
+      rate_source.push_back("history column " + o.rate_column);
+    }
+  }
+  const LineFit f = FitLine(rate, moment);
+  j.Field("form", col + " = intercept + slope * rate");
+  j.Field("column", col);
+  j.Field("sign_convention", "as the history: roll right-wing-down positive, rates in deg/s");
+  j.Key("runs");
+  j.BeginArray();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    j.BeginObject();
+    j.Field("input", inputs[i].label);
+    j.Field("rate_deg_s", rate[i]);
+    j.Field("rate_source", rate_source[i]);
+    j.Field(col, moment[i]);
+    j.EndObject();
+  }
+  j.EndArray();
+  WriteEstimate(j, "intercept", f.intercept, "1");
+  WriteEstimate(j, "slope_per_deg_s", f.slope, "1/(deg/s)");
+  WriteEstimate(j, "slope_per_rad_s", f.slope.Scaled(kDeg), "1/(rad/s)");
+  // Non-dimensional rate Omega b / (2V) (rad), from the first input's speed and span.
+  const auto speed = o.speed ? o.speed : CaseValue(inputs.front(), &RunCaseValues::speed);
+  const auto span = o.span ? o.span : CaseValue(inputs.front(), &RunCaseValues::span);
+  if (speed && span) {
+    WriteEstimate(j, "slope_per_nondimensional_rate", f.slope.Scaled(kDeg * 2.0 * *speed / *span),
+                  "1/rad, rate normalised as Omega b / (2V)");
+    j.Field("speed_m_s", *speed);
+    j.Field("span_m", *span);
+  }
+  WriteFitQuality(j, f.least_squares);
+  WritePointsCsv(csv, "rate_deg_s", col, f.x, f.y, f.fitted);
+  out << col << " slope = " << Plus(f.slope, " per deg/s") << " = " << Plus(f.slope.Scaled(kDeg), " per rad/s")
+      << '\n';
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream file(temporary);
+    file << text;
+    file.close();
+    if (!file) throw FitError(temporary.string() + ": cannot write");
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) throw FitError(path.string() + ": cannot rename the report into place: " + ec.message());
+}
+
+}  // namespace
+
+const std::vector<std::string>& FitCommandOptions::Kinds() {
+  static const std::vector<std::string> kinds = {"pitch-damping", "heave", "lift-curve", "indicial",
+                                                 "rate-slope"};
+  return kinds;
+}
+
+int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const auto& kinds = FitCommandOptions::Kinds();
+    if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end()) {
+      throw FitError("unknown fit kind '" + o.kind + "' (pitch-damping, heave, lift-curve, indicial, rate-slope)");
+    }
+    if (o.inputs.empty()) throw FitError("no inputs: give run directories or history.csv files");
+    if (o.harmonics < 1) throw FitError("--harmonics must be at least 1");
+    if (o.tail_rows < 1) throw FitError("--tail-rows must be at least 1");
+    if (o.model != "linear" && o.model != "polhamus") {
+      throw FitError("--model must be linear or polhamus, not '" + o.model + "'");
+    }
+    for (const auto* v : {&o.speed, &o.chord, &o.span, &o.omega, &o.reduced_frequency, &o.amplitude_m}) {
+      if (*v && !(**v > 0.0)) throw FitError("speed, chord, span, omega, reduced frequency and amplitude must be positive");
+    }
+    if (o.amplitude_deg && !(*o.amplitude_deg > 0.0)) throw FitError("--amplitude-deg must be positive");
+
+    std::vector<RunInput> inputs;
+    for (const auto& path : o.inputs) inputs.push_back(ReadInput(path));
+
+    std::ostringstream json, csv;
+    JsonWriter j(json);
+    j.BeginObject();
+    WriteHeader(j, o);
+    if (o.kind == "pitch-damping") RunPitchDamping(o, inputs, j, csv, out);
+    if (o.kind == "heave") RunHeave(o, inputs, j, csv, out);
+    if (o.kind == "lift-curve") RunLiftCurve(o, inputs, j, csv, out);
+    if (o.kind == "indicial") RunIndicial(o, inputs, j, csv, out);
+    if (o.kind == "rate-slope") RunRateSlope(o, inputs, j, csv, out);
+    j.EndObject();
+
+    fs::path dir = o.out_dir;
+    if (dir.empty()) {
+      const fs::path first(o.inputs.front());
+      dir = fs::is_directory(first) ? first : first.parent_path();
+      if (dir.empty()) dir = ".";
+    }
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw FitError(dir.string() + ": cannot create the output directory: " + ec.message());
+    const fs::path json_path = dir / ("fit_" + o.kind + ".json");
+    const fs::path csv_path = dir / ("fit_" + o.kind + ".csv");
+    WriteFileAtomically(json_path, json.str());
+    WriteFileAtomically(csv_path, csv.str());
+    out << "wrote " << json_path.string() << " and " << csv_path.string() << '\n';
+    return 0;
+  } catch (const FitError& e) {
+    err << "upanel fit " << o.kind << ": " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {  // file system or allocation failures: still no number
+    err << "upanel fit " << o.kind << ": " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace upanel::fit

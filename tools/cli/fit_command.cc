@@ -1,0 +1,96 @@
+#include "tools/cli/fit_command.h"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fit/fit_command_runner.h"
+
+namespace upanel {
+namespace {
+
+// CLI11 fills plain doubles; an option that was not given stays std::nullopt in the fit options.
+struct OptionalNumber {
+  double value = 0.0;
+  CLI::Option* option = nullptr;
+  std::optional<double> Get() const {
+    return option->count() > 0 ? std::optional<double>(value) : std::nullopt;
+  }
+};
+
+struct FitFlags {
+  fit::FitCommandOptions options;
+  OptionalNumber speed, chord, span, omega, reduced_frequency, amplitude_deg, amplitude_m, phase_deg;
+  OptionalNumber alpha_min, alpha_max, s_min, s_max;
+};
+
+void AddNumber(CLI::App* app, OptionalNumber* n, const std::string& flag, const std::string& help) {
+  n->option = app->add_option(flag, n->value, help);
+}
+
+}  // namespace
+
+CLI::App* AddFitCommand(CLI::App& app, std::function<int()>* run) {
+  auto flags = std::make_shared<FitFlags>();
+  fit::FitCommandOptions& o = flags->options;
+  CLI::App* fit = app.add_subcommand(
+      "fit", "Fit derivatives, lift curves or indicial responses to run histories (writes fit_KIND.json/.csv)");
+  fit->add_option("kind", o.kind, "pitch-damping | heave | lift-curve | indicial | rate-slope")
+      ->required()
+      ->check(CLI::IsMember(fit::FitCommandOptions::Kinds()));
+  fit->add_option("inputs", o.inputs, "run directories (history.csv + case.yaml) or CSV files")->required();
+  fit->add_option("--column", o.columns, "coefficient column to fit (repeatable); default by kind")
+      ->expected(1)
+      ->allow_extra_args(false)  // one value per flag, so INPUTS after it stay positional
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  fit->add_option("--motion-column", o.motion_column,
+                  "motion column (default alpha_deg/theta_deg for pitch, heave_m/z0_m for heave)");
+  fit->add_option("--alpha-column", o.alpha_column, "lift-curve: incidence column [deg]")->capture_default_str();
+  fit->add_option("--rate-column", o.rate_column, "rate-slope: rate column [deg/s]")->capture_default_str();
+  fit->add_option("--s-column", o.s_column, "indicial: distance column in semi-chords (default 2*Vt_over_c)");
+  fit->add_option("--cycles-skip", o.cycles_skip, "start-up cycles to drop (default: detected)");
+  fit->add_option("--harmonics", o.harmonics, "harmonics in the oscillation fit")->capture_default_str();
+  fit->add_flag("--fit-omega", o.fit_omega, "fit the frequency too");
+  AddNumber(fit, &flags->speed, "--speed", "flight speed V [m/s]");
+  AddNumber(fit, &flags->chord, "--chord", "reference chord c [m]");
+  AddNumber(fit, &flags->span, "--span", "reference span b [m] (rate-slope)");
+  AddNumber(fit, &flags->omega, "--omega", "motion frequency [rad/s]");
+  AddNumber(fit, &flags->reduced_frequency, "--reduced-frequency", "k = omega c / (2V)");
+  AddNumber(fit, &flags->amplitude_deg, "--amplitude-deg", "pitch amplitude [deg]");
+  AddNumber(fit, &flags->amplitude_m, "--amplitude-m", "heave amplitude [m]");
+  AddNumber(fit, &flags->phase_deg, "--phase-deg", "motion phase: motion = A sin(omega t + phase) [deg]");
+  fit->add_option("--rates", o.rates_deg_s, "rate-slope: one rate per input [deg/s], comma separated")
+      ->delimiter(',')
+      ->expected(1)
+      ->allow_extra_args(false)  // one value per flag, so INPUTS after it stay positional
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  fit->add_option("--model", o.model, "lift-curve: linear | polhamus")->capture_default_str()
+      ->check(CLI::IsMember({"linear", "polhamus"}));
+  AddNumber(fit, &flags->alpha_min, "--alpha-min", "lift-curve: smallest alpha used [deg]");
+  AddNumber(fit, &flags->alpha_max, "--alpha-max", "lift-curve: largest alpha used [deg]");
+  AddNumber(fit, &flags->s_min, "--s-min", "indicial: smallest s used [semi-chords]");
+  AddNumber(fit, &flags->s_max, "--s-max", "indicial: largest s used [semi-chords]");
+  fit->add_option("--tail-rows", o.tail_rows, "rows averaged for a run's final value")->capture_default_str();
+  fit->add_option("--out", o.out_dir, "output directory (default: the first input's directory)");
+
+  fit->callback([flags, run] {
+    fit::FitCommandOptions& o = flags->options;
+    o.speed = flags->speed.Get();
+    o.chord = flags->chord.Get();
+    o.span = flags->span.Get();
+    o.omega = flags->omega.Get();
+    o.reduced_frequency = flags->reduced_frequency.Get();
+    o.amplitude_deg = flags->amplitude_deg.Get();
+    o.amplitude_m = flags->amplitude_m.Get();
+    o.phase_deg = flags->phase_deg.Get();
+    o.alpha_min_deg = flags->alpha_min.Get();
+    o.alpha_max_deg = flags->alpha_max.Get();
+    o.s_min = flags->s_min.Get();
+    o.s_max = flags->s_max.Get();
+    *run = [flags] { return fit::RunFitCommand(flags->options, std::cout, std::cerr); };
+  });
+  return fit;
+}
+
+}  // namespace upanel
