@@ -1,15 +1,22 @@
 # Gallery: one folder per paper figure (NN_name/case.yaml + README.md saying what it regenerates
 # and what it is compared with). The `gallery` target runs every case at its default resolution
-# into build/gallery/NN_name/; CTest runs every case at a coarse resolution (the --set overrides
-# below), so a gallery case that stops working fails CI.
+# into build/gallery/NN_name/, then its fit where the figure yields a derivative; CTest runs every
+# case at a coarse resolution (the COARSE --set overrides), and the fit where the coarse run has
+# enough data (COARSE_FIT), so a gallery case that stops working fails CI.
 set(UPANEL_GALLERY_OUT ${PROJECT_BINARY_DIR}/gallery)
 add_custom_target(gallery)
 
 function(upanel_gallery_case dir)
-  cmake_parse_arguments(G "" "" "COARSE" ${ARGN})
+  cmake_parse_arguments(G "COARSE_FIT" "" "COARSE;FIT" ${ARGN})
   set(case ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml)
+  set(out ${UPANEL_GALLERY_OUT}/${dir})
+  set(fit_command)
+  if(G_FIT)
+    set(fit_command COMMAND $<TARGET_FILE:upanel> fit ${G_FIT} ${out} --out ${out})
+  endif()
   add_custom_target(gallery_${dir}
-    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${UPANEL_GALLERY_OUT}/${dir}
+    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}
+    ${fit_command}
     DEPENDS upanel
     COMMENT "gallery: ${dir}"
     VERBATIM)
@@ -19,18 +26,30 @@ function(upanel_gallery_case dir)
     foreach(s IN LISTS G_COARSE)
       list(APPEND sets --set ${s})
     endforeach()
+    set(coarse_out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir})
     add_test(NAME gallery.${dir}.coarse
-      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir}
-              --quiet ${sets})
-    set_tests_properties(gallery.${dir}.coarse PROPERTIES LABELS gallery TIMEOUT 300)
+      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${coarse_out} --quiet ${sets})
+    set_tests_properties(gallery.${dir}.coarse PROPERTIES LABELS gallery TIMEOUT 300
+      FIXTURES_SETUP gallery_${dir})
+    if(G_FIT AND G_COARSE_FIT)
+      add_test(NAME gallery.${dir}.coarse_fit
+        COMMAND $<TARGET_FILE:upanel> fit ${G_FIT} ${coarse_out} --out ${coarse_out})
+      set_tests_properties(gallery.${dir}.coarse_fit PROPERTIES LABELS gallery TIMEOUT 120
+        FIXTURES_REQUIRED gallery_${dir})
+    endif()
   endif()
 endfunction()
 
 if(TARGET upanel)
-  upanel_gallery_case(03_impulsive_start_2d COARSE simulation.steps=60 geometry.panels=60)
-  upanel_gallery_case(03_impulsive_start_ar6 COARSE simulation.steps=12
-    geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4)
+  upanel_gallery_case(03_impulsive_start_2d
+    COARSE simulation.steps=100 simulation.time_step=0.1 geometry.panels=60
+    FIT indicial --s-min 1 COARSE_FIT)
+  upanel_gallery_case(03_impulsive_start_ar6
+    COARSE simulation.steps=12 geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4
+    FIT indicial --s-min 2)
   upanel_gallery_case(10_heave_ar4 COARSE simulation.steps=20
     geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4)
-  upanel_gallery_case(12_pitch_naca0012_2d COARSE simulation.steps=80 geometry.panels=60)
+  upanel_gallery_case(12_pitch_naca0012_2d
+    COARSE simulation.steps=361 simulation.time_step=0.2644438 geometry.panels=60
+    FIT pitch-damping --cycles-skip 1 COARSE_FIT)
 endif()

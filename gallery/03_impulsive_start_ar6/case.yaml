@@ -15,7 +15,7 @@ motion:
 reference:
   point: [0.25, 0, 0]
 simulation:
-  steps: 80
+  steps: 160
   time_step: 0.025
   wake:
     rollup: true

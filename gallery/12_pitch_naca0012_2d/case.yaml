@@ -15,7 +15,7 @@ motion:
     phase_deg: 0
     pivot_x: 0.25
 simulation:
-  steps: 1440
+  steps: 1441
   time_step: 0.0661109565
   wake:
     rollup: true
