@@ -29,6 +29,7 @@ endif()
 
 add_subdirectory(solver)
 add_subdirectory(fit)     # before tools: the upanel command links it when present
+add_subdirectory(render)  # likewise
 add_subdirectory(tools)
 add_subdirectory(gallery)
 

@@ -31,3 +31,8 @@ if(TARGET upanel::fit)
   # `upanel fit` is tested through its CLI11 binding, AddFitCommand.
   target_sources(upanel_fit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/fit_command.cc)
 endif()
+
+if(TARGET upanel::render)
+  upanel_test_suite(upanel_render_tests render upanel::render CLI11::CLI11)
+  target_sources(upanel_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/render_command.cc)
+endif()

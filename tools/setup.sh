@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest   # tests
   libbenchmark-dev       # benchmarks
   libceres-dev           # fit/: stability-derivative and response fits
+  libvtk9-dev libosmesa6-dev fonts-dejavu-core   # render/: VTK files, offscreen images, charts
 )
 
 missing=()
@@ -22,16 +23,18 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup: missing packages: ${missing[*]}" >&2
+    echo "setup: run as root:  apt-get update && $cmd" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  $cmd
+  echo "setup: installed ${missing[*]}"
 fi
 
-cmd="apt-get install -y --no-install-recommends ${missing[*]}"
-if [ "$(id -u)" -ne 0 ]; then
-  echo "setup: missing packages: ${missing[*]}" >&2
-  echo "setup: run as root:  apt-get update && $cmd" >&2
-  exit 1
-fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-$cmd
-echo "setup: installed ${missing[*]}"
+# ParaView's pvbatch, the real client the render tests open upanel's VTK files with.
+bash "$(dirname "$0")/setup_paraview.sh" > /dev/null

@@ -8,6 +8,9 @@
 #include "tools/cli/fit_command.h"
 #endif
 #include "tools/cli/run_command.h"
+#ifdef UPANEL_HAVE_RENDER
+#include "tools/cli/render_command.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"upanel: the Katz & Maskew (1988) time-stepping panel method"};
@@ -18,6 +21,9 @@ int main(int argc, char** argv) {
   upanel::AddRunCommand(app, &run);
 #ifdef UPANEL_HAVE_FIT
   upanel::AddFitCommand(app, &run);
+#endif
+#ifdef UPANEL_HAVE_RENDER
+  upanel::AddRenderCommand(app, &run);
 #endif
 
   try {

@@ -26,6 +26,9 @@ CLI::App* AddRunCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--threads", options->threads, "Number of OpenMP threads")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", options->quiet, "No progress line on stderr");
+#ifdef UPANEL_HAVE_RENDER
+  AddRenderRunFlags(cmd, &options->render);
+#endif
   cmd->callback([options, run] { *run = [options] { return RunCommand(*options); }; });
   return cmd;
 }
@@ -38,8 +41,22 @@ int RunCommand(const RunCommandOptions& options) {
     RunOptions run;
     run.out_dir = options.out_dir;
     run.on_progress = [&progress](const RunProgress& p) { progress.Update(p); };
+#ifdef UPANEL_HAVE_RENDER
+    RenderRunOptions render = options.render;
+    render.out_dir = options.out_dir;
+    render.case_name = c.name;
+    render.component_names = c.ComponentNames();
+    auto observers = MakeRunObservers(render);
+    for (const auto& o : observers) run.observers.push_back(o.get());
+#endif
     const RunSummary s = RunCase(c, run);
     progress.Finish();
+#ifdef UPANEL_HAVE_RENDER
+    bool render_ok = true;
+    for (const std::string& line : FinishRunObservers(observers, render, &render_ok)) {
+      std::printf("upanel: %s\n", line.c_str());
+    }
+#endif
 
     const ReferenceValues& r = s.reference;
     std::printf("upanel: case '%s' (%s), %d panels, time step %.6g s\n", s.case_name.c_str(),
@@ -62,6 +79,9 @@ int RunCommand(const RunCommandOptions& options) {
                    s.steps_requested, s.message.c_str());
       return 3;
     }
+#ifdef UPANEL_HAVE_RENDER
+    if (!render_ok) return 1;
+#endif
     return 0;
   } catch (const CaseError& e) {
     std::fprintf(stderr, "%s\n", e.what());

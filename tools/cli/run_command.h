@@ -11,6 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+#ifdef UPANEL_HAVE_RENDER
+#include "tools/cli/render_command.h"
+#endif
+
 namespace upanel {
 
 struct RunCommandOptions {
@@ -19,6 +23,9 @@ struct RunCommandOptions {
   std::vector<std::string> overrides;
   int threads = 0;  // 0: OpenMP's default
   bool quiet = false;
+#ifdef UPANEL_HAVE_RENDER
+  RenderRunOptions render;  // --vtk, --images and their settings
+#endif
 };
 
 // Registers `run` on the command line; after a successful parse of `upanel run ...`, *run is set

@@ -1,0 +1,390 @@
+#include "render/charts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include "render/offscreen_context.h"
+#include "render/text_style.h"
+
+namespace upanel::render {
+
+namespace {
+
+// Colour-blind-safe palette (Okabe & Ito), lines by series index; references in black-ish.
+constexpr std::array<Rgb, 7> kPalette = {{{0, 114, 178},
+                                          {213, 94, 0},
+                                          {0, 158, 115},
+                                          {204, 121, 167},
+                                          {230, 159, 0},
+                                          {86, 180, 233},
+                                          {120, 120, 120}}};
+constexpr std::array<Rgb, 4> kReferencePalette = {{{20, 20, 20}, {150, 30, 30}, {30, 90, 30},
+                                                   {90, 60, 150}}};
+
+}  // namespace
+
+bool ChartOptions::IsValid(std::string* error) const {
+  const auto fail = [&](const std::string& m) {
+    if (error) *error = "ChartOptions: " + m;
+    return false;
+  };
+  if (width < 64 || height < 64 || width > 16384 || height > 16384)
+    return fail("size must be 64..16384 pixels each way");
+  if (x_range && !(x_range->max > x_range->min)) return fail("x range needs max > min");
+  if (y_range && !(y_range->max > y_range->min)) return fail("y range needs max > min");
+  if (font_size < 0) return fail("font size must be >= 0");
+  return true;
+}
+
+struct ChartRenderer::Impl {
+  std::unique_ptr<OffscreenContext> context;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkContextActor> actor;
+};
+
+ChartRenderer::ChartRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ChartRenderer::~ChartRenderer() = default;
+
+std::unique_ptr<ChartRenderer> ChartRenderer::Create(std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  impl->context = OffscreenContext::Create(1000, 700, error);
+  if (impl->context == nullptr) return nullptr;
+  impl->renderer->SetBackground(1.0, 1.0, 1.0);
+  impl->renderer->AddActor(impl->actor);
+  impl->context->window()->AddRenderer(impl->renderer);
+  return std::unique_ptr<ChartRenderer>(new ChartRenderer(std::move(impl)));
+}
+
+bool ChartRenderer::Render(const ChartSpec& spec, RgbImage* image, ChartLayout* layout,
+                           std::string* error) {
+  const ChartOptions& o = spec.options;
+  if (!o.IsValid(error)) return false;
+  Impl& m = *impl_;
+  if ((m.context->width() != o.width || m.context->height() != o.height) &&
+      !m.context->Resize(o.width, o.height, error))
+    return false;
+
+  const std::string font = ResolveFontFile(o.font_file);
+  const int size = o.font_size > 0 ? o.font_size
+                                   : std::max(10, static_cast<int>(std::lround(0.024 * o.height)));
+  vtkNew<vtkChartXY> chart;
+  chart->SetTitle(o.title);
+  StyleText(chart->GetTitleProperties(), font, size + 3, {0.05, 0.05, 0.05}, true);
+  chart->SetShowLegend(o.legend);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  StyleText(chart->GetLegend()->GetLabelProperties(), font, size);
+
+  int points = 0, line_index = 0, reference_index = 0;
+  for (const ChartSeries& s : spec.series) {
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName("x");
+    y->SetName(s.label.empty() ? "y" : s.label.c_str());
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x->InsertNextValue(s.x[i]);
+      y->InsertNextValue(s.y[i]);
+    }
+    if (x->GetNumberOfTuples() == 0) continue;
+    points += static_cast<int>(x->GetNumberOfTuples());
+    vtkNew<vtkTable> table;
+    table->AddColumn(x);
+    table->AddColumn(y);
+    const bool markers_only = s.style == ChartSeries::Style::kMarkers;
+    vtkPlot* plot = chart->AddPlot(markers_only ? vtkChart::POINTS : vtkChart::LINE);
+    plot->SetInputData(table, 0, 1);
+    const Rgb c = s.colour ? *s.colour
+                           : (markers_only ? kReferencePalette[reference_index++ % kReferencePalette.size()]
+                                           : kPalette[line_index++ % kPalette.size()]);
+    plot->SetColor(c[0], c[1], c[2], 255);
+    plot->SetWidth(static_cast<float>(s.width));
+    plot->SetLabel(s.label);
+    plot->SetLegendVisibility(!s.label.empty());
+    if (auto* p = vtkPlotPoints::SafeDownCast(plot)) {
+      p->SetMarkerStyle(s.style == ChartSeries::Style::kLine ? vtkPlotPoints::NONE
+                                                            : vtkPlotPoints::CIRCLE);
+      p->SetMarkerSize(static_cast<float>(s.marker_size));
+    }
+  }
+  if (points == 0) {
+    if (error) *error = "chart '" + o.title + "': no finite data points";
+    return false;
+  }
+
+  // Automatic ranges: the data's, padded by 3 % each side so that no marker sits on an axis.
+  double bounds[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const ChartSeries& s : spec.series) {
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      bounds[0] = std::min(bounds[0], s.x[i]);
+      bounds[1] = std::max(bounds[1], s.x[i]);
+      bounds[2] = std::min(bounds[2], s.y[i]);
+      bounds[3] = std::max(bounds[3], s.y[i]);
+    }
+  }
+  const auto padded = [](double lo, double hi) {
+    const double pad = hi > lo ? 0.03 * (hi - lo) : std::max(0.05 * std::abs(lo), 0.05);
+    return AxisRange{lo - pad, hi + pad};
+  };
+  const AxisRange x_range = o.x_range ? *o.x_range : padded(bounds[0], bounds[1]);
+  const AxisRange y_range = o.y_range ? *o.y_range : padded(bounds[2], bounds[3]);
+
+  const auto style_axis = [&](vtkAxis* axis, const std::string& title, const AxisRange& range) {
+    axis->SetTitle(title);
+    StyleText(axis->GetTitleProperties(), font, size + 1);
+    StyleText(axis->GetLabelProperties(), font, size);
+    axis->SetGridVisible(o.grid);
+    axis->GetGridPen()->SetColor(220, 220, 220, 255);
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetRange(range.min, range.max);
+  };
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), o.x_title, x_range);
+  style_axis(chart->GetAxis(vtkAxis::LEFT), o.y_title, y_range);
+
+  m.actor->GetScene()->ClearItems();
+  m.actor->GetScene()->AddItem(chart);
+  m.context->Render();
+  const bool ok = m.context->ReadPixels(image, error);
+  if (ok && layout != nullptr) {
+    vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+    const float* b1 = bottom->GetPoint1();
+    const float* b2 = bottom->GetPoint2();
+    const float* l2 = left->GetPoint2();
+    layout->left = b1[0];
+    layout->right = b2[0];
+    layout->bottom = o.height - b1[1];
+    layout->top = o.height - l2[1];
+    layout->x_min = bottom->GetMinimum();
+    layout->x_max = bottom->GetMaximum();
+    layout->y_min = left->GetMinimum();
+    layout->y_max = left->GetMaximum();
+  }
+  m.actor->GetScene()->ClearItems();
+  return ok;
+}
+
+bool ChartRenderer::RenderPng(const ChartSpec& spec, const std::string& path, ChartLayout* layout,
+                              std::string* error) {
+  RgbImage image;
+  return Render(spec, &image, layout, error) && WritePng(image, path, error);
+}
+
+bool WriteChartPng(const ChartSpec& spec, const std::string& path, ChartLayout* layout,
+                   std::string* error) {
+  auto renderer = ChartRenderer::Create(error);
+  return renderer != nullptr && renderer->RenderPng(spec, path, layout, error);
+}
+
+bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
+                        const std::string& y_column, ReferenceCurve* curve, std::string* error) {
+  CsvTable table;
+  if (!CsvTable::Read(path, &table, error)) return false;
+  if (!table.Has(x_column) || !table.Has(y_column)) {
+    if (error) *error = path + ": needs columns " + x_column + " and " + y_column;
+    return false;
+  }
+  curve->x = table.Numbers(x_column);
+  curve->y = table.Numbers(y_column);
+  curve->label = std::filesystem::path(path).stem().string();
+  for (const std::string& c : table.comments()) {
+    if (c.rfind("label:", 0) == 0) {
+      const auto b = c.find_first_not_of(' ', 6);
+      if (b != std::string::npos) curve->label = c.substr(b);
+      break;
+    }
+  }
+  return true;
+}
+
+std::string ColumnTitle(const std::string& column) {
+  static const std::map<std::string, std::string> known = {
+      {"Vt_over_c", "V t / c [-]"},
+      {"time_s", "t [s]"},
+      {"revolutions", "revolutions [-]"},
+      {"phase_deg", "phase [deg]"},
+      {"alpha_deg", "\u03b1 [deg]"},
+      {"beta_deg", "\u03b2 [deg]"},
+      {"theta_deg", "\u03b8 [deg]"},
+      {"phi_deg", "\u03c6 [deg]"},
+      {"psi_deg", "\u03c8 [deg]"},
+      {"CL_wind", "CL, wind axes [-]"},
+      {"CD_wind", "CD, wind axes [-]"},
+      {"CY_wind", "CY, wind axes [-]"},
+      {"Cl_roll", "Cl, roll (right wing down +) [-]"},
+      {"Cm_pitch", "Cm, pitch (nose up +) [-]"},
+      {"Cn_yaw", "Cn, yaw (nose right +) [-]"},
+      {"CL", "CL [-]"},
+      {"CD", "CD [-]"},
+      {"Cm", "Cm (nose up +) [-]"},
+      {"cl", "section cl [-]"},
+      {"cd", "section cd [-]"},
+      {"cm_c4", "section cm about c/4 [-]"},
+      {"cl_ref", "section lift on V_ref, L' / (q_ref c) [-]"},
+      {"span_station_m", "span station [m]"},
+      {"x_over_c", "x / c [-]"},
+      {"cp", "Cp [-]"},
+      {"heave_m", "heave [m]"},
+  };
+  if (auto it = known.find(column); it != known.end()) return it->second;
+  // Unit suffixes, longest first.
+  static const std::vector<std::pair<std::string, std::string>> units = {
+      {"_deg_s", "deg/s"}, {"_m2_s", "m\u00b2/s"}, {"_m_s", "m/s"}, {"_deg", "deg"},
+      {"_rad", "rad"},     {"_m", "m"},             {"_s", "s"}};
+  std::string name = column, unit;
+  for (const auto& [suffix, u] : units) {
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      name.resize(name.size() - suffix.size());
+      unit = u;
+      break;
+    }
+  }
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
+namespace {
+
+void AddReferences(const std::vector<ReferenceCurve>& references, ChartSpec* spec) {
+  for (const ReferenceCurve& r : references) {
+    ChartSeries s;
+    s.label = r.label;
+    s.x = r.x;
+    s.y = r.y;
+    s.style = ChartSeries::Style::kMarkers;
+    spec->series.push_back(std::move(s));
+  }
+}
+
+// The rows of the table's last step (tables that hold several steps, e.g. sections_history).
+CsvTable LastStep(const CsvTable& table) {
+  if (!table.Has("step") || table.rows() == 0) return table;
+  return table.Where("step", table.Text(table.rows() - 1, table.Find("step")));
+}
+
+}  // namespace
+
+ChartSpec HistoryChart(const CsvTable& history, const std::string& x_column,
+                       const std::vector<std::string>& y_columns,
+                       const std::vector<ReferenceCurve>& references) {
+  ChartSpec spec;
+  spec.options.x_title = ColumnTitle(x_column);
+  spec.options.y_title = y_columns.size() == 1 ? ColumnTitle(y_columns[0]) : "[-]";
+  spec.options.title = (y_columns.size() == 1 ? y_columns[0] : std::string("coefficients")) +
+                       " against " + x_column;
+  for (const std::string& y : y_columns) {
+    ChartSeries s;
+    s.label = y + " (upanel)";
+    s.x = history.Numbers(x_column);
+    s.y = history.Numbers(y);
+    spec.series.push_back(std::move(s));
+  }
+  AddReferences(references, &spec);
+  return spec;
+}
+
+ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficient,
+                          const std::vector<ReferenceCurve>& references, double from_time,
+                          const std::string& alpha_column) {
+  ChartSpec spec;
+  spec.options.x_title = ColumnTitle(alpha_column);
+  spec.options.y_title = ColumnTitle(coefficient);
+  spec.options.title = coefficient + " hysteresis loop";
+  const std::vector<double> t = history.Numbers("time_s");
+  const std::vector<double> a = history.Numbers(alpha_column);
+  const std::vector<double> c = history.Numbers(coefficient);
+  ChartSeries s;
+  s.label = coefficient + " (upanel)";
+  for (std::size_t i = 0; i < std::min(a.size(), c.size()); ++i) {
+    if (!t.empty() && t[i] < from_time) continue;
+    s.x.push_back(a[i]);
+    s.y.push_back(c[i]);
+  }
+  spec.series.push_back(std::move(s));
+  AddReferences(references, &spec);
+  return spec;
+}
+
+ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quantity,
+                               const std::vector<ReferenceCurve>& references) {
+  ChartSpec spec;
+  spec.options.x_title = ColumnTitle("span_station_m");
+  spec.options.y_title = ColumnTitle(quantity);
+  const CsvTable last = LastStep(sections);
+  spec.options.title = "spanwise loading";
+  if (last.Has("time_s") && last.rows() > 0)
+    spec.options.title += " at t = " + last.Text(0, last.Find("time_s")) + " s";
+  const std::vector<std::string> components =
+      last.Has("component") ? last.Distinct("component") : std::vector<std::string>{""};
+  for (const std::string& comp : components) {
+    const CsvTable part = comp.empty() ? last : last.Where("component", comp);
+    ChartSeries s;
+    s.label = quantity + (comp.empty() ? "" : ", component " + comp) + " (upanel)";
+    s.x = part.Numbers("span_station_m");
+    s.y = part.Numbers(quantity);
+    s.style = ChartSeries::Style::kLineAndMarkers;
+    s.marker_size = 6.0;
+    spec.series.push_back(std::move(s));
+  }
+  AddReferences(references, &spec);
+  return spec;
+}
+
+ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
+                           const std::vector<ReferenceCurve>& references) {
+  ChartSpec spec;
+  spec.options.x_title = ColumnTitle("x_over_c");
+  spec.options.y_title = "\u2212Cp [-]";
+  const CsvTable last = LastStep(chordwise);
+  // The station asked for that is nearest.
+  std::string station;
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::string& v : last.Distinct("station_m")) {
+    const double d = std::abs(std::strtod(v.c_str(), nullptr) - station_m);
+    if (d < best) {
+      best = d;
+      station = v;
+    }
+  }
+  const CsvTable at = station.empty() ? last : last.Where("station_m", station);
+  spec.options.title = "chordwise pressure at station " + (station.empty() ? "?" : station) + " m";
+  for (const char* surface : {"upper", "lower"}) {
+    const CsvTable side = at.Where("surface", surface);
+    ChartSeries s;
+    s.label = std::string(surface) + " surface (upanel)";
+    s.x = side.Numbers("x_over_c");
+    for (double cp : side.Numbers("cp")) s.y.push_back(-cp);
+    s.style = ChartSeries::Style::kLineAndMarkers;
+    s.marker_size = 6.0;
+    spec.series.push_back(std::move(s));
+  }
+  for (const ReferenceCurve& r : references) {
+    ChartSeries s;
+    s.label = r.label;
+    s.x = r.x;
+    for (double cp : r.y) s.y.push_back(-cp);  // references give Cp
+    s.style = ChartSeries::Style::kMarkers;
+    spec.series.push_back(std::move(s));
+  }
+  return spec;
+}
+
+}  // namespace upanel::render

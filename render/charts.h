@@ -1,0 +1,125 @@
+// 2-D plots as PNG (vtkChartXY, drawn offscreen): curves of a run with reference data overlaid
+// as markers, a legend, axis titles with units, and text in DejaVu Sans (text_style.h).
+//
+// The generic part is ChartSeries + ChartOptions -> RenderChart / WriteChartPng. The figure
+// builders below turn upanel's output tables into a ChartSpec:
+//   HistoryChart          a history.csv column against another (CL against V t / c, ...)
+//   HysteresisChart       CL or Cm against alpha over a pitch/heave cycle
+//   SpanwiseLoadingChart  sections.csv: section cl (or cd, cm) against the span station
+//   ChordwiseCpChart      chordwise.csv at one station: -Cp against x/c, upper and lower
+// Each takes reference data (published curves, experiments), drawn as markers.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/csv_table.h"
+#include "render/image.h"
+
+namespace upanel::render {
+
+struct ChartSeries {
+  enum class Style { kLine, kMarkers, kLineAndMarkers };
+  std::string label;                  // legend entry
+  std::vector<double> x, y;           // same length; pairs with a NaN are left out
+  Style style = Style::kLine;
+  std::optional<Rgb> colour;          // default: the palette, by series index
+  double width = 2.0;                 // line width [pixels]
+  double marker_size = 9.0;           // [pixels]
+};
+
+struct AxisRange {
+  double min = 0.0, max = 1.0;
+};
+
+struct ChartOptions {
+  int width = 1000, height = 700;     // [pixels]
+  std::string title;
+  std::string x_title, y_title;       // with units, e.g. "α [deg]"
+  std::optional<AxisRange> x_range, y_range;  // absent: the data's range padded by 3 % a side
+  bool legend = true;
+  bool grid = true;
+  std::string font_file;              // empty: DejaVu Sans
+  int font_size = 0;                  // labels [points]; 0: 2.4 % of the height
+
+  bool IsValid(std::string* error) const;
+};
+
+// Where the plot area was drawn (row 0 at the top, continuous pixel coordinates) and the axis
+// ranges it shows: ToPixel maps a data point to the picture.
+struct ChartLayout {
+  double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  std::array<double, 2> ToPixel(double x, double y) const {
+    return {left + (x - x_min) / (x_max - x_min) * (right - left),
+            bottom - (y - y_min) / (y_max - y_min) * (bottom - top)};
+  }
+};
+
+struct ChartSpec {
+  ChartOptions options;
+  std::vector<ChartSeries> series;
+};
+
+// Keeps one offscreen context for many charts (resized as needed). Not thread-safe.
+class ChartRenderer {
+ public:
+  static std::unique_ptr<ChartRenderer> Create(std::string* error);
+  ~ChartRenderer();
+  ChartRenderer(const ChartRenderer&) = delete;
+  ChartRenderer& operator=(const ChartRenderer&) = delete;
+
+  // `layout` may be null. False with a message for invalid options or no data at all.
+  bool Render(const ChartSpec& chart, RgbImage* image, ChartLayout* layout, std::string* error);
+  bool RenderPng(const ChartSpec& chart, const std::string& path, ChartLayout* layout,
+                 std::string* error);
+
+ private:
+  struct Impl;
+  explicit ChartRenderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// One chart with a context of its own (about 0.1-0.3 s more than through a kept ChartRenderer).
+bool WriteChartPng(const ChartSpec& chart, const std::string& path, ChartLayout* layout,
+                   std::string* error);
+
+// Reference data drawn as markers.
+struct ReferenceCurve {
+  std::string label;                  // e.g. "Katz & Maskew (1988), Fig. 10"
+  std::vector<double> x, y;
+};
+// Reads a reference CSV: columns `x_column` and `y_column`; the label is the first comment line
+// "label: ..." when there is one, else the file's stem. False with a message.
+bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
+                        const std::string& y_column, ReferenceCurve* curve, std::string* error);
+
+// An axis title with units for an upanel column name: "alpha_deg" -> "α [deg]",
+// "Vt_over_c" -> "V t / c [-]", "CL_wind" -> "CL, wind axes [-]", "span_station_m" ->
+// "span station [m]"; unknown names get their unit suffix turned into brackets.
+std::string ColumnTitle(const std::string& column);
+
+// y_columns against x_column, one line each; `references` as markers.
+ChartSpec HistoryChart(const CsvTable& history, const std::string& x_column,
+                       const std::vector<std::string>& y_columns,
+                       const std::vector<ReferenceCurve>& references = {});
+// `coefficient` (e.g. "CL_wind", "CL", "Cm_pitch") against alpha_column over the rows with
+// time >= from_time [s] (skip the starting transient).
+ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficient,
+                          const std::vector<ReferenceCurve>& references = {},
+                          double from_time = -std::numeric_limits<double>::infinity(),
+                          const std::string& alpha_column = "alpha_deg");
+// `quantity` ("cl", "cd", "cm_c4", "cl_ref") against span_station_m, one line per component,
+// of the table's last step.
+ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quantity = "cl",
+                               const std::vector<ReferenceCurve>& references = {});
+// -Cp against x/c at the station nearest `station_m` (chordwise.csv's station_m), of the last
+// step: the upper and the lower surface as two lines.
+ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
+                           const std::vector<ReferenceCurve>& references = {});
+
+}  // namespace upanel::render

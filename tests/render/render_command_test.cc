@@ -1,0 +1,147 @@
+// `upanel render DIR` on a run folder (history.csv, chordwise.csv and the VTK series written by
+// the run's observers): the figures and their index page come out, and a missing history is an
+// error. Also `upanel run --vtk --images`'s observers and their report.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render/image.h"
+#include "tests/render/render_test_support.h"
+#include "tools/cli/render_command.h"
+
+namespace upanel {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A run folder as `upanel run --vtk --images` leaves it, from a tiny wing run.
+fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report) {
+  const fs::path dir = render::testing::FreshDirectory(name);
+  RenderRunOptions o;
+  o.out_dir = dir.string();
+  o.vtk = true;
+  o.images = true;
+  o.every = 2;
+  o.width = 320;
+  o.height = 240;
+  o.case_name = name;
+  std::vector<std::unique_ptr<SimulationObserver>> observers = MakeRunObservers(o);
+  EXPECT_EQ(observers.size(), 2u);
+  std::vector<SimulationObserver*> raw;
+  for (auto& p : observers) raw.push_back(p.get());
+  render::testing::SnapshotRecorder recorder;
+  raw.push_back(&recorder);
+  render::testing::RunWing(render::testing::CoarseWing(4, 2), 4, raw, 8.0);
+  bool ok = false;
+  *report = FinishRunObservers(observers, o, &ok);
+  EXPECT_TRUE(ok);
+
+  std::ofstream h(dir / "history.csv");
+  h << "# history\nstep,time_s,Vt_over_c,alpha_deg,CL_wind,CD_wind,Cm_pitch\n";
+  for (const SimulationSnapshot& s : recorder.snapshots)
+    h << s.step << ',' << s.time << ',' << 10.0 * s.time << ",8," << s.coefficients.CL << ','
+      << s.coefficients.CD << ',' << s.coefficients.Cm << '\n';
+  std::ofstream c(dir / "chordwise.csv");
+  c << "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n"
+    << "4,0.1,0,0.5,0.5,upper,0.1,-1.2\n4,0.1,0,0.5,0.5,upper,0.5,-0.4\n"
+    << "4,0.1,0,0.5,0.5,lower,0.1,0.3\n4,0.1,0,0.5,0.5,lower,0.5,0.1\n";
+  std::ofstream(dir / "case.yaml") << "name: tiny_wing\nmotion:\n  name: not this\n";
+  return dir;
+}
+
+TEST(RenderCommand, RunObserversWriteTheSeriesAndTheFrames) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_run_observers", &report);
+  EXPECT_TRUE(fs::is_regular_file(dir / "vtk" / "run.pvd"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "frames" / "frame_000002.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "frames" / "frame_000004.png"));
+  ASSERT_EQ(report.size(), 2u);
+  EXPECT_NE(report[0].find("vtk: 2 steps"), std::string::npos) << report[0];
+  EXPECT_NE(report[1].find("images: 2 frames"), std::string::npos) << report[1];
+  EXPECT_NE(report[1].find("movie"), std::string::npos) << report[1];
+}
+
+TEST(RenderCommand, MakesTheFiguresAndTheirIndexFromARunFolder) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command", &report);
+  std::ofstream(dir / "reference.csv") << "# label: made-up reference\nVt_over_c,CL_wind\n1,0.3\n2,0.4\n";
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.size = "480x360";
+  o.view = "top";
+  o.references = {(dir / "reference.csv").string()};
+  ASSERT_EQ(RenderCommand(o), 0);
+  const fs::path figures = dir / "figures";
+  for (const char* f : {"history_CL_wind.png", "history_CD_wind.png", "history_Cm_pitch.png",
+                        "chordwise_cp_0.png", "cp_top.png", "index.html"})
+    EXPECT_TRUE(fs::is_regular_file(figures / f)) << f;
+  EXPECT_FALSE(fs::exists(figures / "hysteresis_CL_wind.png"));  // alpha does not vary
+  render::RgbImage image;
+  std::string error;
+  ASSERT_TRUE(render::ReadPng((figures / "cp_top.png").string(), &image, &error)) << error;
+  EXPECT_EQ(image.width, 480);
+  EXPECT_EQ(image.height, 360);
+  std::ifstream in(figures / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("tiny_wing: CL_wind against Vt_over_c"), std::string::npos);
+  EXPECT_NE(html.str().find("cp_top.png"), std::string::npos);
+}
+
+TEST(RenderCommand, AFolderWithoutHistoryIsAnError) {
+  const fs::path dir = render::testing::FreshDirectory("render_command_empty");
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  EXPECT_EQ(RenderCommand(o), 1);
+}
+
+TEST(RenderCommand, ParsesImageSizes) {
+  int w = 0, h = 0;
+  EXPECT_TRUE(ParseImageSize("1024x768", &w, &h));
+  EXPECT_EQ(w, 1024);
+  EXPECT_EQ(h, 768);
+  EXPECT_FALSE(ParseImageSize("1024", &w, &h));
+  EXPECT_FALSE(ParseImageSize("10x768", &w, &h));
+  EXPECT_FALSE(ParseImageSize("1024x768x2", &w, &h));
+}
+
+TEST(RenderCommand, CommandLineRegistersRender) {
+  CLI::App app;
+  std::function<int()> run;
+  AddRenderCommand(app, &run);
+  const fs::path dir = render::testing::FreshDirectory("render_command_cli");
+  const std::string d = dir.string();
+  const char* argv[] = {"upanel", "render", d.c_str(), "--view", "side", "--size", "64x48"};
+  app.parse(7, const_cast<char**>(argv));
+  EXPECT_TRUE(static_cast<bool>(run));
+  const char* bad[] = {"upanel", "render", d.c_str(), "--view", "under"};
+  CLI::App app2;
+  AddRenderCommand(app2, &run);
+  EXPECT_THROW(app2.parse(5, const_cast<char**>(bad)), CLI::ParseError);
+  const char* camera[] = {"upanel", "render", d.c_str(), "--camera", "1,2"};
+  CLI::App app3;
+  AddRenderCommand(app3, &run);
+  EXPECT_THROW(app3.parse(5, const_cast<char**>(camera)), CLI::ParseError);
+
+  // `upanel run`'s flags fill RenderRunOptions.
+  CLI::App app4;
+  CLI::App* sub = app4.add_subcommand("run");
+  RenderRunOptions o;
+  AddRenderRunFlags(sub, &o);
+  const char* run_args[] = {"upanel", "run", "--vtk", "--images", "--every", "3", "--view", "top",
+                            "--size", "640x480", "--camera", "0,0,9,0,0,0,-1,0,0"};
+  app4.parse(12, const_cast<char**>(run_args));
+  EXPECT_TRUE(o.vtk);
+  EXPECT_TRUE(o.images);
+  EXPECT_EQ(o.every, 3);
+  EXPECT_EQ(o.view, render::ViewPreset::kTop);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 480);
+  ASSERT_TRUE(o.camera.has_value());
+  EXPECT_EQ(o.camera->view_up, Vec3(-1, 0, 0));
+}
+
+}  // namespace
+}  // namespace upanel

@@ -1,0 +1,429 @@
+#include "tools/cli/render_command.h"
+
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "render/charts.h"
+#include "render/csv_table.h"
+#include "render/gallery_index.h"
+#include "render/image_sequence.h"
+#include "render/vtk_export.h"
+
+namespace upanel {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kVtkFolder = "vtk";
+constexpr const char* kSeriesName = "run";
+constexpr const char* kFramesFolder = "frames";
+
+bool ParseRange(const std::string& text, double* lo, double* hi) {
+  char extra = 0;
+  return std::sscanf(text.c_str(), "%lf,%lf%c", lo, hi, &extra) == 2 && *hi > *lo;
+}
+
+// The case name from DIR/case.yaml's top-level "name:" line; the folder name without one.
+std::string CaseName(const fs::path& dir) {
+  std::ifstream in(dir / "case.yaml");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("name:", 0) != 0) continue;
+    std::string v = line.substr(5);
+    const auto b = v.find_first_not_of(" \t\"'");
+    const auto e = v.find_last_not_of(" \t\r\"'");
+    if (b != std::string::npos) return v.substr(b, e - b + 1);
+  }
+  return fs::absolute(dir).lexically_normal().filename().string();
+}
+
+struct Figures {
+  std::vector<render::GalleryEntry> entries;
+  std::vector<std::string> problems;
+};
+
+// Reference tables given on the command line, read once.
+struct References {
+  std::vector<std::pair<std::string, render::CsvTable>> tables;
+  // The curves of every table that has both columns.
+  std::vector<render::ReferenceCurve> For(const std::string& x, const std::string& y) const {
+    std::vector<render::ReferenceCurve> out;
+    for (const auto& [path, t] : tables) {
+      if (!t.Has(x) || !t.Has(y)) continue;
+      render::ReferenceCurve c;
+      std::string error;
+      if (render::ReadReferenceCurve(path, x, y, &c, &error)) out.push_back(std::move(c));
+    }
+    return out;
+  }
+};
+
+void Chart(render::ChartRenderer& charts, render::ChartSpec spec, const fs::path& out,
+           const std::string& file, const std::string& caption, const std::string& group,
+           Figures* figures) {
+  std::string error;
+  const fs::path path = out / file;
+  if (!charts.RenderPng(spec, path.string(), nullptr, &error)) {
+    figures->problems.push_back(file + ": " + error);
+    return;
+  }
+  figures->entries.push_back({file, spec.options.title, caption, group});
+}
+
+CLI::Validator CameraValidator() {
+  return CLI::Validator(
+      [](const std::string& s) {
+        render::CameraPose pose;
+        return render::ParseCameraPose(s, &pose)
+                   ? std::string()
+                   : "expected PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE_DEG]] with distinct points";
+      },
+      "CAMERA");
+}
+
+bool HasSpread(const std::vector<double>& v) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  return hi - lo > 1e-9;
+}
+
+}  // namespace
+
+bool ParseImageSize(const std::string& text, int* width, int* height) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2) return false;
+  if (w < 16 || h < 16 || w > 16384 || h > 16384) return false;
+  *width = w;
+  *height = h;
+  return true;
+}
+
+void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
+  auto options = std::make_shared<RenderCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Make the figures of a finished run folder: history plots, loops, loads, 3-D views");
+  cmd->add_option("DIR", options->run_dir, "Run output folder (history.csv, vtk/ ...)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", options->out_dir, "Figure folder (default DIR/figures)");
+  cmd->add_flag("--vtk", options->vtk,
+                "Require the VTK series DIR/vtk and render its last step (else only if present)");
+  cmd->add_flag("--images", options->images,
+                "Render every N-th written step of the VTK series (frames/, frames.mp4 with ffmpeg)");
+  cmd->add_option("--every", options->every, "With --images: every N-th written step")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--view", options->view, "3-D view")
+      ->check(CLI::IsMember({"iso", "top", "front", "side"}));
+  cmd->add_option("--size", options->size, "3-D image size, WxH pixels")
+      ->check(CLI::Validator(
+          [](const std::string& s) {
+            int w, h;
+            return ParseImageSize(s, &w, &h) ? std::string() : "expected WxH, e.g. 1024x768";
+          },
+          "WxH"));
+  cmd->add_option("--camera", options->camera,
+                  "3-D camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE_DEG]] (inertial axes, m); replaces --view")
+      ->check(CameraValidator());
+  cmd->add_option("--cp-range", options->cp_range, "Fixed Cp colour range MIN,MAX (default: automatic)");
+  cmd->add_option("--reference", options->references,
+                  "Reference CSV overlaid as markers on charts whose columns it has; repeatable")
+      ->check(CLI::ExistingFile);
+  cmd->callback([options, run] { *run = [options] { return RenderCommand(*options); }; });
+}
+
+int RenderCommand(const RenderCommandOptions& options) {
+  const fs::path dir(options.run_dir);
+  const fs::path out = options.out_dir.empty() ? dir / "figures" : fs::path(options.out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "upanel render: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  const std::string name = CaseName(dir);
+  std::string error;
+
+  render::CsvTable history;
+  if (!render::CsvTable::Read((dir / "history.csv").string(), &history, &error)) {
+    std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+    return 1;
+  }
+  References refs;
+  for (const std::string& r : options.references) {
+    render::CsvTable t;
+    if (!render::CsvTable::Read(r, &t, &error)) {
+      std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+      return 1;
+    }
+    refs.tables.emplace_back(r, std::move(t));
+  }
+  auto charts = render::ChartRenderer::Create(&error);
+  if (!charts) {
+    std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+    return 1;
+  }
+
+  Figures figures;
+  // 1. Histories.
+  const std::string x = history.FirstOf({"revolutions", "Vt_over_c", "time_s"});
+  if (x.empty()) {
+    std::fprintf(stderr, "upanel render: %s/history.csv has no revolutions, Vt_over_c or time_s\n",
+                 dir.c_str());
+    return 1;
+  }
+  struct Coefficient {
+    std::vector<std::string> names;  // 3-D name first, then 2-D
+    const char* what;
+  };
+  const std::vector<Coefficient> coefficients = {
+      {{"CL_wind", "CL"}, "lift coefficient"},
+      {{"CD_wind", "CD"}, "induced drag coefficient"},
+      {{"Cm_pitch", "Cm"}, "pitching-moment coefficient about the reference point"}};
+  for (const Coefficient& c : coefficients) {
+    const std::string y = history.FirstOf(c.names);
+    if (y.empty()) continue;
+    std::vector<std::string> ys = {y};
+    if (y == "CL_wind")  // per-component CL_wind[NAME], when there are several components
+      for (const std::string& col : history.columns())
+        if (col.rfind("CL_wind[", 0) == 0) ys.push_back(col);
+    render::ChartSpec spec = render::HistoryChart(history, x, ys, refs.For(x, y));
+    spec.options.title = name + ": " + y + " against " + x;
+    Chart(*charts, spec, out, "history_" + y + ".png",
+          std::string("The ") + c.what + " against " + render::ColumnTitle(x) + ".", name,
+          &figures);
+  }
+  // 2. Loops, when the incidence varies.
+  const std::string alpha = history.Has("alpha_deg") ? "alpha_deg" : "";
+  if (!alpha.empty() && HasSpread(history.Numbers(alpha))) {
+    const std::vector<double> t = history.Numbers("time_s");
+    const double half = t.empty() ? -INFINITY : 0.5 * t.back();
+    for (const Coefficient& c : {coefficients[0], coefficients[2]}) {
+      const std::string y = history.FirstOf(c.names);
+      if (y.empty()) continue;
+      render::ChartSpec spec = render::HysteresisChart(history, y, refs.For(alpha, y), half);
+      spec.options.title = name + ": " + y + " against \u03b1";
+      Chart(*charts, spec, out, "hysteresis_" + y + ".png",
+            std::string("The ") + c.what + " against the incidence over the second half of the run.",
+            name, &figures);
+    }
+  }
+  // 3. Section loads.
+  render::CsvTable table;
+  if (fs::is_regular_file(dir / "sections.csv", ec) &&
+      render::CsvTable::Read((dir / "sections.csv").string(), &table, &error)) {
+    render::ChartSpec spec =
+        render::SpanwiseLoadingChart(table, "cl", refs.For("span_station_m", "cl"));
+    spec.options.title = name + ": " + spec.options.title;
+    Chart(*charts, spec, out, "spanwise_cl.png",
+          "Section lift coefficient on the local speed and chord against the span station, last step.",
+          name, &figures);
+  }
+  if (fs::is_regular_file(dir / "chordwise.csv", ec) &&
+      render::CsvTable::Read((dir / "chordwise.csv").string(), &table, &error)) {
+    int k = 0;
+    for (const std::string& s : table.Distinct("station_m")) {
+      render::ChartSpec spec = render::ChordwiseCpChart(table, std::strtod(s.c_str(), nullptr),
+                                                        refs.For("x_over_c", "cp"));
+      spec.options.title = name + ": " + spec.options.title;
+      Chart(*charts, spec, out, "chordwise_cp_" + std::to_string(k++) + ".png",
+            "-Cp against x/c on the upper and lower surface at span station " + s + " m, last step.",
+            name, &figures);
+    }
+  }
+  charts.reset();
+
+  // 4. 3-D views from the VTK series.
+  const fs::path series = dir / kVtkFolder / (std::string(kSeriesName) + "_surface.pvd");
+  const fs::path wake_series = dir / kVtkFolder / (std::string(kSeriesName) + "_wake.pvd");
+  if (!fs::is_regular_file(series, ec)) {
+    if (options.vtk || options.images) {
+      std::fprintf(stderr, "upanel render: no VTK series %s (run with `upanel run ... --vtk`)\n",
+                   series.c_str());
+      return 1;
+    }
+  } else {
+    std::vector<render::PvdEntry> surfaces, wakes;
+    if (!render::ReadPvdCollection(series.string(), &surfaces, &error)) {
+      std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+      return 1;
+    }
+    if (fs::is_regular_file(wake_series, ec)) render::ReadPvdCollection(wake_series.string(), &wakes, &error);
+    render::SceneOptions scene;
+    ParseImageSize(options.size, &scene.width, &scene.height);
+    render::ParseViewPreset(options.view, &scene.view);
+    if (!options.camera.empty()) {
+      render::CameraPose pose;
+      if (!render::ParseCameraPose(options.camera, &pose)) {
+        std::fprintf(stderr, "upanel render: --camera: cannot read '%s'\n", options.camera.c_str());
+        return 1;
+      }
+      scene.camera = pose;
+    }
+    scene.case_name = name;
+    double lo = 0, hi = 0;
+    if (!options.cp_range.empty()) {
+      if (!ParseRange(options.cp_range, &lo, &hi)) {
+        std::fprintf(stderr, "upanel render: --cp-range expects MIN,MAX with MIN < MAX\n");
+        return 1;
+      }
+      scene.cp_range = render::ScalarRange::Fixed(lo, hi);
+    }
+    auto renderer = render::SceneRenderer::Create(scene, &error);
+    if (!renderer) {
+      std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+      return 1;
+    }
+    // The wake file of the same time, matched by position (both series list the same steps).
+    const auto render_step = [&](std::size_t i, const fs::path& png) {
+      const fs::path base = series.parent_path();
+      const std::string wake =
+          i < wakes.size() ? (base / wakes[i].file).string() : std::string();
+      SimulationSnapshot s;
+      return render::ReadVtkStep((base / surfaces[i].file).string(), wake, &s, &error) &&
+             renderer->RenderPng(s, png.string(), &error);
+    };
+    const std::string view = options.camera.empty() ? options.view : std::string("camera");
+    const std::string file = "cp_" + view + ".png";
+    if (!render_step(surfaces.size() - 1, out / file)) {
+      std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+      return 1;
+    }
+    figures.entries.push_back({file, name + ": Cp and wake, last written step (" + view + " view)",
+                               "Body surface coloured by Cp, wake panels coloured by their doublet "
+                               "strength, at t = " + std::to_string(surfaces.back().time) + " s.",
+                               name});
+    if (options.images) {
+      const fs::path frames_dir = out / kFramesFolder;
+      fs::create_directories(frames_dir, ec);
+      std::vector<std::string> frames;
+      for (std::size_t i = 0; i < surfaces.size(); i += options.every) {
+        char frame[64];
+        std::snprintf(frame, sizeof frame, "frame_%06zu.png", i);
+        if (!render_step(i, frames_dir / frame)) {
+          std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+          return 1;
+        }
+        frames.push_back((frames_dir / frame).string());
+      }
+      const render::MovieResult movie =
+          render::EncodeMovie(frames, (out / "frames.mp4").string(), 10.0);
+      std::printf("upanel render: %zu frames in %s; %s\n", frames.size(), frames_dir.c_str(),
+                  movie.message.c_str());
+      if (movie.status == render::MovieResult::Status::kFailed)
+        figures.problems.push_back(movie.message);
+    }
+  }
+
+  // 5. The index page.
+  render::GalleryIndexOptions index;
+  index.title = "upanel figures: " + name;
+  index.introduction = "Figures made by `upanel render` from " + fs::absolute(dir).string() + ".";
+  if (!render::WriteGalleryIndex(out.string(), figures.entries, &error, index)) {
+    std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("upanel render: wrote");
+  for (const render::GalleryEntry& e : figures.entries) std::printf(" %s", e.image.c_str());
+  std::printf(" index.html in %s\n", out.c_str());
+  for (const std::string& p : figures.problems) std::fprintf(stderr, "upanel render: %s\n", p.c_str());
+  return figures.problems.empty() ? 0 : 1;
+}
+
+void AddRenderRunFlags(CLI::App* cmd, RenderRunOptions* options) {
+  cmd->add_flag("--vtk", options->vtk, "Write the VTK series (OUT/vtk/run.pvd, .vtm, .vtp)");
+  cmd->add_flag("--images", options->images,
+                "Render PNG frames of the surface Cp and wake (OUT/frames, frames.mp4 with ffmpeg)");
+  cmd->add_option("--every", options->every, "With --vtk/--images: every N-th step")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option_function<std::string>(
+         "--view",
+         [options](const std::string& v) { render::ParseViewPreset(v, &options->view); },
+         "Frame view: iso, top, front or side")
+      ->check(CLI::IsMember({"iso", "top", "front", "side"}));
+  cmd->add_option_function<std::string>(
+         "--size",
+         [options](const std::string& s) { ParseImageSize(s, &options->width, &options->height); },
+         "Frame size WxH pixels (default 1024x768)")
+      ->check(CLI::Validator(
+          [](const std::string& s) {
+            int w, h;
+            return ParseImageSize(s, &w, &h) ? std::string() : "expected WxH, e.g. 1024x768";
+          },
+          "WxH"));
+  cmd->add_option_function<std::string>(
+         "--camera",
+         [options](const std::string& s) {
+           render::CameraPose pose;
+           if (render::ParseCameraPose(s, &pose)) options->camera = pose;
+         },
+         "Frame camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE_DEG]] (inertial axes, m); replaces --view")
+      ->check(CameraValidator());
+}
+
+std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRunOptions& options) {
+  std::vector<std::unique_ptr<SimulationObserver>> observers;
+  if (options.vtk) {
+    render::VtkExportOptions v;
+    v.directory = (fs::path(options.out_dir) / kVtkFolder).string();
+    v.name = kSeriesName;
+    v.every = options.every;
+    v.component_names = options.component_names;
+    observers.push_back(std::make_unique<render::VtkSeriesWriter>(v));
+  }
+  if (options.images) {
+    render::ImageSequenceOptions i;
+    i.directory = (fs::path(options.out_dir) / kFramesFolder).string();
+    i.every = options.every;
+    i.scene.width = options.width;
+    i.scene.height = options.height;
+    i.scene.view = options.view;
+    i.scene.camera = options.camera;
+    i.scene.case_name = options.case_name;
+    std::string error;
+    auto writer = render::ImageSequenceWriter::Create(i, &error);
+    if (!writer) throw std::runtime_error("images: " + error);
+    observers.push_back(std::move(writer));
+  }
+  return observers;
+}
+
+std::vector<std::string> FinishRunObservers(
+    const std::vector<std::unique_ptr<SimulationObserver>>& observers,
+    const RenderRunOptions& options, bool* ok) {
+  std::vector<std::string> lines;
+  *ok = true;
+  for (const auto& o : observers) {
+    if (const auto* v = dynamic_cast<const render::VtkSeriesWriter*>(o.get())) {
+      if (!v->ok()) {
+        *ok = false;
+        lines.push_back("vtk: " + v->error());
+      } else {
+        lines.push_back("vtk: " + std::to_string(v->written().size()) + " steps, " +
+                        v->CollectionPath());
+      }
+    } else if (const auto* s = dynamic_cast<const render::ImageSequenceWriter*>(o.get())) {
+      if (!s->ok()) {
+        *ok = false;
+        lines.push_back("images: " + s->error());
+        continue;
+      }
+      const render::MovieResult movie = render::EncodeMovie(
+          s->frames(), (fs::path(options.out_dir) / "frames.mp4").string(), 10.0);
+      if (movie.status == render::MovieResult::Status::kFailed) *ok = false;
+      lines.push_back("images: " + std::to_string(s->frames().size()) + " frames in " +
+                      s->options().directory + "; " + movie.message);
+    }
+  }
+  return lines;
+}
+
+}  // namespace upanel

@@ -1,0 +1,84 @@
+// The render side of the upanel command.
+//
+// `upanel render DIR [--vtk] [--images] [--every N] [--view iso|top|front|side] [--size WxH]
+//                    [--camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE]]] [--cp-range MIN,MAX]
+//                    [--reference FILE]... [--out FIGDIR]`
+// makes the figures of a finished run directory into FIGDIR (default DIR/figures):
+//   - from DIR/history.csv (required): CL, CD and Cm against revolutions, V t / c or time
+//     (whichever the run has, in that order), with the per-component CL; when alpha varies, the
+//     CL and Cm hysteresis loops over the second half of the run;
+//   - from DIR/sections.csv and DIR/chordwise.csv when present: the spanwise loading and
+//     chordwise -Cp at every station;
+//   - from the VTK series DIR/vtk/run_surface.pvd (and run_wake.pvd) when present: the last
+//     written step in --view (or from --camera, inertial axes [m]) at --size; `--vtk` makes the series required (exit 1 without it);
+//     `--images` also renders every N-th written step (--every) into FIGDIR/frames and makes
+//     FIGDIR/frames.mp4 when ffmpeg is on PATH;
+//   - FIGDIR/index.html listing every figure with its caption.
+// A reference CSV (--reference) is overlaid as markers on each chart whose x and y columns it has
+// (e.g. Vt_over_c and CL_wind), labelled by its "# label: ..." comment or its file name.
+// Exit status: 0 done; 1 missing inputs or a rendering failure (message on stderr).
+//
+// `upanel run ... --vtk --images [--every N] [--view V] [--size WxH] [--camera ...]` (flags by
+// AddRenderRunFlags) attaches the observers MakeRunObservers returns; after the run,
+// FinishRunObservers encodes the movie and reports what was written.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "render/scene.h"
+#include "solver/simulation/snapshot.h"
+
+namespace upanel {
+
+struct RenderRunOptions {
+  std::string out_dir;                       // the run's output folder
+  bool vtk = false;                          // VTK series into out_dir/vtk (run.pvd, ...)
+  bool images = false;                       // PNG frames into out_dir/frames (+ frames.mp4)
+  int every = 1;                             // every N-th step
+  render::ViewPreset view = render::ViewPreset::kIso;
+  std::optional<render::CameraPose> camera;  // replaces `view`
+  int width = 1024, height = 768;            // frame size [pixels]
+  std::string case_name;                     // for the frames' caption
+  std::vector<std::string> component_names;  // VTK block names, by component index
+};
+
+struct RenderCommandOptions {
+  std::string run_dir;
+  std::string out_dir;                       // "" -> run_dir/figures
+  bool vtk = false, images = false;
+  int every = 1;
+  std::string view = "iso";
+  std::string size = "1024x768";
+  std::string camera;                        // "" -> the --view preset
+  std::string cp_range;                      // "" automatic, else "MIN,MAX"
+  std::vector<std::string> references;
+};
+
+// Registers `render`; after a successful parse of `upanel render ...`, *run is set to a function
+// that makes the figures and returns the exit status.
+void AddRenderCommand(CLI::App& app, std::function<int()>* run);
+int RenderCommand(const RenderCommandOptions& options);
+
+// Adds --vtk, --images, --every, --view, --size and --camera to `upanel run`, filling *options (which must
+// outlive the parse); out_dir, case_name and component_names are the caller's to fill.
+void AddRenderRunFlags(CLI::App* run_command, RenderRunOptions* options);
+// The observers for `upanel run --vtk --images`: a VtkSeriesWriter and/or an
+// ImageSequenceWriter (none when neither flag is set). Throws std::runtime_error when the
+// offscreen renderer cannot be made (the message says why).
+std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRunOptions& options);
+// After the run: encodes the frames into out_dir/frames.mp4 (when ffmpeg is on PATH) and returns
+// one line per observer saying what it wrote, or what went wrong; *ok is false when a writer failed.
+std::vector<std::string> FinishRunObservers(
+    const std::vector<std::unique_ptr<SimulationObserver>>& observers,
+    const RenderRunOptions& options, bool* ok);
+
+// "WxH" -> width, height (each 16..16384). False for anything else.
+bool ParseImageSize(const std::string& text, int* width, int* height);
+
+}  // namespace upanel
