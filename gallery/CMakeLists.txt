@@ -4,23 +4,32 @@
 # case at a coarse resolution (the COARSE --set overrides), and the fit where the coarse run has
 # enough data (COARSE_FIT), so a gallery case that stops working fails CI.
 set(UPANEL_GALLERY_OUT ${PROJECT_BINARY_DIR}/gallery)
-add_custom_target(gallery)
+set(UPANEL_GALLERY_DIRS)
 
 function(upanel_gallery_case dir)
-  cmake_parse_arguments(G "COARSE_FIT" "" "COARSE;FIT" ${ARGN})
+  cmake_parse_arguments(G "COARSE_FIT" "" "COARSE;FIT;RUN;REFERENCES" ${ARGN})
   set(case ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml)
   set(out ${UPANEL_GALLERY_OUT}/${dir})
   set(fit_command)
   if(G_FIT)
     set(fit_command COMMAND $<TARGET_FILE:upanel> fit ${G_FIT} ${out} --out ${out})
   endif()
+  set(render_command)
+  if(TARGET upanel::render)
+    set(refs)
+    foreach(r IN LISTS G_REFERENCES)
+      list(APPEND refs --reference ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${r})
+    endforeach()
+    set(render_command COMMAND $<TARGET_FILE:upanel> render ${out} ${refs})
+  endif()
   add_custom_target(gallery_${dir}
-    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}
+    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out} ${G_RUN}
     ${fit_command}
+    ${render_command}
     DEPENDS upanel
     COMMENT "gallery: ${dir}"
     VERBATIM)
-  add_dependencies(gallery gallery_${dir})
+  set(UPANEL_GALLERY_DIRS ${UPANEL_GALLERY_DIRS} ${dir} PARENT_SCOPE)
   if(UPANEL_BUILD_TESTS)
     set(sets)
     foreach(s IN LISTS G_COARSE)
@@ -41,15 +50,42 @@ function(upanel_gallery_case dir)
 endfunction()
 
 if(TARGET upanel)
+  set(vtk)
+  if(TARGET upanel::render)
+    set(vtk --vtk --every 10)  # 3-D cases: a VTK series for ParaView and the Cp/wake view
+  endif()
   upanel_gallery_case(03_impulsive_start_2d
     COARSE simulation.steps=100 simulation.time_step=0.1 geometry.panels=60
-    FIT indicial --s-min 1 COARSE_FIT)
+    FIT indicial --s-min 1 COARSE_FIT
+    REFERENCES reference_wagner_cl.csv)
   upanel_gallery_case(03_impulsive_start_ar6
     COARSE simulation.steps=12 geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4
-    FIT indicial --s-min 2)
+    FIT indicial --s-min 2
+    RUN ${vtk}
+    REFERENCES reference_tuck_steady.csv)
   upanel_gallery_case(10_heave_ar4 COARSE simulation.steps=20
-    geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4)
+    geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4
+    RUN ${vtk}
+    REFERENCES reference_theodorsen_2d.csv)
   upanel_gallery_case(12_pitch_naca0012_2d
     COARSE simulation.steps=361 simulation.time_step=0.2644438 geometry.panels=60
-    FIT pitch-damping --cycles-skip 1 COARSE_FIT)
+    FIT pitch-damping --cycles-skip 1 COARSE_FIT
+    REFERENCES reference_experiment_CL.csv reference_experiment_Cm.csv)
+
+  # The main job's last step: one index page of every gallery figure with its caption.
+  set(index_dirs)
+  set(case_targets)
+  foreach(d IN LISTS UPANEL_GALLERY_DIRS)
+    list(APPEND index_dirs ${UPANEL_GALLERY_OUT}/${d})
+    list(APPEND case_targets gallery_${d})
+  endforeach()
+  if(TARGET upanel::render)
+    add_custom_target(gallery
+      COMMAND $<TARGET_FILE:upanel> index ${UPANEL_GALLERY_OUT} ${index_dirs}
+      COMMENT "gallery: index page ${UPANEL_GALLERY_OUT}/index.html"
+      VERBATIM)
+  else()
+    add_custom_target(gallery)
+  endif()
+  add_dependencies(gallery ${case_targets})
 endif()

@@ -138,6 +138,49 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
                   "Reference CSV overlaid as markers on charts whose columns it has; repeatable")
       ->check(CLI::ExistingFile);
   cmd->callback([options, run] { *run = [options] { return RenderCommand(*options); }; });
+
+  auto index = std::make_shared<IndexCommandOptions>();
+  CLI::App* icmd = app.add_subcommand(
+      "index", "Gather the figures of rendered run folders into one HTML page (OUT/index.html)");
+  icmd->add_option("OUT", index->out_dir, "Folder of the page (created if missing)")->required();
+  icmd->add_option("DIRS", index->run_dirs, "Run folders rendered by `upanel render`")->required();
+  icmd->add_option("--title", index->title, "Page title");
+  icmd->callback([index, run] { *run = [index] { return IndexCommand(*index); }; });
+}
+
+int IndexCommand(const IndexCommandOptions& options) {
+  std::vector<render::GalleryEntry> entries;
+  for (const std::string& d : options.run_dirs) {
+    const fs::path figures = fs::path(d) / "figures";
+    std::FILE* f = std::fopen((figures / kFigureManifest).c_str(), "r");
+    if (!f) {
+      std::fprintf(stderr, "upanel index: %s: no %s (run `upanel render %s` first)\n",
+                   figures.c_str(), kFigureManifest, d.c_str());
+      return 1;
+    }
+    char buffer[8192];
+    while (std::fgets(buffer, sizeof buffer, f)) {
+      std::string line(buffer);
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      const size_t a = line.find('\t'), b = line.find('\t', a + 1);
+      if (a == std::string::npos || b == std::string::npos) continue;
+      entries.push_back({fs::absolute(figures / line.substr(0, a)).string(), line.substr(a + 1, b - a - 1),
+                         line.substr(b + 1), fs::path(d).filename().string()});
+    }
+    std::fclose(f);
+  }
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  render::GalleryIndexOptions page;
+  page.title = options.title;
+  std::string error;
+  if (!render::WriteGalleryIndex(options.out_dir, entries, &error, page)) {
+    std::fprintf(stderr, "upanel index: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("upanel index: %zu figures from %zu runs in %s/index.html\n", entries.size(),
+              options.run_dirs.size(), options.out_dir.c_str());
+  return 0;
 }
 
 int RenderCommand(const RenderCommandOptions& options) {
@@ -197,6 +240,17 @@ int RenderCommand(const RenderCommandOptions& options) {
         if (col.rfind("CL_wind[", 0) == 0) ys.push_back(col);
     render::ChartSpec spec = render::HistoryChart(history, x, ys, refs.For(x, y));
     spec.options.title = name + ": " + y + " against " + x;
+    // An impulsive start puts its added-mass impulse into the first step; a range that holds it
+    // would flatten the rest of the history, so the axis follows steps 2.. and says so.
+    const std::vector<double> v = history.Numbers(y);
+    if (v.size() > 3) {
+      const auto [lo, hi] = std::minmax_element(v.begin() + 1, v.end());
+      const double span = std::max(*hi - *lo, 1e-12);
+      if (v.front() > *hi + 2.0 * span || v.front() < *lo - 2.0 * span) {
+        spec.options.y_range = render::AxisRange{*lo - 0.05 * span, *hi + 0.05 * span};
+        spec.options.title += " (first-step impulse off scale)";
+      }
+    }
     Chart(*charts, spec, out, "history_" + y + ".png",
           std::string("The ") + c.what + " against " + render::ColumnTitle(x) + ".", name,
           &figures);
@@ -330,6 +384,22 @@ int RenderCommand(const RenderCommandOptions& options) {
   if (!render::WriteGalleryIndex(out.string(), figures.entries, &error, index)) {
     std::fprintf(stderr, "upanel render: %s\n", error.c_str());
     return 1;
+  }
+  // A manifest (image, title, caption per line) that `upanel index` gathers into one page.
+  {
+    const fs::path manifest = out / kFigureManifest;
+    const fs::path tmp = out / (std::string(".") + kFigureManifest + ".tmp");
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    bool ok = f != nullptr;
+    for (const render::GalleryEntry& e : figures.entries) {
+      if (ok) ok = std::fprintf(f, "%s\t%s\t%s\n", e.image.c_str(), e.title.c_str(), e.caption.c_str()) > 0;
+    }
+    if (f) ok = std::fclose(f) == 0 && ok;
+    if (ok) fs::rename(tmp, manifest, ec);
+    if (!ok || ec) {
+      std::fprintf(stderr, "upanel render: cannot write %s\n", manifest.c_str());
+      return 1;
+    }
   }
   std::printf("upanel render: wrote");
   for (const render::GalleryEntry& e : figures.entries) std::printf(" %s", e.image.c_str());

@@ -62,7 +62,17 @@ struct RenderCommandOptions {
 
 // Registers `render`; after a successful parse of `upanel render ...`, *run is set to a function
 // that makes the figures and returns the exit status.
+// Also registers `upanel index OUT DIR...`, which gathers the figures that `upanel render` listed
+// in each DIR/figures/figures.tsv into one OUT/index.html (the gallery's page).
 void AddRenderCommand(CLI::App& app, std::function<int()>* run);
+
+struct IndexCommandOptions {
+  std::string out_dir;
+  std::vector<std::string> run_dirs;
+  std::string title = "upanel gallery: Katz & Maskew (1988) figures";
+};
+int IndexCommand(const IndexCommandOptions& options);
+inline constexpr const char* kFigureManifest = "figures.tsv";
 int RenderCommand(const RenderCommandOptions& options);
 
 // Adds --vtk, --images, --every, --view, --size and --camera to `upanel run`, filling *options (which must
