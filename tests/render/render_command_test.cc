@@ -1,6 +1,7 @@
 // `upanel render DIR` on a run folder (history.csv, chordwise.csv and the VTK series written by
 // the run's observers): the figures and their index page come out, and a missing history is an
 // error. Also `upanel run --vtk --images`'s observers and their report.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,6 +89,43 @@ TEST(RenderCommand, MakesTheFiguresAndTheirIndexFromARunFolder) {
   html << in.rdbuf();
   EXPECT_NE(html.str().find("tiny_wing: CL_wind against Vt_over_c"), std::string::npos);
   EXPECT_NE(html.str().find("cp_top.png"), std::string::npos);
+}
+
+TEST(RenderCommand, PlotsEachFitWithItsDataAndGathersAGalleryPage) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_fit", &report);
+  {
+    // A fit table as `upanel fit` writes it: data and fitted curve, y = sin t.
+    std::ofstream f(dir / "fit_pitch-damping.csv");
+    f << "run,time_s,alpha_deg,Cm,Cm_fit\n";
+    for (int i = 0; i <= 200; ++i) {
+      const double t = 0.05 * i;
+      f << "0," << t << ",0," << std::sin(t) + 0.01 << ',' << std::sin(t) << '\n';
+    }
+  }
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  ASSERT_EQ(RenderCommand(o), 0);
+  const fs::path png = dir / "figures" / "fit_pitch-damping_Cm.png";
+  render::RgbImage image;
+  std::string error;
+  ASSERT_TRUE(render::ReadPng(png.string(), &image, &error)) << error;
+  EXPECT_EQ(image.width, 1000);
+  EXPECT_EQ(image.height, 700);
+  // The manifest lists it, and `upanel index` gathers it into one page.
+  IndexCommandOptions index;
+  index.out_dir = (dir / "page").string();
+  index.run_dirs = {dir.string()};
+  ASSERT_EQ(IndexCommand(index), 0);
+  std::ifstream in(dir / "page" / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("pitch-damping fit of Cm"), std::string::npos);
+  EXPECT_NE(html.str().find("fit_pitch-damping_Cm.png"), std::string::npos);
+  EXPECT_NE(html.str().find("history_CL_wind.png"), std::string::npos);
+  // A folder that was never rendered is an error naming it.
+  index.run_dirs = {(dir / "nowhere").string()};
+  EXPECT_EQ(IndexCommand(index), 1);
 }
 
 TEST(RenderCommand, AFolderWithoutHistoryIsAnError) {

@@ -293,6 +293,36 @@ int RenderCommand(const RenderCommandOptions& options) {
             name, &figures);
     }
   }
+  // 3b. Fits made by `upanel fit` in this folder: data as markers, the fitted curve as a line.
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind("fit_", 0) != 0 || entry.path().extension() != ".csv") continue;
+    render::CsvTable fit;
+    if (!render::CsvTable::Read(entry.path().string(), &fit, &error) || fit.columns().size() < 3) {
+      figures.problems.push_back(entry.path().string() + ": not a fit table");
+      continue;
+    }
+    const std::string kind = entry.path().stem().string().substr(4);
+    const std::string x = fit.columns()[1];  // after `run`: time_s, s, alpha_deg or the rate
+    for (const std::string& y : fit.columns()) {
+      if (!fit.Has(y + "_fit")) continue;
+      // At most about 60 markers, so that the fitted line stays visible between them.
+      const std::vector<double> xs = fit.Numbers(x), ys = fit.Numbers(y);
+      const size_t stride = std::max<size_t>(1, xs.size() / 60);
+      render::ReferenceCurve data{y + " (upanel run, every " + std::to_string(stride) + ")", {}, {}};
+      for (size_t i = 0; i < xs.size(); i += stride) {
+        data.x.push_back(xs[i]);
+        data.y.push_back(ys[i]);
+      }
+      render::ChartSpec spec = render::HistoryChart(fit, x, {y + "_fit"}, {data});
+      spec.options.title = name + ": " + kind + " fit of " + y;
+      spec.options.y_title = render::ColumnTitle(y);
+      Chart(*charts, spec, out, "fit_" + kind + "_" + y + ".png",
+            "The " + kind + " fit of " + y + " (line) over the samples it used (markers); the "
+            "values and uncertainties are in " + file.substr(0, file.size() - 4) + ".json.",
+            name, &figures);
+    }
+  }
   charts.reset();
 
   // 4. 3-D views from the VTK series.
