@@ -33,7 +33,9 @@
 //   reference: area, chord, span, speed (derived), point ([0, 0, 0])
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
 //               core_radius (derived)}, far_field_factor (5), max_node_step_chords (1)
-//   outputs: sections (false), chordwise_stations ([]), sections_every (0)
+//   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
+//            front|side), camera ([] or 6/9/10 numbers: position, focal point, up, angle_deg),
+//            image_size ([1024, 768]) -- the last three for the frames of `upanel run --images`
 // 2-D
 //   geometry: {airfoil (required), panels (100, even), chord (1)}
 //   motion: speed (1), alpha_deg (0), pivot_x (0.25; also accepted inside pitch), heave, pitch
@@ -571,7 +573,7 @@ void ReadReference(const CaseNode& n, bool three_d, CaseReference* r) {
 void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
   if (n.missing()) return;
   n.RequireMap("a map of output settings");
-  n.CheckKeys({"sections", "chordwise_stations", "sections_every"});
+  n.CheckKeys({"sections", "chordwise_stations", "sections_every", "view", "camera", "image_size"});
   o->sections = n.BoolOr("sections", false);
   if (n.Has("chordwise_stations")) {
     const CaseNode list = n["chordwise_stations"];
@@ -580,6 +582,30 @@ void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
   }
   o->sections_every = n.IntegerOr("sections_every", 0, "an integer >= 0 (0: never)",
                                   [](int v) { return v >= 0; });
+  if (n.Has("view")) {
+    const CaseNode v = n["view"];
+    o->view = v.String("one of iso, top, front, side");
+    if (o->view != "iso" && o->view != "top" && o->view != "front" && o->view != "side") {
+      v.Fail("one of iso, top, front, side");
+    }
+  }
+  if (n.Has("camera")) {
+    const CaseNode list = n["camera"];
+    const std::string expected =
+        "a list of 6, 9 or 10 numbers: position, focal point [m, inertial], view up, view angle [deg]";
+    if (!list.IsList() || (list.size() != 0 && list.size() != 6 && list.size() != 9 && list.size() != 10)) {
+      list.Fail(expected + " (or [] for the view preset)");
+    }
+    for (int i = 0; i < list.size(); ++i) o->camera.push_back(list[i].Number(kNumber));
+  }
+  if (n.Has("image_size")) {
+    const CaseNode list = n["image_size"];
+    const std::string expected = "a list of two integers [width, height] in 16..16384 pixels";
+    if (!list.IsList() || list.size() != 2) list.Fail(expected);
+    auto in_range = [](int v) { return v >= 16 && v <= 16384; };
+    o->image_width = list[0].Integer(expected, in_range);
+    o->image_height = list[1].Integer(expected, in_range);
+  }
   if (!has_wing) {
     const std::string why = " (only wings have section strips)";
     if (o->sections) n["sections"].Fail("false" + why);

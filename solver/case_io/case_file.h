@@ -137,6 +137,10 @@ struct CaseOutputs {
   bool sections = false;
   std::vector<double> chordwise_stations;  // [m]
   int sections_every = 0;
+  // Frames of `upanel run --images` (the command line's --view/--camera/--size win over these).
+  std::string view = "iso";                // iso | top | front | side
+  std::vector<double> camera;              // empty, or position, focal point [, up [, angle_deg]]
+  int image_width = 1024, image_height = 768;  // [pixels]
 };
 
 struct CaseGeometry2D {

@@ -201,6 +201,11 @@ void WriteResolvedCase(const Case& c, std::ostream& out) {
   }
   out << "]\n";
   out << "  sections_every: " << o.sections_every << "\n";
+  out << "  view: " << o.view << "\n";
+  out << "  camera: [";
+  for (size_t i = 0; i < o.camera.size(); ++i) out << (i ? ", " : "") << Num(o.camera[i]);
+  out << "]\n";
+  out << "  image_size: [" << o.image_width << ", " << o.image_height << "]\n";
 }
 
 }  // namespace upanel

@@ -70,6 +70,15 @@ std::string ReplaceAll(std::string s, const std::string& from, const std::string
 std::vector<Malformed> MalformedCases() {
   const std::string v = kValid3D;
   return {
+      {"FrameViewMustBeAPreset", Edit(v, "  steps: 5\n", "  steps: 5\noutputs:\n  view: diagonal\n"),
+       ":15:9: outputs.view: expected one of iso, top, front, side, got 'diagonal'"},
+      {"CameraNeedsSixNineOrTenNumbers",
+       Edit(v, "  steps: 5\n", "  steps: 5\noutputs:\n  camera: [1, 2, 3, 4, 5]\n"),
+       ":15:3: outputs.camera: expected a list of 6, 9 or 10 numbers: position, focal point [m, "
+       "inertial], view up, view angle [deg] (or [] for the view preset), got a list of 5 items"},
+      {"ImageSizeInPixels", Edit(v, "  steps: 5\n", "  steps: 5\noutputs:\n  image_size: [1024, 8]\n"),
+       ":15:22: outputs.image_size.1: expected a list of two integers [width, height] in 16..16384 "
+       "pixels, got 8"},
       {"UnknownTopLevelKeySuggestsTheClosest", Edit(v, "simulation:", "simulaton:"),
        ":12:1: simulaton: expected one of name, mode, geometry, motion, reference, simulation, "
        "outputs, got unknown key 'simulaton' (did you mean 'simulation'?)"},

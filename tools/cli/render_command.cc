@@ -446,12 +446,18 @@ void AddRenderRunFlags(CLI::App* cmd, RenderRunOptions* options) {
       ->check(CLI::PositiveNumber);
   cmd->add_option_function<std::string>(
          "--view",
-         [options](const std::string& v) { render::ParseViewPreset(v, &options->view); },
+         [options](const std::string& v) {
+           render::ParseViewPreset(v, &options->view);
+           options->view_given = true;
+         },
          "Frame view: iso, top, front or side")
       ->check(CLI::IsMember({"iso", "top", "front", "side"}));
   cmd->add_option_function<std::string>(
          "--size",
-         [options](const std::string& s) { ParseImageSize(s, &options->width, &options->height); },
+         [options](const std::string& s) {
+           ParseImageSize(s, &options->width, &options->height);
+           options->size_given = true;
+         },
          "Frame size WxH pixels (default 1024x768)")
       ->check(CLI::Validator(
           [](const std::string& s) {
@@ -464,6 +470,7 @@ void AddRenderRunFlags(CLI::App* cmd, RenderRunOptions* options) {
          [options](const std::string& s) {
            render::CameraPose pose;
            if (render::ParseCameraPose(s, &pose)) options->camera = pose;
+           options->view_given = true;
          },
          "Frame camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE_DEG]] (inertial axes, m); replaces --view")
       ->check(CameraValidator());

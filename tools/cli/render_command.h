@@ -44,6 +44,7 @@ struct RenderRunOptions {
   render::ViewPreset view = render::ViewPreset::kIso;
   std::optional<render::CameraPose> camera;  // replaces `view`
   int width = 1024, height = 768;            // frame size [pixels]
+  bool view_given = false, size_given = false;  // set on the command line (wins over the case)
   std::string case_name;                     // for the frames' caption
   std::vector<std::string> component_names;  // VTK block names, by component index
 };
