@@ -402,6 +402,33 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
     }
   }
   folder.Commit(history.get());
+  if (any_step && s.termination == RunTermination::kCompleted) {
+    // The last step's surface Cp (the 2-D counterpart of chordwise.csv) and wake vortices.
+    auto f = folder.Open("chordwise.csv");
+    std::ostream& cp = f->stream();
+    cp << "# upanel " << UPANEL_VERSION << " surface Cp of 2-D case '" << c.name
+       << "' at the last step; x_over_c: panel centre along the chord from the LE; Cp on V\n"
+       << "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n";
+    const std::vector<Vec2>& centres = sim->PanelCentres();
+    const size_t n = centres.size();
+    for (size_t i = 0; i < n; ++i) {
+      // Panels run in Selig order, upper TE -> LE -> lower TE.
+      cp << last.step << ',' << F(last.time) << ",airfoil,0,0," << (i < n / 2 ? "upper" : "lower")
+         << ',' << F(centres[i].x() / chord) << ',' << F(last.cp[i]) << '\n';
+    }
+    folder.Commit(f.get());
+    auto w = folder.Open("wake_vortices.csv");
+    std::ostream& wv = w->stream();
+    wv << "# upanel " << UPANEL_VERSION << " wake vortices of 2-D case '" << c.name
+       << "' at the last step, inertial axes, in shedding order (oldest first)\n"
+       << "x_m,z_m,circulation_m2_s\n";
+    const std::vector<Vec2>& xv = sim->WakeVortices();
+    const std::vector<double>& gv = sim->WakeCirculations();
+    for (size_t i = 0; i < xv.size(); ++i) {
+      wv << F(xv[i].x()) << ',' << F(xv[i].y()) << ',' << F(i < gv.size() ? gv[i] : 0.0) << '\n';
+    }
+    folder.Commit(w.get());
+  }
   const two_d::Simulation2DSummary& ss = sim->Summary();
   s.wake_elements = static_cast<int>(sim->WakeVortices().size());
   s.max_linear_residual = ss.max_relative_residual;

@@ -206,7 +206,17 @@ TEST(RunCase, ReportsProgressAfterEveryStep) {
   EXPECT_EQ(seen.back().step, 20);
   EXPECT_EQ(seen.back().steps, 20);
   EXPECT_GT(seen.back().wake_elements, 0);
-  EXPECT_EQ(s.files, (std::vector<std::string>{"case.yaml", "history.csv", "summary.json"}));
+  EXPECT_EQ(s.files, (std::vector<std::string>{"case.yaml", "history.csv", "chordwise.csv",
+                                               "wake_vortices.csv", "summary.json"}));
+  // The 2-D surface Cp: one row per panel, upper surface first, x/c within the chord.
+  const std::vector<std::string> cp = CsvLines(scratch / "out" / "chordwise.csv");
+  ASSERT_EQ(cp.size(), static_cast<size_t>(s.panels) + 1);
+  EXPECT_EQ(cp[0], "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp");
+  EXPECT_EQ(Split(cp[1])[5], "upper");
+  EXPECT_EQ(Split(cp.back())[5], "lower");
+  // One wake vortex per step, shed in order.
+  const std::vector<std::string> wake = CsvLines(scratch / "out" / "wake_vortices.csv");
+  EXPECT_EQ(wake.size(), static_cast<size_t>(seen.back().wake_elements) + 1);
 }
 
 class CountingObserver : public SimulationObserver {

@@ -293,6 +293,19 @@ int RenderCommand(const RenderCommandOptions& options) {
             name, &figures);
     }
   }
+  // 3a. A 2-D run's wake: the vortex chain in shedding order.
+  if (fs::is_regular_file(dir / "wake_vortices.csv", ec) &&
+      render::CsvTable::Read((dir / "wake_vortices.csv").string(), &table, &error) &&
+      table.Has("x_m") && table.Has("z_m")) {
+    render::ChartSpec spec = render::HistoryChart(table, "x_m", {"z_m"});
+    spec.options.title = name + ": wake vortices at the last step";
+    spec.options.x_title = "X (inertial) [m]";
+    spec.options.y_title = "Z (inertial) [m]";
+    Chart(*charts, spec, out, "wake_vortices.png",
+          "The point vortices of the wake at the last step, joined in shedding order (inertial "
+          "axes; the airfoil flies toward -X).",
+          name, &figures);
+  }
   // 3b. Fits made by `upanel fit` in this folder: data as markers, the fitted curve as a line.
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string file = entry.path().filename().string();
