@@ -45,5 +45,23 @@ TEST(Frames, FollowTheCaseImageSizeAndCameraUnlessTheCommandLineOverrides) {
   EXPECT_EQ(PngSize(out2 / "frames" / "frame_000002.png"), std::make_pair(200u, 100u));
 }
 
+TEST(FitFigure, FitCommandDrawsDataAndFitBesideItsReport) {
+  ScratchDir scratch;
+  const CommandResult help = RunUpanel({"run", "--help"}, scratch);
+  if (help.out.find("--images") == std::string::npos) GTEST_SKIP() << "upanel built without render/";
+  const fs::path out = scratch / "pitch";
+  ASSERT_EQ(RunUpanel({"run", std::string(UPANEL_SOURCE_DIR) + "/gallery/12_pitch_naca0012_2d/case.yaml",
+                       "--out", out.string(), "--quiet", "--set", "simulation.steps=361", "--set",
+                       "simulation.time_step=0.2644438", "--set", "geometry.panels=60"},
+                      scratch).exit_code,
+            0);
+  const CommandResult fit =
+      RunUpanel({"fit", "pitch-damping", out.string(), "--cycles-skip", "1"}, scratch);
+  ASSERT_EQ(fit.exit_code, 0) << fit.err;
+  EXPECT_NE(fit.out.find("fit_pitch-damping_Cm.png"), std::string::npos) << fit.out;
+  EXPECT_EQ(PngSize(out / "fit_pitch-damping_Cm.png"), std::make_pair(1000u, 700u));
+  EXPECT_TRUE(fs::is_regular_file(out / "fit_pitch-damping.json"));
+}
+
 }  // namespace
 }  // namespace upanel::cli_test

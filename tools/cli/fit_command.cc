@@ -1,11 +1,15 @@
 #include "tools/cli/fit_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "fit/fit_command_runner.h"
+#ifdef UPANEL_HAVE_RENDER
+#include "tools/cli/render_command.h"
+#endif
 
 namespace upanel {
 namespace {
@@ -88,7 +92,31 @@ CLI::App* AddFitCommand(CLI::App& app, std::function<int()>* run) {
     o.alpha_max_deg = flags->alpha_max.Get();
     o.s_min = flags->s_min.Get();
     o.s_max = flags->s_max.Get();
-    *run = [flags] { return fit::RunFitCommand(flags->options, std::cout, std::cerr); };
+    *run = [flags] {
+      const int status = fit::RunFitCommand(flags->options, std::cout, std::cerr);
+#ifdef UPANEL_HAVE_RENDER
+      // With the renderer: a PNG of data and fit beside the report.
+      if (status == 0) {
+        const fit::FitCommandOptions& o = flags->options;
+        std::filesystem::path dir = o.out_dir;
+        if (dir.empty()) {
+          const std::filesystem::path first = o.inputs.front();
+          dir = std::filesystem::is_directory(first) ? first : first.parent_path();
+        }
+        std::vector<std::string> written;
+        std::string error;
+        if (WriteFitFigures((dir / ("fit_" + o.kind + ".csv")).string(), dir.string(), &written,
+                            &error) != 0) {
+          std::cerr << "upanel fit " << o.kind << ": figure: " << error << "\n";
+          return 1;
+        }
+        std::cout << "wrote";
+        for (const std::string& w : written) std::cout << " " << w;
+        std::cout << " in " << dir.string() << "\n";
+      }
+#endif
+      return status;
+    };
   });
   return fit;
 }

@@ -77,6 +77,37 @@ void Chart(render::ChartRenderer& charts, render::ChartSpec spec, const fs::path
   figures->entries.push_back({file, spec.options.title, caption, group});
 }
 
+// One chart per fitted column of a fit_KIND.csv (data markers, at most about 60, and the line).
+void FitFigures(render::ChartRenderer& charts, const fs::path& csv, const fs::path& out,
+                const std::string& name, Figures* figures) {
+  std::string error;
+  render::CsvTable fit;
+  if (!render::CsvTable::Read(csv.string(), &fit, &error) || fit.columns().size() < 3) {
+    figures->problems.push_back(csv.string() + ": not a fit table");
+    return;
+  }
+  const std::string file = csv.filename().string();
+  const std::string kind = csv.stem().string().substr(4);
+  const std::string x = fit.columns()[1];  // after `run`: time_s, s, alpha_deg or the rate
+  for (const std::string& y : fit.columns()) {
+    if (!fit.Has(y + "_fit")) continue;
+    const std::vector<double> xs = fit.Numbers(x), ys = fit.Numbers(y);
+    const size_t stride = std::max<size_t>(1, xs.size() / 60);
+    render::ReferenceCurve data{y + " (upanel run, every " + std::to_string(stride) + ")", {}, {}};
+    for (size_t i = 0; i < xs.size(); i += stride) {
+      data.x.push_back(xs[i]);
+      data.y.push_back(ys[i]);
+    }
+    render::ChartSpec spec = render::HistoryChart(fit, x, {y + "_fit"}, {data});
+    spec.options.title = name + ": " + kind + " fit of " + y;
+    spec.options.y_title = render::ColumnTitle(y);
+    Chart(charts, spec, out, "fit_" + kind + "_" + y + ".png",
+          "The " + kind + " fit of " + y + " (line) over the samples it used (markers); the "
+          "values and uncertainties are in " + file.substr(0, file.size() - 4) + ".json.",
+          name, figures);
+  }
+}
+
 CLI::Validator CameraValidator() {
   return CLI::Validator(
       [](const std::string& s) {
@@ -146,6 +177,20 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
   icmd->add_option("DIRS", index->run_dirs, "Run folders rendered by `upanel render`")->required();
   icmd->add_option("--title", index->title, "Page title");
   icmd->callback([index, run] { *run = [index] { return IndexCommand(*index); }; });
+}
+
+int WriteFitFigures(const std::string& fit_csv, const std::string& out_dir,
+                    std::vector<std::string>* written, std::string* error) {
+  auto charts = render::ChartRenderer::Create(error);
+  if (!charts) return 1;
+  Figures figures;
+  FitFigures(*charts, fit_csv, out_dir, CaseName(fs::path(fit_csv).parent_path()), &figures);
+  for (const render::GalleryEntry& e : figures.entries) written->push_back(e.image);
+  if (!figures.problems.empty()) {
+    *error = figures.problems.front();
+    return 1;
+  }
+  return 0;
 }
 
 int IndexCommand(const IndexCommandOptions& options) {
@@ -310,31 +355,7 @@ int RenderCommand(const RenderCommandOptions& options) {
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string file = entry.path().filename().string();
     if (file.rfind("fit_", 0) != 0 || entry.path().extension() != ".csv") continue;
-    render::CsvTable fit;
-    if (!render::CsvTable::Read(entry.path().string(), &fit, &error) || fit.columns().size() < 3) {
-      figures.problems.push_back(entry.path().string() + ": not a fit table");
-      continue;
-    }
-    const std::string kind = entry.path().stem().string().substr(4);
-    const std::string x = fit.columns()[1];  // after `run`: time_s, s, alpha_deg or the rate
-    for (const std::string& y : fit.columns()) {
-      if (!fit.Has(y + "_fit")) continue;
-      // At most about 60 markers, so that the fitted line stays visible between them.
-      const std::vector<double> xs = fit.Numbers(x), ys = fit.Numbers(y);
-      const size_t stride = std::max<size_t>(1, xs.size() / 60);
-      render::ReferenceCurve data{y + " (upanel run, every " + std::to_string(stride) + ")", {}, {}};
-      for (size_t i = 0; i < xs.size(); i += stride) {
-        data.x.push_back(xs[i]);
-        data.y.push_back(ys[i]);
-      }
-      render::ChartSpec spec = render::HistoryChart(fit, x, {y + "_fit"}, {data});
-      spec.options.title = name + ": " + kind + " fit of " + y;
-      spec.options.y_title = render::ColumnTitle(y);
-      Chart(*charts, spec, out, "fit_" + kind + "_" + y + ".png",
-            "The " + kind + " fit of " + y + " (line) over the samples it used (markers); the "
-            "values and uncertainties are in " + file.substr(0, file.size() - 4) + ".json.",
-            name, &figures);
-    }
+    FitFigures(*charts, entry.path(), out, name, &figures);
   }
   charts.reset();
 

@@ -73,6 +73,11 @@ struct IndexCommandOptions {
   std::string title = "upanel gallery: Katz & Maskew (1988) figures";
 };
 int IndexCommand(const IndexCommandOptions& options);
+
+// PNGs of a fit table written by `upanel fit` (fit_KIND.csv): for each fitted column, the data as
+// markers and the fitted curve as a line, into out_dir/fit_KIND_COLUMN.png. 0 on success.
+int WriteFitFigures(const std::string& fit_csv, const std::string& out_dir,
+                    std::vector<std::string>* written, std::string* error);
 inline constexpr const char* kFigureManifest = "figures.tsv";
 int RenderCommand(const RenderCommandOptions& options);
 
