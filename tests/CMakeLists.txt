@@ -33,6 +33,6 @@ if(TARGET upanel::fit)
 endif()
 
 if(TARGET upanel::render)
-  upanel_test_suite(upanel_render_tests render upanel::render CLI11::CLI11)
+  upanel_test_suite(upanel_render_tests render upanel::render CLI11::CLI11 yaml-cpp)
   target_sources(upanel_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/render_command.cc)
 endif()

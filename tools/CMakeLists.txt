@@ -14,7 +14,7 @@ if(TARGET upanel::fit)
   target_compile_definitions(upanel PRIVATE UPANEL_HAVE_FIT)
 endif()
 if(TARGET upanel::render)
-  target_link_libraries(upanel PRIVATE upanel::render)
+  target_link_libraries(upanel PRIVATE upanel::render yaml-cpp)  # render reads a run's case.yaml
   target_compile_definitions(upanel PRIVATE UPANEL_HAVE_RENDER)
 endif()
 

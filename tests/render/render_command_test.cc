@@ -128,6 +128,26 @@ TEST(RenderCommand, PlotsEachFitWithItsDataAndGathersAGalleryPage) {
   EXPECT_EQ(IndexCommand(index), 1);
 }
 
+TEST(RenderCommand, TakesTheViewAndSizeFromTheRunsCaseUnlessTold) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_case_view", &report);
+  std::ofstream(dir / "case.yaml") << "name: tiny_wing\noutputs:\n  view: top\n  camera: []\n"
+                                   << "  image_size: [400, 300]\n";
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  ASSERT_EQ(RenderCommand(o), 0);
+  render::RgbImage image;
+  std::string error;
+  ASSERT_TRUE(render::ReadPng((dir / "figures" / "cp_top.png").string(), &image, &error)) << error;
+  EXPECT_EQ(image.width, 400);
+  EXPECT_EQ(image.height, 300);
+  o.view = "side";
+  o.size = "320x240";
+  ASSERT_EQ(RenderCommand(o), 0);
+  ASSERT_TRUE(render::ReadPng((dir / "figures" / "cp_side.png").string(), &image, &error)) << error;
+  EXPECT_EQ(image.width, 320);
+}
+
 TEST(RenderCommand, AFolderWithoutHistoryIsAnError) {
   const fs::path dir = render::testing::FreshDirectory("render_command_empty");
   RenderCommandOptions o;

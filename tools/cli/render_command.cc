@@ -1,5 +1,7 @@
 #include "tools/cli/render_command.h"
 
+#include <yaml-cpp/yaml.h>
+
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +44,37 @@ std::string CaseName(const fs::path& dir) {
     if (b != std::string::npos) return v.substr(b, e - b + 1);
   }
   return fs::absolute(dir).lexically_normal().filename().string();
+}
+
+// The frame settings a run's resolved case.yaml asks for (outputs.view, camera, image_size) fill
+// whatever the command line left empty; then the built-in defaults.
+void ResolveFrameSettings(const fs::path& dir, RenderCommandOptions* o) {
+  YAML::Node outputs;
+  try {
+    outputs = YAML::LoadFile((dir / "case.yaml").string())["outputs"];
+  } catch (const std::exception&) {
+    outputs = YAML::Node();
+  }
+  if (outputs && outputs.IsMap()) {
+    try {
+      if (o->view.empty() && o->camera.empty()) {
+        const YAML::Node cam = outputs["camera"];
+        if (cam && cam.IsSequence() && cam.size() >= 6) {
+          for (size_t i = 0; i < cam.size(); ++i)
+            o->camera += (i ? "," : "") + cam[i].as<std::string>();
+        }
+        if (outputs["view"]) o->view = outputs["view"].as<std::string>();
+      }
+      const YAML::Node size = outputs["image_size"];
+      if (o->size.empty() && size && size.IsSequence() && size.size() == 2) {
+        o->size = size[0].as<std::string>() + "x" + size[1].as<std::string>();
+      }
+    } catch (const std::exception&) {
+      // A case.yaml that upanel did not write: fall back to the defaults below.
+    }
+  }
+  if (o->view.empty()) o->view = "iso";
+  if (o->size.empty()) o->size = "1024x768";
 }
 
 struct Figures {
@@ -152,9 +185,10 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
                 "Render every N-th written step of the VTK series (frames/, frames.mp4 with ffmpeg)");
   cmd->add_option("--every", options->every, "With --images: every N-th written step")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--view", options->view, "3-D view")
+  cmd->add_option("--view", options->view, "3-D view (default: the case's outputs.view, else iso)")
       ->check(CLI::IsMember({"iso", "top", "front", "side"}));
-  cmd->add_option("--size", options->size, "3-D image size, WxH pixels")
+  cmd->add_option("--size", options->size,
+                  "3-D image size, WxH pixels (default: the case's outputs.image_size, else 1024x768)")
       ->check(CLI::Validator(
           [](const std::string& s) {
             int w, h;
@@ -228,8 +262,10 @@ int IndexCommand(const IndexCommandOptions& options) {
   return 0;
 }
 
-int RenderCommand(const RenderCommandOptions& options) {
-  const fs::path dir(options.run_dir);
+int RenderCommand(const RenderCommandOptions& given) {
+  const fs::path dir(given.run_dir);
+  RenderCommandOptions options = given;
+  ResolveFrameSettings(dir, &options);
   const fs::path out = options.out_dir.empty() ? dir / "figures" : fs::path(options.out_dir);
   std::error_code ec;
   fs::create_directories(out, ec);

@@ -54,9 +54,10 @@ struct RenderCommandOptions {
   std::string out_dir;                       // "" -> run_dir/figures
   bool vtk = false, images = false;
   int every = 1;
-  std::string view = "iso";
-  std::string size = "1024x768";
-  std::string camera;                        // "" -> the --view preset
+  // Empty: the run's case.yaml outputs.view / camera / image_size, else iso and 1024x768.
+  std::string view;
+  std::string size;
+  std::string camera;                        // "" -> the view preset
   std::string cp_range;                      // "" automatic, else "MIN,MAX"
   std::vector<std::string> references;
 };
