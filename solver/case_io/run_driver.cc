@@ -77,6 +77,12 @@ class OutputFolder {
     f->Commit();
     files_->push_back(f->name());
   }
+  // The first file of every run: the case with every default the solver resolved filled in.
+  void WriteCase(const Case& resolved) const {
+    auto f = Open("case.yaml");
+    WriteResolvedCase(resolved, f->stream());
+    Commit(f.get());
+  }
 
  private:
   std::string dir_;
@@ -249,11 +255,7 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
 
   CreateFolder(opt.out_dir);
   const OutputFolder folder(opt.out_dir, &s.files);
-  {
-    auto f = folder.Open("case.yaml");
-    WriteResolvedCase(resolved, f->stream());
-    folder.Commit(f.get());
-  }
+  folder.WriteCase(resolved);
   auto history = folder.Open("history.csv");
   WriteHistoryHeader3D(history->stream(), c, so);
   history->stream().flush();
@@ -369,11 +371,7 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
 
   CreateFolder(opt.out_dir);
   const OutputFolder folder(opt.out_dir, &s.files);
-  {
-    auto f = folder.Open("case.yaml");
-    WriteResolvedCase(resolved, f->stream());
-    folder.Commit(f.get());
-  }
+  folder.WriteCase(resolved);
   auto history = folder.Open("history.csv");
   std::ostream& out = history->stream();
   WriteHistoryHeader2D(out, c, dt);

@@ -6,21 +6,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solver/geometry/option_messages.h"
+
 namespace upanel {
 
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
+using option_messages::Num;
+using option_messages::Fail;
 
 // r at x by linear interpolation of the profile polyline (x inside its range).
 double RadiusAt(const std::vector<Vec2>& profile, double x) {

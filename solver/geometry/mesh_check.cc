@@ -9,18 +9,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "solver/geometry/option_messages.h"
+
 namespace upanel {
 
 namespace {
 
-// Numbers in messages: six significant digits are enough to recognise a value and stay stable
-// across platforms for the values the tests pin.
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+using option_messages::Num;
 
 std::string ComponentLabel(const Mesh& mesh, int c) {
   return "component '" + mesh.components[c].name + "' (" + std::to_string(c) + ")";

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solver/geometry/option_messages.h"
+
 namespace upanel {
 
 namespace {
@@ -15,17 +17,8 @@ namespace {
 // larger gap is a blunt trailing edge that needs a base panel, which this builder does not make.
 constexpr double kMaxTrailingEdgeGap = 0.02;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
+using option_messages::Num;
+using option_messages::Fail;
 
 bool AirfoilIsValid(const Airfoil& a, const std::string& field, std::string* error) {
   const std::string label = field + " ('" + a.name + "')";
