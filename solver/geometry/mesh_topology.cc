@@ -37,15 +37,24 @@ MeshTopology::MeshTopology(const Mesh& mesh) {
       }
     }
   }
-  neighbours_.assign(mesh.PanelCount(), {});
-  for (const MeshEdge& e : edges_) {
+  // (neighbour, edge) pairs per panel, sorted by neighbour then edge, one per neighbour.
+  std::vector<std::vector<std::pair<int, int>>> adjacent(mesh.PanelCount());
+  for (int k = 0; k < static_cast<int>(edges_.size()); ++k) {
+    const MeshEdge& e = edges_[k];
     if (e.panel_right < 0 || e.shedding) continue;
-    neighbours_[e.panel_left].push_back(e.panel_right);
-    neighbours_[e.panel_right].push_back(e.panel_left);
+    adjacent[e.panel_left].emplace_back(e.panel_right, k);
+    adjacent[e.panel_right].emplace_back(e.panel_left, k);
   }
-  for (auto& n : neighbours_) {
-    std::sort(n.begin(), n.end());
-    n.erase(std::unique(n.begin(), n.end()), n.end());
+  neighbours_.assign(mesh.PanelCount(), {});
+  neighbour_edges_.assign(mesh.PanelCount(), {});
+  for (int p = 0; p < mesh.PanelCount(); ++p) {
+    auto& a = adjacent[p];
+    std::sort(a.begin(), a.end());
+    for (const auto& [panel, edge] : a) {
+      if (!neighbours_[p].empty() && neighbours_[p].back() == panel) continue;
+      neighbours_[p].push_back(panel);
+      neighbour_edges_[p].push_back(edge);
+    }
   }
 }
 

@@ -21,12 +21,16 @@ class MeshTopology {
  public:
   explicit MeshTopology(const Mesh& mesh);
   const std::vector<MeshEdge>& edges() const { return edges_; }
-  // Panels sharing an ordinary (non-shedding, non-degenerate) edge with `panel`.
+  // Panels sharing an ordinary (non-shedding, non-degenerate) edge with `panel`, in increasing
+  // order; NeighbourEdges(panel)[k] is the index in edges() of the edge shared with
+  // Neighbours(panel)[k] (the first one, should two panels share more than one).
   const std::vector<int>& Neighbours(int panel) const { return neighbours_[panel]; }
+  const std::vector<int>& NeighbourEdges(int panel) const { return neighbour_edges_[panel]; }
 
  private:
   std::vector<MeshEdge> edges_;
   std::vector<std::vector<int>> neighbours_;
+  std::vector<std::vector<int>> neighbour_edges_;
 };
 
 }  // namespace upanel

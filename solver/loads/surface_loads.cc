@@ -8,34 +8,7 @@ namespace upanel {
 
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
                            const std::vector<Panel>& panels)
-    : mesh_(mesh), panels_(panels) {
-  const int n = static_cast<int>(panels.size());
-  stencil_ids_.resize(n);
-  stencils_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const Panel& p = panels[i];
-    const std::vector<int>& nb = topology.Neighbours(i);
-    Eigen::Matrix<double, 2, Eigen::Dynamic> d(2, nb.size());
-    Eigen::VectorXd w(nb.size());
-    for (size_t j = 0; j < nb.size(); ++j) {
-      const Vec3 off = panels[nb[j]].centroid - p.centroid;
-      Vec2 t(off.dot(p.l), off.dot(p.m));
-      const double tn = t.norm();
-      // Lay the offset into the tangent plane with its true length (arc length on a curved body).
-      if (tn > 0.0) t *= off.norm() / tn;
-      d.col(j) = t;
-      w(j) = 1.0 / std::max(t.squaredNorm(), 1e-300);
-    }
-    Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
-    for (int j = 0; j < d.cols(); ++j) m += w(j) * d.col(j) * d.col(j).transpose();
-    // A panel with fewer than two independent neighbours gets the minimum-norm gradient.
-    const Eigen::Matrix2d minv = m.completeOrthogonalDecomposition().pseudoInverse();
-    Eigen::Matrix<double, 2, Eigen::Dynamic> s(2, nb.size());
-    for (int j = 0; j < d.cols(); ++j) s.col(j) = minv * (w(j) * d.col(j));
-    stencil_ids_[i] = nb;
-    stencils_[i] = s;
-  }
-}
+    : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels) {}
 
 void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
                            const std::vector<Eigen::VectorXd>& hist, double dt, double v_ref,
@@ -48,12 +21,9 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
   const double inv_v2 = 1.0 / (v_ref * v_ref);
   for (int i = 0; i < n; ++i) {
     const Panel& p = panels_[i];
-    Vec2 g = Vec2::Zero();
-    const auto& ids = stencil_ids_[i];
-    for (size_t j = 0; j < ids.size(); ++j) g += stencils_[i].col(j) * (mu(ids[j]) - mu(i));
     const Vec3 onset = state.OnsetVelocity(p.centroid);
     const double v_normal = vn.empty() ? 0.0 : vn[i];
-    const Vec3 v = onset - onset.dot(p.normal) * p.normal + g.x() * p.l + g.y() * p.m +
+    const Vec3 v = onset - onset.dot(p.normal) * p.normal + gradient_.At(i, mu) +
                    v_normal * p.normal;
     double dmu = 0.0;
     if (dt > 0.0) {

@@ -4,8 +4,8 @@
 // Surface velocity relative to the body, at each panel centroid:
 //   v = (v_onset)_tangential + grad_s mu + n v_N,
 // since with the internal Dirichlet choice the outer perturbation potential on the surface is mu.
-// grad_s mu is a least-squares fit over the panels sharing an edge (never across a shedding edge,
-// where mu jumps), neighbour offsets laid into the tangent plane with their true distance.
+// grad_s mu comes from SurfaceGradient: a least-squares fit over the surrounding panels with
+// offsets measured along the surface (never across a shedding edge, where mu jumps).
 // Unsteady Bernoulli in the body frame, referred to the undisturbed pressure far away:
 //   Cp = (|v_onset|^2 - |v|^2) / V_ref^2 - (2 / V_ref^2) dmu/dt,
 // dmu/dt at the fixed panel by second-order backward differences (first order on the first step,
@@ -18,6 +18,7 @@
 #include "solver/geometry/panel.h"
 #include "solver/kinematics/motion.h"
 #include "solver/loads/coefficients.h"
+#include "solver/loads/surface_gradient.h"
 
 namespace upanel {
 
@@ -65,9 +66,7 @@ class SurfaceLoads {
  private:
   const Mesh& mesh_;
   const std::vector<Panel>& panels_;
-  // Per panel: neighbour ids and the 2 x n stencil mapping (mu_j - mu_i) to (d/dl, d/dm).
-  std::vector<std::vector<int>> stencil_ids_;
-  std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> stencils_;
+  SurfaceGradient gradient_;
 };
 
 }  // namespace upanel

@@ -1,0 +1,173 @@
+#include "solver/loads/surface_gradient.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace upanel {
+
+namespace {
+
+// An edge seen from one panel: its midpoint, its direction and the unit vector from the edge
+// towards the panel's centroid, all in the panel's mean plane.
+struct EdgeFrame {
+  Vec3 origin, along, inward;
+};
+
+EdgeFrame FrameOf(const Panel& p, const Vec3& a, const Vec3& b) {
+  auto in_plane = [&](const Vec3& v) { return Vec3(v - v.dot(p.normal) * p.normal); };
+  EdgeFrame f;
+  f.origin = p.centroid + in_plane(0.5 * (a + b) - p.centroid);
+  f.along = in_plane(b - a).normalized();
+  Vec3 in = in_plane(p.centroid - f.origin);
+  in -= in.dot(f.along) * f.along;
+  f.inward = in.normalized();
+  return f;
+}
+
+// A point of the `from` panel's plane carried into the `to` panel's plane by turning the `from`
+// panel about the shared edge until the two lie flat, side by side (distances along the surface
+// across the edge are kept).
+Vec3 Unfold(const Vec3& x, const EdgeFrame& from, const EdgeFrame& to) {
+  const Vec3 r = x - from.origin;
+  return to.origin + r.dot(from.along) * to.along - r.dot(from.inward) * to.inward;
+}
+
+// Rows of the weighted least-squares pseudo-inverse for the first two unknowns (the gradient),
+// or an empty matrix when the design has fewer than `cols` independent columns.
+Eigen::Matrix<double, 2, Eigen::Dynamic> GradientRows(const Eigen::MatrixXd& design,
+                                                      const Eigen::VectorXd& weight,
+                                                      bool require_full_rank) {
+  const Eigen::Index cols = design.cols();
+  // Column scaling makes the rank test independent of the panel's size and aspect ratio.
+  Eigen::VectorXd scale(cols);
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    const double s = design.col(c).cwiseAbs().maxCoeff();
+    scale(c) = s > 0.0 ? 1.0 / s : 1.0;
+  }
+  Eigen::MatrixXd a = weight.cwiseSqrt().asDiagonal() * design * scale.asDiagonal();
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(a);
+  cod.setThreshold(1e-9);
+  if (require_full_rank && cod.rank() < cols) return Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0);
+  const Eigen::MatrixXd pinv = scale.asDiagonal() * cod.pseudoInverse() *
+                               weight.cwiseSqrt().asDiagonal();
+  return pinv.topRows(2);
+}
+
+}  // namespace
+
+SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
+                                 const std::vector<Panel>& panels)
+    : panels_(panels) {
+  const int n = static_cast<int>(panels.size());
+  ids_.resize(n);
+  offsets_.resize(n);
+  weights_.resize(n);
+  quadratic_.assign(n, false);
+  const std::vector<MeshEdge>& edges = topology.edges();
+  auto frame = [&](int panel, int edge) {
+    const MeshEdge& e = edges[edge];
+    return FrameOf(panels[panel], mesh.nodes_body[e.a], mesh.nodes_body[e.b]);
+  };
+
+  for (int i = 0; i < n; ++i) {
+    const Panel& p = panels[i];
+    std::vector<int>& ids = ids_[i];
+    std::vector<Vec2>& off = offsets_[i];
+    auto add = [&](int id, const Vec3& x_in_plane) {
+      if (id == i || std::find(ids.begin(), ids.end(), id) != ids.end()) return;
+      const Vec3 d = x_in_plane - p.centroid;
+      ids.push_back(id);
+      off.emplace_back(d.dot(p.l), d.dot(p.m));
+    };
+    const std::vector<int>& ring1 = topology.Neighbours(i);
+    const std::vector<int>& ring1_edges = topology.NeighbourEdges(i);
+    // Does the panel have an edge without a neighbour (a shedding edge or an open edge)?
+    int real_edges = 0;
+    const auto& corners = mesh.panels[i];
+    for (int c = 0; c < 4; ++c) real_edges += corners[c] != corners[(c + 1) % 4];
+    const bool boundary = static_cast<int>(ring1.size()) < real_edges;
+
+    for (size_t k = 0; k < ring1.size(); ++k) {
+      const int j = ring1[k];
+      add(j, Unfold(panels[j].centroid, frame(j, ring1_edges[k]), frame(i, ring1_edges[k])));
+    }
+    const size_t first_ring = ids.size();
+    // Second ring, for the quadratic fit of boundary panels: each edge neighbour's own
+    // neighbours, unfolded into that neighbour's plane and then into this panel's. A panel
+    // reached along two paths keeps the first.
+    for (size_t k = 0; boundary && k < ring1.size(); ++k) {
+      const int j = ring1[k];
+      const EdgeFrame j_side = frame(j, ring1_edges[k]), i_side = frame(i, ring1_edges[k]);
+      const std::vector<int>& ring2 = topology.Neighbours(j);
+      const std::vector<int>& ring2_edges = topology.NeighbourEdges(j);
+      for (size_t q = 0; q < ring2.size(); ++q) {
+        const int id = ring2[q];
+        if (id == i || std::find(ring1.begin(), ring1.end(), id) != ring1.end()) continue;
+        const Vec3 in_j = Unfold(panels[id].centroid, frame(id, ring2_edges[q]),
+                                 frame(j, ring2_edges[q]));
+        add(id, Unfold(in_j, j_side, i_side));
+      }
+    }
+
+    auto design_of = [&](size_t count, int cols) {
+      Eigen::MatrixXd a(count, cols);
+      Eigen::VectorXd w(count);
+      for (size_t k = 0; k < count; ++k) {
+        const Vec2& d = off[k];
+        a(k, 0) = d.x();
+        a(k, 1) = d.y();
+        if (cols == 5) {
+          a(k, 2) = 0.5 * d.x() * d.x();
+          a(k, 3) = d.x() * d.y();
+          a(k, 4) = 0.5 * d.y() * d.y();
+        }
+        w(k) = 1.0 / std::max(d.squaredNorm(), 1e-300);
+      }
+      return std::make_pair(a, w);
+    };
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rows(2, 0);
+    if (!boundary && !ring1.empty()) {
+      // Green-Gauss: grad mu = (1/A) sum_e L_e n_e mu_e over the panel's edges, mu_e linear
+      // between the two centroids along the unfolded line, measured relative to mu_i (the
+      // outward edge normals of a closed polygon sum to zero).
+      ids.resize(first_ring);
+      off.resize(first_ring);
+      rows.resize(2, static_cast<Eigen::Index>(ring1.size()));
+      for (size_t k = 0; k < ring1.size(); ++k) {
+        const EdgeFrame fi = frame(i, ring1_edges[k]), fj = frame(ring1[k], ring1_edges[k]);
+        const MeshEdge& e = edges[ring1_edges[k]];
+        Vec3 edge = mesh.nodes_body[e.b] - mesh.nodes_body[e.a];
+        edge -= edge.dot(p.normal) * p.normal;
+        const double di = (p.centroid - fi.origin).dot(fi.inward);
+        const double dj = (panels[ring1[k]].centroid - fj.origin).dot(fj.inward);
+        const Vec3 c = -fi.inward * (edge.norm() * di / (di + dj) / p.area);
+        rows.col(static_cast<Eigen::Index>(k)) = Vec2(c.dot(p.l), c.dot(p.m));
+      }
+    } else if (off.size() >= 6) {
+      const auto [a, w] = design_of(off.size(), 5);
+      rows = GradientRows(a, w, true);
+      quadratic_[i] = rows.cols() > 0;
+    }
+    if (rows.cols() == 0 && first_ring > 0) {
+      // Linear fit of the edge neighbours only (minimum-norm when they span one direction).
+      ids.resize(first_ring);
+      off.resize(first_ring);
+      const auto [a, w] = design_of(off.size(), 2);
+      rows = GradientRows(a, w, false);
+    }
+    if (rows.cols() == 0) {
+      ids.clear();
+      off.clear();
+    }
+    weights_[i] = rows;
+  }
+}
+
+Vec3 SurfaceGradient::At(int i, const Eigen::VectorXd& values) const {
+  Vec2 g = Vec2::Zero();
+  const std::vector<int>& ids = ids_[i];
+  for (size_t k = 0; k < ids.size(); ++k) g += weights_[i].col(k) * (values(ids[k]) - values(i));
+  return g.x() * panels_[i].l + g.y() * panels_[i].m;
+}
+
+}  // namespace upanel
