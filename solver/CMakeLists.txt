@@ -1,11 +1,13 @@
 # upanel::solver — geometry, kinematics, kernels, wake, linear system, loads, simulation, case files.
 # Sources are picked up per module folder; one class per file, named after it.
+# nlohmann-json is public: case_io/json_text.h hands out its Json type (summary.json, fit reports).
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB UPANEL_SOLVER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cc)
 add_library(upanel_solver ${UPANEL_SOLVER_SOURCES})
 add_library(upanel::solver ALIAS upanel_solver)
 target_include_directories(upanel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(upanel_solver
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE upanel_build_options OpenMP::OpenMP_CXX yaml-cpp)
 target_compile_definitions(upanel_solver PUBLIC UPANEL_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev          # dense linear algebra (solver)
   libyaml-cpp-dev        # case files
+  nlohmann-json3-dev     # summary.json and the fit reports (solver/case_io/json_text.h)
   libcli11-dev           # the upanel command line
   libgtest-dev libgmock-dev googletest   # tests
   libbenchmark-dev       # benchmarks

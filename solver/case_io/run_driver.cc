@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
 #include "solver/case_io/atomic_file.h"
+#include "solver/case_io/csv_row.h"
+#include "solver/case_io/json_text.h"
+#include "solver/case_io/output_schema.h"
 #include "solver/simulation/simulation.h"
 #include "solver/two_d/simulation_2d.h"
 
@@ -26,35 +29,8 @@ double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Every number in the CSV files: ten significant digits.
-std::string F(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-std::string JsonNumber(double v) { return std::isfinite(v) ? F(v) : "null"; }
-
-std::string JsonString(const std::string& s) {
-  std::string q = "\"";
-  for (char ch : s) {
-    switch (ch) {
-      case '"': q += "\\\""; break;
-      case '\\': q += "\\\\"; break;
-      case '\n': q += "\\n"; break;
-      case '\t': q += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-          q += buf;
-        } else {
-          q += ch;
-        }
-    }
-  }
-  return q + "\"";
-}
+// The tables' number format, also for the numbers in their comment lines and the brief report.
+std::string F(double v) { return FormatCsvNumber(v); }
 
 void CreateFolder(const std::string& dir) {
   std::error_code ec;
@@ -79,7 +55,7 @@ class OutputFolder {
   }
   // The first file of every run: the case with every default the solver resolved filled in.
   void WriteCase(const Case& resolved) const {
-    auto f = Open("case.yaml");
+    auto f = Open(output_files::kCase);
     WriteResolvedCase(resolved, f->stream());
     Commit(f.get());
   }
@@ -89,24 +65,38 @@ class OutputFolder {
   std::vector<std::string>* files_;
 };
 
-const char kSectionColumns[] =
-    "step,time_s,component,span_station_m,chord_m,local_speed_m_s,cl,cd,cm_c4,cl_ref\n";
+// A table's head: the title line "# upanel VERSION TITLE", the `notes` (the run's reference
+// values, axes and conventions), one "# NAME [UNIT]: MEANING" line per column, the header row.
+void WriteTableHead(std::ostream& out, const CsvRow& row, const std::string& title,
+                    std::span<const OutputColumn> columns, const std::vector<std::string>& notes = {}) {
+  out << "# upanel " << UPANEL_VERSION << " " << title << "\n";
+  for (const std::string& note : notes) out << "# " << note << "\n";
+  WriteColumnComments(out, columns);
+  row.WriteHeader(out);
+}
 
-void WriteSectionRows(std::ostream& out, int step, double time, const std::vector<SectionLoad>& s,
-                      const std::vector<std::string>& names) {
+// One row per spanwise strip, the same columns in sections.csv and sections_history.csv.
+void WriteSectionRows(std::ostream& out, CsvRow& row, int step, double time,
+                      const std::vector<SectionLoad>& s, const std::vector<std::string>& names) {
+  using namespace columns;
   for (const SectionLoad& l : s) {
-    out << step << ',' << F(time) << ',' << names[l.component] << ',' << F(l.span_station) << ','
-        << F(l.chord) << ',' << F(l.local_speed) << ',' << F(l.cl) << ',' << F(l.cd) << ','
-        << F(l.cm) << ',' << F(l.cl_ref) << '\n';
+    row.Set(kStep, step);
+    row.Set(kTime, time);
+    row.SetText(kComponent, names[l.component]);
+    row.Set(kSpanStation, l.span_station);
+    row.Set(kSectionChord, l.chord);
+    row.Set(kLocalSpeed, l.local_speed);
+    row.Set(kSectionCl, l.cl);
+    row.Set(kSectionCd, l.cd);
+    row.Set(kSectionCm, l.cm);
+    row.Set(kSectionClRef, l.cl_ref);
+    row.Write(out);
   }
 }
 
-void WriteSectionHeader(std::ostream& out, const Case& c) {
-  out << "# upanel " << UPANEL_VERSION << " section loads of case '" << c.name
-      << "', one row per spanwise strip\n"
-      << "# cl, cd: section lift and drag on the local onset speed and chord; cm_c4: about the "
-         "quarter chord, nose up positive; cl_ref: section lift L' / (q_ref c)\n"
-      << kSectionColumns;
+void WriteSectionHeader(std::ostream& out, const CsvRow& row, const Case& c) {
+  WriteTableHead(out, row, "section loads of case '" + c.name + "', one row per spanwise strip",
+                 kSectionColumns);
 }
 
 std::string Vec3Text(const Vec3& v) {
@@ -119,112 +109,135 @@ std::string Vec3Text(const Vec3& v) {
   return s += ']';
 }
 
-void WriteSummaryJson(std::ostream& out, const RunSummary& s, const std::string& final_time) {
-  out << "{\n";
-  out << "  \"upanel_version\": " << JsonString(UPANEL_VERSION) << ",\n";
-  out << "  \"case\": " << JsonString(s.case_name) << ",\n";
-  out << "  \"mode\": " << JsonString(s.mode == CaseMode::k3D ? "3d" : "2d") << ",\n";
-  out << "  \"termination\": "
-      << JsonString(s.termination == RunTermination::kCompleted ? "completed" : "non-physical")
-      << ",\n";
-  out << "  \"message\": " << JsonString(s.message) << ",\n";
-  out << "  \"panels\": " << s.panels << ",\n";
-  out << "  \"" << (s.mode == CaseMode::k3D ? "wake_panels" : "wake_vortices")
-      << "\": " << s.wake_elements << ",\n";
-  out << "  \"steps\": " << s.steps << ",\n";
-  out << "  \"steps_requested\": " << s.steps_requested << ",\n";
-  out << "  \"time_step_s\": " << JsonNumber(s.time_step) << ",\n";
-  out << "  \"final_time_s\": " << final_time << ",\n";
-  out << "  \"wall_time_s\": " << JsonNumber(s.wall_time) << ",\n";
+Json SummaryJson(const RunSummary& s, double final_time, bool any_step) {
+  Json j;
+  j["upanel_version"] = UPANEL_VERSION;
+  j["case"] = s.case_name;
+  j["mode"] = s.mode == CaseMode::k3D ? "3d" : "2d";
+  j["termination"] = s.termination == RunTermination::kCompleted ? "completed" : "non-physical";
+  j["message"] = s.message;
+  j["panels"] = s.panels;
+  j[s.mode == CaseMode::k3D ? "wake_panels" : "wake_vortices"] = s.wake_elements;
+  j["steps"] = s.steps;
+  j["steps_requested"] = s.steps_requested;
+  j["time_step_s"] = s.time_step;
+  j["final_time_s"] = any_step ? Json(final_time) : Json(nullptr);
+  j["wall_time_s"] = s.wall_time;
   const ReferenceValues& r = s.reference;
-  out << "  \"reference\": {\"area_m2\": " << JsonNumber(r.area)
-      << ", \"chord_m\": " << JsonNumber(r.chord) << ", \"span_m\": " << JsonNumber(r.span)
-      << ", \"speed_m_s\": " << JsonNumber(r.speed) << ", \"point_m\": [" << JsonNumber(r.point_body.x())
-      << ", " << JsonNumber(r.point_body.y()) << ", " << JsonNumber(r.point_body.z()) << "]},\n";
-  out << "  \"final_coefficients\": {";
-  for (size_t i = 0; i < s.final_coefficients.size(); ++i) {
-    out << (i ? ", " : "") << JsonString(s.final_coefficients[i].first) << ": "
-        << JsonNumber(s.final_coefficients[i].second);
-  }
-  out << "},\n";
-  out << "  \"max_linear_residual\": " << JsonNumber(s.max_linear_residual) << ",\n";
-  out << "  \"max_kelvin_residual\": " << JsonNumber(s.max_kelvin_residual) << ",\n";
-  out << "  \"files\": [";
-  for (size_t i = 0; i < s.files.size(); ++i) out << (i ? ", " : "") << JsonString(s.files[i]);
-  out << "]\n}\n";
+  j["reference"] = {{"area_m2", r.area},
+                    {"chord_m", r.chord},
+                    {"span_m", r.span},
+                    {"speed_m_s", r.speed},
+                    {"point_m", Json::array({r.point_body.x(), r.point_body.y(), r.point_body.z()})}};
+  Json& coefficients = j["final_coefficients"] = Json::object();
+  for (const auto& [name, value] : s.final_coefficients) coefficients[name] = value;
+  j["max_linear_residual"] = s.max_linear_residual;
+  j["max_kelvin_residual"] = s.max_kelvin_residual;
+  j["files"] = s.files;
+  return j;
 }
 
 void FinishSummary(const OutputFolder& folder, RunSummary* s, double final_time, bool any_step) {
-  s->files.push_back("summary.json");  // listed in itself
-  auto f = folder.Open("summary.json");
-  WriteSummaryJson(f->stream(), *s, any_step ? JsonNumber(final_time) : "null");
+  s->files.push_back(output_files::kSummary);  // listed in itself
+  auto f = folder.Open(output_files::kSummary);
+  f->stream() << JsonText(SummaryJson(*s, final_time, any_step));
   f->Commit();
 }
 
 // --- 3-D ------------------------------------------------------------------------------------
 
-void WriteHistoryHeader3D(std::ostream& out, const Case& c, const SimulationOptions& so) {
-  const ReferenceValues& r = so.reference;
-  out << "# upanel " << UPANEL_VERSION << " history of case '" << c.name
-      << "' (3-D), one row per completed time step\n";
-  out << "# reference: area S = " << F(r.area) << " m^2, chord c = " << F(r.chord)
-      << " m, span b = " << F(r.span) << " m, speed V_ref = " << F(r.speed)
-      << " m/s, moment point " << Vec3Text(r.point_body) << " m (body axes); time step "
-      << F(so.time_step) << " s\n";
-  out << "# axes: body x aft, y starboard, z up; the inertial frame coincides with the body frame "
-         "at t = 0; x0_m, y0_m, z0_m: the body origin in inertial axes; phi, theta, psi: Euler "
-         "angles, R = Rz(psi) Ry(theta) Rx(phi), theta > 0 nose up; rates are Euler-angle rates\n";
-  out << "# force_body: (CX, CY, CZ) = F_body / (q S), q = rho V_ref^2 / 2\n";
-  out << "# wind axes from the relative wind w at the reference point (alpha = atan2(w_z, w_x), "
-         "beta = asin(w_y/|w|)): CD along w, CL along (w x y_body) normalised (up for small "
-         "alpha), CY_wind = CL_dir x CD_dir (starboard); when the reference point does not move "
-         "relative to the air (hover), wind axes coincide with body axes at alpha = beta = 0\n";
-  out << "# moments about the reference point, conventional flight-mechanics signs: Cl (roll) = "
-         "-M_x / (q S b): right wing down positive; Cm (pitch) = +M_y / (q S c): nose up "
-         "positive; Cn (yaw) = -M_z / (q S b): nose right positive\n";
-  out << "# Vt_over_c = V_ref t / c; linear_residual = |A mu - b| / |b|; kelvin_residual = max "
-         "|bound + shed circulation| over shedding edges [m^2/s]; CL_wind[NAME]: one component on "
-         "the same reference values";
-  if (c.RotationDominated()) out << "; revolutions = rotation angle / 360 deg";
-  out << "\n";
-  out << "step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,phi_rate_deg_s,"
-         "theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CY_wind,CX_body,"
-         "CY_body,CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual,kelvin_residual";
-  for (const std::string& name : c.ComponentNames()) out << ",CL_wind[" << name << "]";
-  if (c.RotationDominated()) out << ",revolutions";
-  out << "\n";
+// The history's columns: the schema's, one CL_wind[NAME] per component, revolutions when asked.
+CsvRow HistoryRow3D(const Case& c) {
+  std::vector<std::string> extra;
+  for (const std::string& name : c.ComponentNames()) extra.push_back(ComponentCLColumn(name));
+  if (c.RotationDominated()) extra.push_back(columns::kRevolutions.name);
+  return CsvRow(kHistory3DColumns, extra);
 }
 
-void WriteHistoryRow3D(std::ostream& out, const Case& c, const ReferenceValues& ref,
-                       const StepResult& r) {
+void WriteHistoryHeader3D(std::ostream& out, const CsvRow& row, const Case& c,
+                          const SimulationOptions& so) {
+  const ReferenceValues& r = so.reference;
+  std::vector<OutputColumn> columns(kHistory3DColumns.begin(), kHistory3DColumns.end());
+  columns.push_back(columns::kComponentCL);
+  if (c.RotationDominated()) columns.push_back(columns::kRevolutions);
+  WriteTableHead(
+      out, row, "history of case '" + c.name + "' (3-D), one row per completed time step", columns,
+      {"reference: area S = " + F(r.area) + " m^2, chord c = " + F(r.chord) + " m, span b = " +
+           F(r.span) + " m, speed V_ref = " + F(r.speed) + " m/s, moment point " +
+           Vec3Text(r.point_body) + " m (body axes); time step " + F(so.time_step) + " s",
+       "axes: body x aft, y starboard, z up; the inertial frame coincides with the body frame at "
+       "t = 0; rates are Euler-angle rates, R = Rz(psi) Ry(theta) Rx(phi)",
+       "coefficients on q = rho V_ref^2 / 2 and S (moments also on b or c), moments about the "
+       "reference point with conventional flight-mechanics signs; wind axes from the relative "
+       "wind w at the reference point, which coincide with body axes at alpha = beta = 0 when the "
+       "point does not move relative to the air (hover)"});
+}
+
+void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const ReferenceValues& ref,
+                       const std::vector<std::string>& names, const StepResult& r) {
+  using namespace columns;
   const MotionState& s = r.state;
   const Coefficients& k = r.total;
-  out << r.step << ',' << F(r.time) << ',' << F(ref.speed * r.time / ref.chord);
-  for (int i = 0; i < 3; ++i) out << ',' << F(s.origin_inertial(i));
-  for (int i = 0; i < 3; ++i) out << ',' << F(s.euler(i) * kRadToDeg);
-  for (int i = 0; i < 3; ++i) out << ',' << F(s.euler_rates(i) * kRadToDeg);
-  out << ',' << F(k.alpha * kRadToDeg) << ',' << F(k.beta * kRadToDeg) << ',' << F(k.CL) << ','
-      << F(k.CD) << ',' << F(k.CY);
-  for (int i = 0; i < 3; ++i) out << ',' << F(k.force_body(i));
-  out << ',' << F(k.Cl) << ',' << F(k.Cm) << ',' << F(k.Cn) << ',' << r.wake_panels << ','
-      << F(r.linear_residual) << ',' << F(r.kelvin_residual);
-  for (const Coefficients& comp : r.components) out << ',' << F(comp.CL);
-  if (c.RotationDominated()) out << ',' << F(c.RevolutionRate() * r.time / (2.0 * kPi));
-  out << '\n';
+  row.Set(kStep, r.step);
+  row.Set(kTime, r.time);
+  row.Set(kVtOverC, ref.speed * r.time / ref.chord);
+  row.Set(kX0, s.origin_inertial.x());
+  row.Set(kY0, s.origin_inertial.y());
+  row.Set(kZ0, s.origin_inertial.z());
+  row.Set(kPhi, s.euler(0) * kRadToDeg);
+  row.Set(kTheta, s.euler(1) * kRadToDeg);
+  row.Set(kPsi, s.euler(2) * kRadToDeg);
+  row.Set(kPhiRate, s.euler_rates(0) * kRadToDeg);
+  row.Set(kThetaRate, s.euler_rates(1) * kRadToDeg);
+  row.Set(kPsiRate, s.euler_rates(2) * kRadToDeg);
+  row.Set(kAlpha, k.alpha * kRadToDeg);
+  row.Set(kBeta, k.beta * kRadToDeg);
+  row.Set(kCLWind, k.CL);
+  row.Set(kCDWind, k.CD);
+  row.Set(kCYWind, k.CY);
+  row.Set(kCXBody, k.force_body.x());
+  row.Set(kCYBody, k.force_body.y());
+  row.Set(kCZBody, k.force_body.z());
+  row.Set(kClRoll, k.Cl);
+  row.Set(kCmPitch, k.Cm);
+  row.Set(kCnYaw, k.Cn);
+  row.Set(kWakePanels, r.wake_panels);
+  row.Set(kLinearResidual, r.linear_residual);
+  row.Set(kKelvinResidual, r.kelvin_residual);
+  for (size_t i = 0; i < names.size(); ++i) row.Set(ComponentCLColumn(names[i]), r.components.at(i).CL);
+  if (c.RotationDominated()) row.Set(kRevolutions, c.RevolutionRate() * r.time / (2.0 * kPi));
+  row.Write(out);
 }
 
 std::vector<std::pair<std::string, double>> Final3D(const StepResult& r,
                                                     const std::vector<std::string>& names) {
   const Coefficients& k = r.total;
+  using namespace columns;
   std::vector<std::pair<std::string, double>> f = {
-      {"CL_wind", k.CL},           {"CD_wind", k.CD},         {"CY_wind", k.CY},
-      {"CX_body", k.force_body.x()}, {"CY_body", k.force_body.y()}, {"CZ_body", k.force_body.z()},
-      {"Cl_roll", k.Cl},           {"Cm_pitch", k.Cm},        {"Cn_yaw", k.Cn},
-      {"alpha_deg", k.alpha * kRadToDeg}, {"beta_deg", k.beta * kRadToDeg}};
+      {kCLWind.name, k.CL},           {kCDWind.name, k.CD},         {kCYWind.name, k.CY},
+      {kCXBody.name, k.force_body.x()}, {kCYBody.name, k.force_body.y()}, {kCZBody.name, k.force_body.z()},
+      {kClRoll.name, k.Cl},           {kCmPitch.name, k.Cm},        {kCnYaw.name, k.Cn},
+      {kAlpha.name, k.alpha * kRadToDeg}, {kBeta.name, k.beta * kRadToDeg}};
   for (size_t i = 0; i < r.components.size() && i < names.size(); ++i) {
-    f.push_back({"CL_wind[" + names[i] + "]", r.components[i].CL});
+    f.push_back({ComponentCLColumn(names[i]), r.components[i].CL});
   }
   return f;
+}
+
+// One row of chordwise.csv; 2-D runs write their airfoil's surface Cp with the same columns.
+void WriteChordwiseRow(std::ostream& out, CsvRow& row, int step, double time,
+                       const std::string& component, double station, double strip_station,
+                       bool upper, double x_over_c, double cp) {
+  using namespace columns;
+  row.Set(kStep, step);
+  row.Set(kTime, time);
+  row.SetText(kComponent, component);
+  row.Set(kStation, station);
+  row.Set(kStripStation, strip_station);
+  row.SetText(kSurface, upper ? "upper" : "lower");
+  row.Set(kXOverC, x_over_c);
+  row.Set(kCp, cp);
+  row.Write(out);
 }
 
 RunSummary Run3D(const Case& c, const RunOptions& opt) {
@@ -256,14 +269,16 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   CreateFolder(opt.out_dir);
   const OutputFolder folder(opt.out_dir, &s.files);
   folder.WriteCase(resolved);
-  auto history = folder.Open("history.csv");
-  WriteHistoryHeader3D(history->stream(), c, so);
+  auto history = folder.Open(output_files::kHistory);
+  CsvRow history_row = HistoryRow3D(c);
+  WriteHistoryHeader3D(history->stream(), history_row, c, so);
   history->stream().flush();
+  CsvRow section_row(kSectionColumns);
   std::unique_ptr<AtomicFile> sections_history;
   const int every = c.outputs.sections_every;
   if (every > 0) {
-    sections_history = folder.Open("sections_history.csv");
-    WriteSectionHeader(sections_history->stream(), c);
+    sections_history = folder.Open(output_files::kSectionsHistory);
+    WriteSectionHeader(sections_history->stream(), section_row, c);
   }
   for (SimulationObserver* o : opt.observers) sim->AddObserver(o);
 
@@ -271,10 +286,11 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   bool any_step = false;
   const Clock::time_point stepping = Clock::now();
   const SimulationSummary ss = sim->Run([&](const StepResult& r) {
-    WriteHistoryRow3D(history->stream(), c, so.reference, r);
+    WriteHistoryRow3D(history->stream(), history_row, c, so.reference, names, r);
     history->stream().flush();
     if (every > 0 && r.step % every == 0) {
-      WriteSectionRows(sections_history->stream(), r.step, r.time, sim->SectionLoads(), names);
+      WriteSectionRows(sections_history->stream(), section_row, r.step, r.time, sim->SectionLoads(),
+                       names);
     }
     last = r;
     any_step = true;
@@ -294,26 +310,24 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
 
   if (s.termination == RunTermination::kCompleted && any_step) {
     if (c.outputs.sections) {
-      auto f = folder.Open("sections.csv");
-      WriteSectionHeader(f->stream(), c);
-      WriteSectionRows(f->stream(), last.step, last.time, sim->SectionLoads(), names);
+      auto f = folder.Open(output_files::kSections);
+      WriteSectionHeader(f->stream(), section_row, c);
+      WriteSectionRows(f->stream(), section_row, last.step, last.time, sim->SectionLoads(), names);
       folder.Commit(f.get());
     }
     if (!c.outputs.chordwise_stations.empty()) {
-      auto f = folder.Open("chordwise.csv");
+      auto f = folder.Open(output_files::kChordwise);
       std::ostream& out = f->stream();
-      out << "# upanel " << UPANEL_VERSION << " chordwise Cp of case '" << c.name
-          << "' at the last step, on the strip nearest each station asked for\n"
-          << "# station_m: the span station asked for; strip_station_m: the strip's centre; "
-             "x_over_c: panel centroid along the local chord; Cp on V_ref\n"
-          << "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n";
+      CsvRow row(kChordwiseColumns);
+      WriteTableHead(out, row,
+                     "chordwise Cp of case '" + c.name +
+                         "' at the last step, on the strip nearest each station asked for",
+                     kChordwiseColumns);
       for (double station : c.outputs.chordwise_stations) {
         for (const ChordwiseCut& cut : sim->Chordwise({station})) {
           for (const ChordwisePoint& p : cut.points) {
-            out << last.step << ',' << F(last.time) << ',' << names[cut.component] << ','
-                << F(station) << ',' << F(cut.span_station) << ','
-                << (p.upper ? "upper" : "lower") << ',' << F(p.x_over_c) << ',' << F(p.cp)
-                << '\n';
+            WriteChordwiseRow(out, row, last.step, last.time, names[cut.component], station,
+                              cut.span_station, p.upper, p.x_over_c, p.cp);
           }
         }
       }
@@ -327,21 +341,32 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
 
 // --- 2-D ------------------------------------------------------------------------------------
 
-void WriteHistoryHeader2D(std::ostream& out, const Case& c, double dt) {
+void WriteHistoryHeader2D(std::ostream& out, const CsvRow& row, const Case& c, double dt) {
   const two_d::Simulation2DOptions& so = c.simulation_2d;
-  out << "# upanel " << UPANEL_VERSION << " history of case '" << c.name
-      << "' (2-D), one row per completed time step\n";
-  out << "# reference: chord c = " << F(so.chord) << " m, speed V = " << F(c.motion_2d.speed)
-      << " m/s, moment point x = " << F(so.moment_reference_x)
-      << " c on the chord line; time step " << F(dt) << " s\n";
-  out << "# axes: body x aft along the chord, z up; the airfoil flies along -X; alpha_deg = "
-         "alpha0 + theta(t), nose up positive; heave_m: the pivot's Z, up positive\n";
-  out << "# CL = F_Z / (q c), normal to the flight path, up; CD = F_X / (q c), along the flight "
-         "path, opposing the motion; Cm about the moment point over q c^2, nose up positive; "
-         "q = rho V^2 / 2; Vt_over_c = V t / c\n";
-  out << "# bound_circulation = mu_upper - mu_lower, wake_circulation = the sum of the wake "
-         "vortices, both about +y [m^2/s] (Kelvin: their sum is 0)\n";
-  out << "step,time_s,Vt_over_c,alpha_deg,heave_m,CL,CD,Cm,bound_circulation,wake_circulation\n";
+  WriteTableHead(
+      out, row, "history of case '" + c.name + "' (2-D), one row per completed time step",
+      kHistory2DColumns,
+      {"reference: chord c = " + F(so.chord) + " m, speed V = " + F(c.motion_2d.speed) +
+           " m/s, moment point x = " + F(so.moment_reference_x) + " c on the chord line; time step " +
+           F(dt) + " s",
+       "axes: body x aft along the chord, z up; the airfoil flies along -X; coefficients on "
+       "q = rho V^2 / 2 and c, per unit span"});
+}
+
+void WriteHistoryRow2D(std::ostream& out, CsvRow& row, double speed, double chord,
+                       const two_d::Step2DResult& r) {
+  using namespace columns;
+  row.Set(kStep, r.step);
+  row.Set(kTime, r.time);
+  row.Set(kVtOverC2D, speed * r.time / chord);
+  row.Set(kAlpha2D, r.alpha * kRadToDeg);
+  row.Set(kHeave, r.heave);
+  row.Set(kCL, r.cl);
+  row.Set(kCD, r.cd);
+  row.Set(kCm, r.cm);
+  row.Set(kBoundCirculation, r.bound_circulation);
+  row.Set(kWakeCirculation, r.wake_circulation);
+  row.Write(out);
 }
 
 RunSummary Run2D(const Case& c, const RunOptions& opt) {
@@ -372,9 +397,10 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
   CreateFolder(opt.out_dir);
   const OutputFolder folder(opt.out_dir, &s.files);
   folder.WriteCase(resolved);
-  auto history = folder.Open("history.csv");
+  auto history = folder.Open(output_files::kHistory);
   std::ostream& out = history->stream();
-  WriteHistoryHeader2D(out, c, dt);
+  CsvRow history_row(kHistory2DColumns);
+  WriteHistoryHeader2D(out, history_row, c, dt);
   out.flush();
 
   two_d::Step2DResult last;
@@ -387,9 +413,7 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
       s.message = sim->Summary().message;
       break;
     }
-    out << r.step << ',' << F(r.time) << ',' << F(speed * r.time / chord) << ','
-        << F(r.alpha * kRadToDeg) << ',' << F(r.heave) << ',' << F(r.cl) << ',' << F(r.cd) << ','
-        << F(r.cm) << ',' << F(r.bound_circulation) << ',' << F(r.wake_circulation) << '\n';
+    WriteHistoryRow2D(out, history_row, speed, chord, r);
     out.flush();
     last = std::move(r);
     any_step = true;
@@ -402,28 +426,36 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
   folder.Commit(history.get());
   if (any_step && s.termination == RunTermination::kCompleted) {
     // The last step's surface Cp (the 2-D counterpart of chordwise.csv) and wake vortices.
-    auto f = folder.Open("chordwise.csv");
+    auto f = folder.Open(output_files::kChordwise);
     std::ostream& cp = f->stream();
-    cp << "# upanel " << UPANEL_VERSION << " surface Cp of 2-D case '" << c.name
-       << "' at the last step; x_over_c: panel centre along the chord from the LE; Cp on V\n"
-       << "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n";
+    CsvRow cp_row(kChordwiseColumns);
+    WriteTableHead(cp, cp_row,
+                   "surface Cp of 2-D case '" + c.name +
+                       "' at the last step: component airfoil, station 0; x_over_c along the "
+                       "chord; Cp on V",
+                   kChordwiseColumns);
     const std::vector<Vec2>& centres = sim->PanelCentres();
     const size_t n = centres.size();
     for (size_t i = 0; i < n; ++i) {
       // Panels run in Selig order, upper TE -> LE -> lower TE.
-      cp << last.step << ',' << F(last.time) << ",airfoil,0,0," << (i < n / 2 ? "upper" : "lower")
-         << ',' << F(centres[i].x() / chord) << ',' << F(last.cp[i]) << '\n';
+      WriteChordwiseRow(cp, cp_row, last.step, last.time, "airfoil", 0.0, 0.0, i < n / 2,
+                        centres[i].x() / chord, last.cp[i]);
     }
     folder.Commit(f.get());
-    auto w = folder.Open("wake_vortices.csv");
+    auto w = folder.Open(output_files::kWakeVortices);
     std::ostream& wv = w->stream();
-    wv << "# upanel " << UPANEL_VERSION << " wake vortices of 2-D case '" << c.name
-       << "' at the last step, inertial axes, in shedding order (oldest first)\n"
-       << "x_m,z_m,circulation_m2_s\n";
+    CsvRow wake_row(kWakeVortexColumns);
+    WriteTableHead(wv, wake_row,
+                   "wake vortices of 2-D case '" + c.name +
+                       "' at the last step, inertial axes, in shedding order (oldest first)",
+                   kWakeVortexColumns);
     const std::vector<Vec2>& xv = sim->WakeVortices();
     const std::vector<double>& gv = sim->WakeCirculations();
     for (size_t i = 0; i < xv.size(); ++i) {
-      wv << F(xv[i].x()) << ',' << F(xv[i].y()) << ',' << F(i < gv.size() ? gv[i] : 0.0) << '\n';
+      wake_row.Set(columns::kWakeX, xv[i].x());
+      wake_row.Set(columns::kWakeZ, xv[i].y());
+      wake_row.Set(columns::kWakeVortexCirculation, i < gv.size() ? gv[i] : 0.0);
+      wake_row.Write(wv);
     }
     folder.Commit(w.get());
   }
@@ -432,12 +464,13 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
   s.max_linear_residual = ss.max_relative_residual;
   s.max_kelvin_residual = ss.max_kelvin_error;
   if (any_step) {
-    s.final_coefficients = {{"CL", last.cl},
-                            {"CD", last.cd},
-                            {"Cm", last.cm},
-                            {"alpha_deg", last.alpha * kRadToDeg},
-                            {"bound_circulation", last.bound_circulation},
-                            {"wake_circulation", last.wake_circulation}};
+    using namespace columns;
+    s.final_coefficients = {{kCL.name, last.cl},
+                            {kCD.name, last.cd},
+                            {kCm.name, last.cm},
+                            {kAlpha2D.name, last.alpha * kRadToDeg},
+                            {kBoundCirculation.name, last.bound_circulation},
+                            {kWakeCirculation.name, last.wake_circulation}};
   }
   s.wall_time = Since(start);
   FinishSummary(folder, &s, last.time, any_step);

@@ -17,17 +17,16 @@
 // included, also when the run ends on a non-physical state. I/O failures throw
 // std::runtime_error; the temporary files are then removed.
 //
-// Files (numbers %.10g, units in the column names, '#' lines are comments):
-//   history.csv (3-D)  step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,
-//                      phi_rate_deg_s,theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,
-//                      CD_wind,CY_wind,CX_body,CY_body,CZ_body,Cl_roll,Cm_pitch,Cn_yaw,
-//                      wake_panels,linear_residual,kelvin_residual, CL_wind[NAME] per component,
-//                      and revolutions when the motion has a rotation or coning law.
-//   history.csv (2-D)  step,time_s,Vt_over_c,alpha_deg,heave_m,CL,CD,Cm,bound_circulation,
-//                      wake_circulation
-//   sections.csv, sections_history.csv  step,time_s,component,span_station_m,chord_m,
-//                      local_speed_m_s,cl,cd,cm_c4,cl_ref
-//   chordwise.csv      step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp
+// Files: the names and every table's columns (name, unit, meaning) are the output schema,
+// output_schema.h; each table starts with '#' comment lines (the run, its reference values and
+// axes, then one line per column from the schema) and its header row. Numbers in the tables have
+// ten significant digits (%.10g); summary.json has full precision (json_text.h).
+//   history.csv        one row per completed step: kHistory3DColumns, then CL_wind[NAME] per
+//                      component and revolutions when the motion has a rotation or coning law;
+//                      2-D runs kHistory2DColumns
+//   sections.csv, sections_history.csv   kSectionColumns
+//   chordwise.csv      kChordwiseColumns (2-D: the airfoil's surface Cp)
+//   wake_vortices.csv  kWakeVortexColumns (2-D)
 #pragma once
 
 #include <functional>

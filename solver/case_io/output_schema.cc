@@ -1,0 +1,42 @@
+#include "solver/case_io/output_schema.h"
+
+namespace upanel {
+
+namespace {
+
+constexpr std::string_view kComponentCLPrefix = "CL_wind[";
+
+}  // namespace
+
+std::string ComponentCLColumn(const std::string& component) {
+  return std::string(kComponentCLPrefix) + component + "]";
+}
+
+bool IsComponentCLColumn(std::string_view name) {
+  return name.size() > kComponentCLPrefix.size() + 1 && name.starts_with(kComponentCLPrefix) &&
+         name.back() == ']';
+}
+
+const OutputColumn* FindOutputColumn(std::string_view name) {
+  if (IsComponentCLColumn(name)) return &columns::kComponentCL;
+  if (name == columns::kRevolutions.name) return &columns::kRevolutions;
+  for (std::span<const OutputColumn> table :
+       {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
+        std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),
+        std::span<const OutputColumn>(kWakeVortexColumns)}) {
+    for (const OutputColumn& c : table) {
+      if (name == c.name) return &c;
+    }
+  }
+  return nullptr;
+}
+
+void WriteColumnComments(std::ostream& out, std::span<const OutputColumn> columns) {
+  for (const OutputColumn& c : columns) {
+    out << "# " << c.name;
+    if (*c.unit != '\0') out << " [" << c.unit << "]";
+    out << ": " << c.meaning << '\n';
+  }
+}
+
+}  // namespace upanel
