@@ -32,7 +32,9 @@
 //           table: PATH (replaces speed, angles and every law)
 //   reference: area, chord, span, speed (derived), point ([0, 0, 0])
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
-//               core_radius (derived)}, far_field_factor (5), max_node_step_chords (1)
+//               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: the newest row's
+//               length as a fraction of one step's travel)}, far_field_factor (5),
+//               max_node_step_chords (1)
 //   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
 //            front|side), camera ([] or 6/9/10 numbers: position, focal point, up, angle_deg),
 //            image_size ([1024, 768]) -- the last three for the frames of `upanel run --images`
@@ -534,7 +536,7 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     const CaseNode w = n["wake"];
     w.RequireMap("a map of wake settings");
     if (three_d) {
-      w.CheckKeys({"rollup", "max_rows", "core_radius"});
+      w.CheckKeys({"rollup", "max_rows", "core_radius", "newest_row_fraction"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -545,6 +547,13 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     }
     s->core_radius = w.NumberOr("core_radius", 0.0, "a number >= 0 [m] (0 derives it)",
                                 NonNegative);
+    if (three_d) {
+      // The fallback is the solver's own default (CaseSimulation takes it from WakeOptions).
+      s->newest_row_fraction = w.NumberOr(
+          "newest_row_fraction", s->newest_row_fraction,
+          "a number in (0, 1] (the newest row's length in steps of travel)",
+          [](double v) { return v > 0.0 && v <= 1.0; });
+    }
   }
   if (three_d) {
     s->far_field_factor = n.NumberOr("far_field_factor", 5.0, "a number >= 1",
@@ -660,15 +669,9 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   ReadReference(root["reference"], true, &c->reference);
   ReadSimulation(root["simulation"], true, &c->simulation);
   bool has_wing = false;
-  double root_chord = 0.0;
-  for (const CaseComponent& comp : c->components) {
-    if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
-      if (!has_wing) root_chord = w->RootChord();
-      has_wing = true;
-    }
-  }
+  for (const CaseComponent& comp : c->components) has_wing |= std::holds_alternative<CaseWing>(comp);
   ReadOutputs(root["outputs"], has_wing, &c->outputs);
-  const double chord = c->reference.chord > 0.0 ? c->reference.chord : root_chord;
+  const double chord = c->FrequencyChord();
   ResolveFrequency(&c->motion.heave, c->motion.speed, chord, root["motion"]["heave"]);
   ResolveFrequency(&c->motion.pitch, c->motion.speed, chord, root["motion"]["pitch"]);
 
@@ -730,6 +733,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.wake.rollup = c->simulation.rollup;
   so.wake.max_rows = c->simulation.max_rows;
   so.wake.core_radius = c->simulation.core_radius;
+  so.wake.newest_row_fraction = c->simulation.newest_row_fraction;
   so.far_field_factor = c->simulation.far_field_factor;
   so.max_node_step_chords = c->simulation.max_node_step_chords;
   std::string error;
@@ -754,8 +758,8 @@ void Load2D(const Loader& L, const CaseNode& root, Case* c) {
   if (!outputs.missing() && !(outputs.IsMap() && outputs.Keys().empty())) {
     outputs.Fail("no outputs settings in 2-D (history.csv is always written)");
   }
-  ResolveFrequency(&c->motion.heave, c->motion.speed, geo.chord, root["motion"]["heave"]);
-  ResolveFrequency(&c->motion.pitch, c->motion.speed, geo.chord, root["motion"]["pitch"]);
+  ResolveFrequency(&c->motion.heave, c->motion.speed, c->FrequencyChord(), root["motion"]["heave"]);
+  ResolveFrequency(&c->motion.pitch, c->motion.speed, c->FrequencyChord(), root["motion"]["pitch"]);
 
   const int per_side = geo.panels / 2;
   if (!geo.airfoil.naca.empty()) {
@@ -850,6 +854,15 @@ std::vector<std::string> Case::ComponentNames() const {
 
 bool Case::RotationDominated() const {
   return mode == CaseMode::k3D && (motion.rotation.present || motion.coning);
+}
+
+double Case::FrequencyChord() const {
+  if (mode == CaseMode::k2D) return geometry_2d.chord;
+  if (reference.chord > 0.0) return reference.chord;
+  for (const CaseComponent& comp : components) {
+    if (const CaseWing* w = std::get_if<CaseWing>(&comp)) return w->RootChord();
+  }
+  return 0.0;
 }
 
 double Case::RevolutionRate() const {

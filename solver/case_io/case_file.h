@@ -129,6 +129,7 @@ struct CaseSimulation {
   bool rollup = true;
   int max_rows = 0;                  // 3-D
   double core_radius = 0.0;          // [m], 0 -> derived
+  double newest_row_fraction = WakeOptions().newest_row_fraction;  // 3-D, in (0, 1]
   double far_field_factor = 5.0;     // 3-D
   double max_node_step_chords = 1.0; // 3-D
 };
@@ -174,6 +175,10 @@ struct Case {
   // and the rate used to count them [rad/s].
   bool RotationDominated() const;
   double RevolutionRate() const;
+  // The chord reduced frequencies refer to (k = omega c / (2 V), V = motion.speed):
+  // reference.chord when given, else the first wing's root chord (3-D), the chord (2-D); 0 when
+  // there is none.
+  double FrequencyChord() const;
 };
 
 // Reads, overrides, validates and builds a case. `overrides` are "key.path=value" strings

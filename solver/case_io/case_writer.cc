@@ -1,9 +1,14 @@
 // WriteResolvedCase (declared in case_file.h): the case's specification as YAML, every key
-// present. Numbers are written in the shortest form that reads back to the same double
-// (std::to_chars), so a case written here loads to bit-identical solver inputs. Frequencies are
-// written as omega, since a reduced frequency refers to a chord that the resolved reference
-// values may have changed.
+// present, written with yaml-cpp's emitter so that any string (a file name with ':', '#', quotes,
+// leading spaces or non-ASCII letters) is quoted and escaped as YAML needs. Numbers are written in
+// the shortest form that reads back to the same double (std::to_chars; the emitter's own double
+// output rounds to a fixed precision), so a case written here loads to bit-identical solver
+// inputs. Frequencies are written as omega, since a reduced frequency refers to a chord that the
+// resolved reference values may have changed.
 #include <charconv>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 #include "solver/case_io/case_file.h"
 
@@ -11,201 +16,254 @@ namespace upanel {
 
 namespace {
 
+// A number as a plain scalar; to_chars never writes a form YAML would read as anything else.
 std::string Num(double v) {
   char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return ec == std::errc() ? std::string(buf, end) : std::string("0");
 }
 
-std::string Vec(const Vec3& v) {
-  std::string s(1, '[');
-  s += Num(v.x());
-  s += ", ";
-  s += Num(v.y());
-  s += ", ";
-  s += Num(v.z());
-  return s += ']';
-}
+// Writes `key: value` pairs into the map being emitted.
+class CaseEmitter {
+ public:
+  YAML::Emitter& out() { return out_; }
 
-std::string Quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') q += '\\';
-    q += ch;
+  CaseEmitter& Key(const char* key) {
+    out_ << YAML::Key << key << YAML::Value;
+    return *this;
   }
-  return q + "\"";
-}
+  void Number(const char* key, double v) { Key(key).out_ << Num(v); }
+  void Integer(const char* key, int v) { Key(key).out_ << v; }
+  void Bool(const char* key, bool v) { Key(key).out_ << v; }
+  void Text(const char* key, const std::string& v) { Key(key).out_ << v; }
+  void Numbers(const char* key, const double* v, size_t n) {
+    Key(key).out_ << YAML::Flow << YAML::BeginSeq;
+    for (size_t i = 0; i < n; ++i) out_ << Num(v[i]);
+    out_ << YAML::EndSeq;
+  }
+  void Vector(const char* key, const Vec3& v) { Numbers(key, v.data(), 3); }
+  void BeginMap(const char* key) { Key(key).out_ << YAML::BeginMap; }
+  void BeginFlowMap(const char* key) { Key(key).out_ << YAML::Flow << YAML::BeginMap; }
+  void EndMap() { out_ << YAML::EndMap; }
 
-std::string Bool(bool b) { return b ? "true" : "false"; }
+  void Airfoil(const char* key, const CaseAirfoil& a) {
+    if (a.naca.empty()) {
+      BeginFlowMap(key);
+      Text("file", a.file);
+      EndMap();
+    } else {
+      Text(key, "naca" + a.naca);
+    }
+  }
 
-std::string SpacingName(Spacing s) { return s == Spacing::kCosine ? "cosine" : "uniform"; }
+ private:
+  YAML::Emitter out_;
+};
 
-std::string AirfoilText(const CaseAirfoil& a) {
-  return a.naca.empty() ? "{file: " + Quoted(a.file) + "}" : "naca" + a.naca;
-}
+const char* SpacingName(Spacing s) { return s == Spacing::kCosine ? "cosine" : "uniform"; }
 
-void WriteOscillation(std::ostream& out, const char* key, const CaseOscillation& o, bool pitch) {
+void WriteOscillation(CaseEmitter& e, const char* key, const CaseOscillation& o, bool pitch) {
   if (!o.present) return;
-  out << "  " << key << ":\n";
+  e.BeginMap(key);
   if (pitch) {
-    out << "    mean_deg: " << Num(o.mean) << "\n";
-    out << "    amplitude_deg: " << Num(o.amplitude) << "\n";
+    e.Number("mean_deg", o.mean);
+    e.Number("amplitude_deg", o.amplitude);
   } else {
-    out << "    amplitude: " << Num(o.amplitude) << "\n";
+    e.Number("amplitude", o.amplitude);
   }
   if (o.omega > 0.0) {
-    out << "    omega: " << Num(o.omega);
-    if (o.from_reduced_frequency) out << "  # from reduced_frequency " << Num(o.reduced_frequency);
-    out << "\n";
-  }
-  out << "    phase_deg: " << Num(o.phase_deg) << "\n";
-}
-
-void WriteWing(std::ostream& out, const CaseWing& w) {
-  out << "  - wing:\n";
-  const std::string in = "      ";
-  out << in << "name: " << Quoted(w.name) << "\n";
-  if (w.use_sections) {
-    out << in << "sections:\n";
-    for (const CaseWingSection& s : w.sections) {
-      out << in << "  - {le: " << Vec(s.leading_edge) << ", chord: " << Num(s.chord)
-          << ", twist_deg: " << Num(s.twist_deg) << ", airfoil: " << AirfoilText(s.airfoil)
-          << "}\n";
+    e.Number("omega", o.omega);
+    if (o.from_reduced_frequency) {
+      e.out() << YAML::Comment("from reduced_frequency " + Num(o.reduced_frequency));
     }
-  } else {
-    out << in << "airfoil: " << AirfoilText(w.airfoil) << "\n";
-    out << in << "span: " << Num(w.span) << "\n";
-    out << in << "root_chord: " << Num(w.root_chord) << "\n";
-    out << in << "taper: " << Num(w.taper) << "\n";
-    out << in << "sweep_deg: " << Num(w.sweep_deg) << "\n";
-    out << in << "dihedral_deg: " << Num(w.dihedral_deg) << "\n";
-    out << in << "twist_deg: " << Num(w.twist_deg) << "\n";
   }
-  out << in << "incidence_deg: " << Num(w.incidence_deg) << "\n";
-  out << in << "position: " << Vec(w.position) << "\n";
-  out << in << "mirror: " << Bool(w.mirror) << "\n";
-  out << in << "chordwise_panels: " << w.chordwise_panels << "\n";
-  out << in << "spanwise_panels: " << w.spanwise_panels << "\n";
-  out << in << "chordwise_spacing: " << SpacingName(w.chordwise_spacing) << "\n";
-  out << in << "spanwise_spacing: " << SpacingName(w.spanwise_spacing) << "\n";
+  e.Number("phase_deg", o.phase_deg);
+  e.EndMap();
 }
 
-void WriteBody(std::ostream& out, const CaseBody& b) {
-  out << "  - body:\n";
-  const std::string in = "      ";
-  out << in << "name: " << Quoted(b.name) << "\n";
+void WriteWing(CaseEmitter& e, const CaseWing& w) {
+  e.BeginMap("wing");
+  e.Text("name", w.name);
+  if (w.use_sections) {
+    e.Key("sections").out() << YAML::BeginSeq;
+    for (const CaseWingSection& s : w.sections) {
+      e.out() << YAML::Flow << YAML::BeginMap;
+      e.Vector("le", s.leading_edge);
+      e.Number("chord", s.chord);
+      e.Number("twist_deg", s.twist_deg);
+      e.Airfoil("airfoil", s.airfoil);
+      e.EndMap();
+    }
+    e.out() << YAML::EndSeq;
+  } else {
+    e.Airfoil("airfoil", w.airfoil);
+    e.Number("span", w.span);
+    e.Number("root_chord", w.root_chord);
+    e.Number("taper", w.taper);
+    e.Number("sweep_deg", w.sweep_deg);
+    e.Number("dihedral_deg", w.dihedral_deg);
+    e.Number("twist_deg", w.twist_deg);
+  }
+  e.Number("incidence_deg", w.incidence_deg);
+  e.Vector("position", w.position);
+  e.Bool("mirror", w.mirror);
+  e.Integer("chordwise_panels", w.chordwise_panels);
+  e.Integer("spanwise_panels", w.spanwise_panels);
+  e.Text("chordwise_spacing", SpacingName(w.chordwise_spacing));
+  e.Text("spanwise_spacing", SpacingName(w.spanwise_spacing));
+  e.EndMap();
+}
+
+void WriteBody(CaseEmitter& e, const CaseBody& b) {
+  e.BeginMap("body");
+  e.Text("name", b.name);
   switch (b.shape) {
     case CaseBody::Shape::kProfile:
-      out << in << "profile: [";
-      for (size_t i = 0; i < b.profile.size(); ++i) {
-        out << (i ? ", " : "") << "[" << Num(b.profile[i].x()) << ", " << Num(b.profile[i].y())
-            << "]";
+      e.Key("profile").out() << YAML::Flow << YAML::BeginSeq;
+      for (const Vec2& p : b.profile) {
+        e.out() << YAML::Flow << YAML::BeginSeq << Num(p.x()) << Num(p.y()) << YAML::EndSeq;
       }
-      out << "]\n";
+      e.out() << YAML::EndSeq;
       break;
     case CaseBody::Shape::kEllipsoid:
-      out << in << "ellipsoid: {a: " << Num(b.semi_axis_x) << ", b: " << Num(b.semi_axis_r)
-          << "}\n";
+      e.BeginFlowMap("ellipsoid");
+      e.Number("a", b.semi_axis_x);
+      e.Number("b", b.semi_axis_r);
+      e.EndMap();
       break;
     case CaseBody::Shape::kSphere:
-      out << in << "sphere: {radius: " << Num(b.radius) << "}\n";
+      e.BeginFlowMap("sphere");
+      e.Number("radius", b.radius);
+      e.EndMap();
       break;
   }
-  out << in << "position: " << Vec(b.position) << "\n";
-  out << in << "axial_panels: " << b.axial_panels << "\n";
-  out << in << "circumferential_panels: " << b.circumferential_panels << "\n";
+  e.Vector("position", b.position);
+  e.Integer("axial_panels", b.axial_panels);
+  e.Integer("circumferential_panels", b.circumferential_panels);
+  e.EndMap();
+}
+
+// 2-D runs have no wake rows to limit or shape and no far field.
+void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
+  e.BeginMap("simulation");
+  e.Integer("steps", s.steps);
+  e.Number("time_step", s.time_step);
+  e.BeginMap("wake");
+  e.Bool("rollup", s.rollup);
+  if (three_d) e.Integer("max_rows", s.max_rows);
+  e.Number("core_radius", s.core_radius);
+  if (three_d) e.Number("newest_row_fraction", s.newest_row_fraction);
+  e.EndMap();
+  if (three_d) {
+    e.Number("far_field_factor", s.far_field_factor);
+    e.Number("max_node_step_chords", s.max_node_step_chords);
+  }
+  e.EndMap();
+}
+
+void Write2D(CaseEmitter& e, const Case& c) {
+  const CaseGeometry2D& g = c.geometry_2d;
+  const CaseMotion& m = c.motion;
+  e.Text("mode", "2d");
+  e.BeginMap("geometry");
+  e.Airfoil("airfoil", g.airfoil);
+  e.Integer("panels", g.panels);
+  e.Number("chord", g.chord);
+  e.EndMap();
+  e.BeginMap("motion");
+  e.Number("speed", m.speed);
+  e.Number("alpha_deg", m.alpha_deg);
+  e.Number("pivot_x", m.pivot_x);
+  WriteOscillation(e, "heave", m.heave, false);
+  WriteOscillation(e, "pitch", m.pitch, true);
+  e.EndMap();
+  e.BeginMap("reference");
+  e.Number("point_x", c.reference.point_x);
+  e.EndMap();
+  WriteSimulation(e, c.simulation, false);
+}
+
+void Write3D(CaseEmitter& e, const Case& c) {
+  const CaseMotion& m = c.motion;
+  e.Text("mode", "3d");
+  e.Key("geometry").out() << YAML::BeginSeq;
+  for (const CaseComponent& comp : c.components) {
+    e.out() << YAML::BeginMap;
+    if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
+      WriteWing(e, *w);
+    } else {
+      WriteBody(e, std::get<CaseBody>(comp));
+    }
+    e.EndMap();
+  }
+  e.out() << YAML::EndSeq;
+  e.BeginMap("motion");
+  if (!m.table.empty()) {
+    e.Text("table", m.table);
+  } else {
+    e.Number("speed", m.speed);
+    e.Number("alpha_deg", m.alpha_deg);
+    e.Number("beta_deg", m.beta_deg);
+  }
+  e.Vector("pivot", m.pivot);
+  e.Vector("freestream", m.freestream);
+  WriteOscillation(e, "heave", m.heave, false);
+  WriteOscillation(e, "pitch", m.pitch, true);
+  if (m.rotation.present) {
+    e.BeginFlowMap("rotation");
+    if (m.rotation.from_rpm) {
+      e.Number("rpm", m.rotation.rpm);
+      e.Text("axis", std::string(1, m.rotation.axis));
+    } else {
+      e.Vector("rates_deg_s", m.rotation.rates_deg_s);
+    }
+    e.EndMap();
+  }
+  if (m.coning) {
+    e.BeginFlowMap("coning");
+    e.Number("rate_deg_s", m.coning_rate_deg_s);
+    e.EndMap();
+  }
+  e.EndMap();
+  const CaseReference& r = c.reference;
+  e.BeginMap("reference");
+  e.Number("area", r.area);
+  e.Number("chord", r.chord);
+  e.Number("span", r.span);
+  e.Number("speed", r.speed);
+  e.Vector("point", r.point);
+  e.EndMap();
+  WriteSimulation(e, c.simulation, true);
+  const CaseOutputs& o = c.outputs;
+  e.BeginMap("outputs");
+  e.Bool("sections", o.sections);
+  e.Numbers("chordwise_stations", o.chordwise_stations.data(), o.chordwise_stations.size());
+  e.Integer("sections_every", o.sections_every);
+  e.Text("view", o.view);
+  e.Numbers("camera", o.camera.data(), o.camera.size());
+  e.Key("image_size").out() << YAML::Flow << YAML::BeginSeq << o.image_width << o.image_height
+                            << YAML::EndSeq;
+  e.EndMap();
 }
 
 }  // namespace
 
 void WriteResolvedCase(const Case& c, std::ostream& out) {
-  out << "# Resolved by upanel " << UPANEL_VERSION
-      << ": every setting written out, derived values included.\n";
-  out << "name: " << Quoted(c.name) << "\n";
-  const CaseMotion& m = c.motion;
-  const CaseSimulation& s = c.simulation;
+  CaseEmitter e;
+  e.out() << YAML::Comment(std::string("Resolved by upanel ") + UPANEL_VERSION +
+                           ": every setting written out, derived values included.");
+  e.out() << YAML::BeginMap;
+  e.Text("name", c.name);
   if (c.mode == CaseMode::k2D) {
-    const CaseGeometry2D& g = c.geometry_2d;
-    out << "mode: 2d\n";
-    out << "geometry:\n";
-    out << "  airfoil: " << AirfoilText(g.airfoil) << "\n";
-    out << "  panels: " << g.panels << "\n";
-    out << "  chord: " << Num(g.chord) << "\n";
-    out << "motion:\n";
-    out << "  speed: " << Num(m.speed) << "\n";
-    out << "  alpha_deg: " << Num(m.alpha_deg) << "\n";
-    out << "  pivot_x: " << Num(m.pivot_x) << "\n";
-    WriteOscillation(out, "heave", m.heave, false);
-    WriteOscillation(out, "pitch", m.pitch, true);
-    out << "reference:\n";
-    out << "  point_x: " << Num(c.reference.point_x) << "\n";
-    out << "simulation:\n";
-    out << "  steps: " << s.steps << "\n";
-    out << "  time_step: " << Num(s.time_step) << "\n";
-    out << "  wake:\n";
-    out << "    rollup: " << Bool(s.rollup) << "\n";
-    out << "    core_radius: " << Num(s.core_radius) << "\n";
-    return;
-  }
-  out << "mode: 3d\n";
-  out << "geometry:\n";
-  for (const CaseComponent& comp : c.components) {
-    if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
-      WriteWing(out, *w);
-    } else {
-      WriteBody(out, std::get<CaseBody>(comp));
-    }
-  }
-  out << "motion:\n";
-  if (!m.table.empty()) {
-    out << "  table: " << Quoted(m.table) << "\n";
+    Write2D(e, c);
   } else {
-    out << "  speed: " << Num(m.speed) << "\n";
-    out << "  alpha_deg: " << Num(m.alpha_deg) << "\n";
-    out << "  beta_deg: " << Num(m.beta_deg) << "\n";
+    Write3D(e, c);
   }
-  out << "  pivot: " << Vec(m.pivot) << "\n";
-  out << "  freestream: " << Vec(m.freestream) << "\n";
-  WriteOscillation(out, "heave", m.heave, false);
-  WriteOscillation(out, "pitch", m.pitch, true);
-  if (m.rotation.present) {
-    if (m.rotation.from_rpm) {
-      out << "  rotation: {rpm: " << Num(m.rotation.rpm) << ", axis: " << m.rotation.axis << "}\n";
-    } else {
-      out << "  rotation: {rates_deg_s: " << Vec(m.rotation.rates_deg_s) << "}\n";
-    }
+  e.EndMap();
+  if (!e.out().good()) {
+    throw std::logic_error("WriteResolvedCase: unbalanced YAML: " + e.out().GetLastError());
   }
-  if (m.coning) out << "  coning: {rate_deg_s: " << Num(m.coning_rate_deg_s) << "}\n";
-  const CaseReference& r = c.reference;
-  out << "reference:\n";
-  out << "  area: " << Num(r.area) << "\n";
-  out << "  chord: " << Num(r.chord) << "\n";
-  out << "  span: " << Num(r.span) << "\n";
-  out << "  speed: " << Num(r.speed) << "\n";
-  out << "  point: " << Vec(r.point) << "\n";
-  out << "simulation:\n";
-  out << "  steps: " << s.steps << "\n";
-  out << "  time_step: " << Num(s.time_step) << "\n";
-  out << "  wake:\n";
-  out << "    rollup: " << Bool(s.rollup) << "\n";
-  out << "    max_rows: " << s.max_rows << "\n";
-  out << "    core_radius: " << Num(s.core_radius) << "\n";
-  out << "  far_field_factor: " << Num(s.far_field_factor) << "\n";
-  out << "  max_node_step_chords: " << Num(s.max_node_step_chords) << "\n";
-  const CaseOutputs& o = c.outputs;
-  out << "outputs:\n";
-  out << "  sections: " << Bool(o.sections) << "\n";
-  out << "  chordwise_stations: [";
-  for (size_t i = 0; i < o.chordwise_stations.size(); ++i) {
-    out << (i ? ", " : "") << Num(o.chordwise_stations[i]);
-  }
-  out << "]\n";
-  out << "  sections_every: " << o.sections_every << "\n";
-  out << "  view: " << o.view << "\n";
-  out << "  camera: [";
-  for (size_t i = 0; i < o.camera.size(); ++i) out << (i ? ", " : "") << Num(o.camera[i]);
-  out << "]\n";
-  out << "  image_size: [" << o.image_width << ", " << o.image_height << "]\n";
+  out << e.out().c_str() << '\n';
 }
 
 }  // namespace upanel

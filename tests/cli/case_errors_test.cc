@@ -141,6 +141,19 @@ std::vector<Malformed> MalformedCases() {
             "  - wing:\n      sections: [{le: [0, 0, 0], chord: 1}, {le: [0, 3, 0], chord: 1}]\n"),
        ":6:13: geometry.0.wing.span: expected either sections or the planform keys (span, "
        "root_chord, taper, sweep_deg, dihedral_deg, twist_deg), got both"},
+      // simulation.wake.newest_row_fraction lies in (0, 1]: zero, beyond one and text are refused.
+      {"NewestRowFractionZeroIsRejected",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    newest_row_fraction: 0\n"),
+       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
+       "length in steps of travel), got 0"},
+      {"NewestRowFractionAboveOneIsRejected",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake: {rollup: true, newest_row_fraction: 1.5}\n"),
+       ":14:45: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
+       "length in steps of travel), got 1.5"},
+      {"NewestRowFractionMustBeANumber",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    newest_row_fraction: half\n"),
+       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
+       "length in steps of travel), got 'half'"},
       {"TwoDimensionalPanelsMustBeEven", Edit(kValid2D, "panels: 40", "panels: 41"),
        ":5:11: geometry.panels: expected an even integer >= 4, got 41"},
       {"TwoDimensionalMotionHasNoPivotVector",
