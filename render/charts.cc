@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
@@ -196,7 +198,12 @@ bool WriteChartPng(const ChartSpec& spec, const std::string& path, ChartLayout* 
 bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
                         const std::string& y_column, ReferenceCurve* curve, std::string* error) {
   CsvTable table;
-  if (!CsvTable::Read(path, &table, error)) return false;
+  try {
+    table = CsvTable::Read(path);
+  } catch (const CsvError& e) {
+    if (error) *error = e.what();
+    return false;
+  }
   if (!table.Has(x_column) || !table.Has(y_column)) {
     if (error) *error = path + ": needs columns " + x_column + " and " + y_column;
     return false;
@@ -214,37 +221,12 @@ bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
   return true;
 }
 
-std::string ColumnTitle(const std::string& column) {
-  static const std::map<std::string, std::string> known = {
-      {"Vt_over_c", "V t / c [-]"},
-      {"time_s", "t [s]"},
-      {"revolutions", "revolutions [-]"},
-      {"phase_deg", "phase [deg]"},
-      {"alpha_deg", "\u03b1 [deg]"},
-      {"beta_deg", "\u03b2 [deg]"},
-      {"theta_deg", "\u03b8 [deg]"},
-      {"phi_deg", "\u03c6 [deg]"},
-      {"psi_deg", "\u03c8 [deg]"},
-      {"CL_wind", "CL, wind axes [-]"},
-      {"CD_wind", "CD, wind axes [-]"},
-      {"CY_wind", "CY, wind axes [-]"},
-      {"Cl_roll", "Cl, roll (right wing down +) [-]"},
-      {"Cm_pitch", "Cm, pitch (nose up +) [-]"},
-      {"Cn_yaw", "Cn, yaw (nose right +) [-]"},
-      {"CL", "CL [-]"},
-      {"CD", "CD [-]"},
-      {"Cm", "Cm (nose up +) [-]"},
-      {"cl", "section cl [-]"},
-      {"cd", "section cd [-]"},
-      {"cm_c4", "section cm about c/4 [-]"},
-      {"cl_ref", "section lift on V_ref, L' / (q_ref c) [-]"},
-      {"span_station_m", "span station [m]"},
-      {"x_over_c", "x / c [-]"},
-      {"cp", "Cp [-]"},
-      {"heave_m", "heave [m]"},
-  };
-  if (auto it = known.find(column); it != known.end()) return it->second;
-  // Unit suffixes, longest first.
+namespace {
+
+// A column name without its unit suffix, '_' read as a space: "psi_rate_deg_s" -> "psi rate",
+// and the unit the suffix names ("deg/s"), or "" when it names none.
+std::pair<std::string, std::string> SplitUnitSuffix(const std::string& column) {
+  // Longest first, so that "_deg_s" is not read as "_s".
   static const std::vector<std::pair<std::string, std::string>> units = {
       {"_deg_s", "deg/s"}, {"_m2_s", "m\u00b2/s"}, {"_m_s", "m/s"}, {"_deg", "deg"},
       {"_rad", "rad"},     {"_m", "m"},             {"_s", "s"}};
@@ -258,7 +240,44 @@ std::string ColumnTitle(const std::string& column) {
     }
   }
   std::replace(name.begin(), name.end(), '_', ' ');
-  return unit.empty() ? name : name + " [" + unit + "]";
+  return {name, unit};
+}
+
+}  // namespace
+
+std::string ColumnTitle(const std::string& column) {
+  // Labels where the column name is not readable as it stands; the units are the schema's.
+  using namespace columns;
+  static const std::map<std::string, std::string> labels = {
+      {kVtOverC.name, "V t / c"},
+      {kTime.name, "t"},
+      {kAlpha.name, "\u03b1"},
+      {kBeta.name, "\u03b2"},
+      {kTheta.name, "\u03b8"},
+      {kPhi.name, "\u03c6"},
+      {kPsi.name, "\u03c8"},
+      {kCLWind.name, "CL, wind axes"},
+      {kCDWind.name, "CD, wind axes"},
+      {kCYWind.name, "CY, wind axes"},
+      {kClRoll.name, "Cl, roll (right wing down +)"},
+      {kCmPitch.name, "Cm, pitch (nose up +)"},
+      {kCnYaw.name, "Cn, yaw (nose right +)"},
+      {kCm.name, "Cm (nose up +)"},
+      {kSectionCl.name, "section cl"},
+      {kSectionCd.name, "section cd"},
+      {kSectionCm.name, "section cm about c/4"},
+      {kSectionClRef.name, "section lift on V_ref, L' / (q_ref c)"},
+      {kXOverC.name, "x / c"},
+      {kCp.name, "Cp"},
+      {kHeave.name, "heave"},
+  };
+  const auto [readable, suffix_unit] = SplitUnitSuffix(column);
+  const OutputColumn* known = FindOutputColumn(column);
+  if (known == nullptr || *known->unit == '\0') {
+    return suffix_unit.empty() ? readable : readable + " [" + suffix_unit + "]";
+  }
+  const auto it = labels.find(column);
+  return (it != labels.end() ? it->second : readable) + " [" + known->unit + "]";
 }
 
 namespace {
@@ -276,8 +295,9 @@ void AddReferences(const std::vector<ReferenceCurve>& references, ChartSpec* spe
 
 // The rows of the table's last step (tables that hold several steps, e.g. sections_history).
 CsvTable LastStep(const CsvTable& table) {
-  if (!table.Has("step") || table.rows() == 0) return table;
-  return table.Where("step", table.Text(table.rows() - 1, table.Find("step")));
+  const std::string step = columns::kStep.name;
+  if (!table.Has(step) || table.rows() == 0) return table;
+  return table.Where(step, table.Text(table.rows() - 1, table.Find(step)));
 }
 
 }  // namespace
@@ -308,7 +328,7 @@ ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficien
   spec.options.x_title = ColumnTitle(alpha_column);
   spec.options.y_title = ColumnTitle(coefficient);
   spec.options.title = coefficient + " hysteresis loop";
-  const std::vector<double> t = history.Numbers("time_s");
+  const std::vector<double> t = history.Numbers(columns::kTime.name);
   const std::vector<double> a = history.Numbers(alpha_column);
   const std::vector<double> c = history.Numbers(coefficient);
   ChartSeries s;
@@ -325,20 +345,21 @@ ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficien
 
 ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quantity,
                                const std::vector<ReferenceCurve>& references) {
+  using namespace columns;
   ChartSpec spec;
-  spec.options.x_title = ColumnTitle("span_station_m");
+  spec.options.x_title = ColumnTitle(kSpanStation.name);
   spec.options.y_title = ColumnTitle(quantity);
   const CsvTable last = LastStep(sections);
   spec.options.title = "spanwise loading";
-  if (last.Has("time_s") && last.rows() > 0)
-    spec.options.title += " at t = " + last.Text(0, last.Find("time_s")) + " s";
+  if (last.Has(kTime.name) && last.rows() > 0)
+    spec.options.title += " at t = " + last.Text(0, last.Find(kTime.name)) + " s";
   const std::vector<std::string> components =
-      last.Has("component") ? last.Distinct("component") : std::vector<std::string>{""};
+      last.Has(kComponent.name) ? last.Distinct(kComponent.name) : std::vector<std::string>{""};
   for (const std::string& comp : components) {
-    const CsvTable part = comp.empty() ? last : last.Where("component", comp);
+    const CsvTable part = comp.empty() ? last : last.Where(kComponent.name, comp);
     ChartSeries s;
     s.label = quantity + (comp.empty() ? "" : ", component " + comp) + " (upanel)";
-    s.x = part.Numbers("span_station_m");
+    s.x = part.Numbers(kSpanStation.name);
     s.y = part.Numbers(quantity);
     s.style = ChartSeries::Style::kLineAndMarkers;
     s.marker_size = 6.0;
@@ -350,28 +371,29 @@ ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quan
 
 ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
                            const std::vector<ReferenceCurve>& references) {
+  using namespace columns;
   ChartSpec spec;
-  spec.options.x_title = ColumnTitle("x_over_c");
+  spec.options.x_title = ColumnTitle(kXOverC.name);
   spec.options.y_title = "\u2212Cp [-]";
   const CsvTable last = LastStep(chordwise);
   // The station asked for that is nearest.
   std::string station;
   double best = std::numeric_limits<double>::infinity();
-  for (const std::string& v : last.Distinct("station_m")) {
+  for (const std::string& v : last.Distinct(kStation.name)) {
     const double d = std::abs(std::strtod(v.c_str(), nullptr) - station_m);
     if (d < best) {
       best = d;
       station = v;
     }
   }
-  const CsvTable at = station.empty() ? last : last.Where("station_m", station);
+  const CsvTable at = station.empty() ? last : last.Where(kStation.name, station);
   spec.options.title = "chordwise pressure at station " + (station.empty() ? "?" : station) + " m";
   for (const char* surface : {"upper", "lower"}) {
-    const CsvTable side = at.Where("surface", surface);
+    const CsvTable side = at.Where(kSurface.name, surface);
     ChartSeries s;
     s.label = std::string(surface) + " surface (upanel)";
-    s.x = side.Numbers("x_over_c");
-    for (double cp : side.Numbers("cp")) s.y.push_back(-cp);
+    s.x = side.Numbers(kXOverC.name);
+    for (double cp : side.Numbers(kCp.name)) s.y.push_back(-cp);
     s.style = ChartSeries::Style::kLineAndMarkers;
     s.marker_size = 6.0;
     spec.series.push_back(std::move(s));

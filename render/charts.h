@@ -17,8 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "render/csv_table.h"
 #include "render/image.h"
+#include "solver/case_io/csv_table.h"
+#include "solver/case_io/output_schema.h"
 
 namespace upanel::render {
 
@@ -98,9 +99,11 @@ struct ReferenceCurve {
 bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
                         const std::string& y_column, ReferenceCurve* curve, std::string* error);
 
-// An axis title with units for an upanel column name: "alpha_deg" -> "α [deg]",
-// "Vt_over_c" -> "V t / c [-]", "CL_wind" -> "CL, wind axes [-]", "span_station_m" ->
-// "span station [m]"; unknown names get their unit suffix turned into brackets.
+// An axis title with units for a column name. Columns of upanel's tables take their unit from the
+// output schema (output_schema.h) and a label from render's list or their name: "alpha_deg" ->
+// "α [deg]", "Vt_over_c" -> "V t / c [-]", "CL_wind" -> "CL, wind axes [-]", "span_station_m" ->
+// "span station [m]"; other names (reference data, fit tables) get their unit suffix turned into
+// brackets ("phase_deg" -> "phase [deg]").
 std::string ColumnTitle(const std::string& column);
 
 // y_columns against x_column, one line each; `references` as markers.
@@ -112,10 +115,11 @@ ChartSpec HistoryChart(const CsvTable& history, const std::string& x_column,
 ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficient,
                           const std::vector<ReferenceCurve>& references = {},
                           double from_time = -std::numeric_limits<double>::infinity(),
-                          const std::string& alpha_column = "alpha_deg");
+                          const std::string& alpha_column = columns::kAlpha.name);
 // `quantity` ("cl", "cd", "cm_c4", "cl_ref") against span_station_m, one line per component,
 // of the table's last step.
-ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quantity = "cl",
+ChartSpec SpanwiseLoadingChart(const CsvTable& sections,
+                               const std::string& quantity = columns::kSectionCl.name,
                                const std::vector<ReferenceCurve>& references = {});
 // -Cp against x/c at the station nearest `station_m` (chordwise.csv's station_m), of the last
 // step: the upper and the lower surface as two lines.

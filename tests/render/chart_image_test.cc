@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "render/charts.h"
-#include "render/csv_table.h"
+#include "solver/case_io/csv_table.h"
 #include "tests/render/render_test_support.h"
 
 namespace upanel::render {
@@ -148,14 +149,13 @@ TEST(ChartImage, ColumnTitlesCarryUnits) {
 }
 
 TEST(ChartImage, FigureBuildersMakeTheRightSeries) {
-  CsvTable history;
+  std::istringstream history_text(
+      "# a pitching run\n"
+      "step,time_s,Vt_over_c,alpha_deg,CL_wind,Cm_pitch\n"
+      "1,0.1,1,0,0.0,0.0\n2,0.2,2,5,0.5,-0.01\n3,0.3,3,10,1.0,-0.02\n"
+      "4,0.4,4,5,0.6,-0.01\n");
+  const CsvTable history = CsvTable::Parse(history_text, "history.csv");
   std::string error;
-  ASSERT_TRUE(CsvTable::Parse("# a pitching run\n"
-                              "step,time_s,Vt_over_c,alpha_deg,CL_wind,Cm_pitch\n"
-                              "1,0.1,1,0,0.0,0.0\n2,0.2,2,5,0.5,-0.01\n3,0.3,3,10,1.0,-0.02\n"
-                              "4,0.4,4,5,0.6,-0.01\n",
-                              "history.csv", &history, &error))
-      << error;
   ReferenceCurve ref{"Theodorsen", {0, 10}, {0, 1.1}};
   const ChartSpec h = HistoryChart(history, "Vt_over_c", {"CL_wind"}, {ref});
   ASSERT_EQ(h.series.size(), 2u);
@@ -167,12 +167,11 @@ TEST(ChartImage, FigureBuildersMakeTheRightSeries) {
   EXPECT_EQ(loop.series[0].x, (std::vector<double>{10, 5}));  // rows with t >= 0.25 s
   EXPECT_EQ(loop.options.x_title, "\u03b1 [deg]");
 
-  CsvTable chordwise;
-  ASSERT_TRUE(CsvTable::Parse("step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n"
-                              "9,1,0,0.5,0.45,lower,0.5,0.2\n9,1,0,0.5,0.45,upper,0.5,-0.8\n"
-                              "9,1,0,1.5,1.45,upper,0.5,-0.6\n",
-                              "chordwise.csv", &chordwise, &error))
-      << error;
+  std::istringstream chordwise_text(
+      "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n"
+      "9,1,0,0.5,0.45,lower,0.5,0.2\n9,1,0,0.5,0.45,upper,0.5,-0.8\n"
+      "9,1,0,1.5,1.45,upper,0.5,-0.6\n");
+  const CsvTable chordwise = CsvTable::Parse(chordwise_text, "chordwise.csv");
   const ChartSpec cp = ChordwiseCpChart(chordwise, 0.4);
   ASSERT_GE(cp.series.size(), 2u);
   EXPECT_EQ(cp.series[0].y, std::vector<double>{0.8});   // upper, -Cp

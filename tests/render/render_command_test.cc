@@ -17,6 +17,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A case file the solver's loader accepts (render reads a run's case.yaml with LoadCase), with
+// `outputs` appended.
+std::string TinyWingCase(const std::string& outputs = "") {
+  return "name: tiny_wing\n"
+         "geometry:\n"
+         "  - wing: {airfoil: naca0012, span: 4, root_chord: 1, chordwise_panels: 4, spanwise_panels: 2}\n"
+         "motion: {speed: 10, alpha_deg: 8}\n"
+         "simulation: {steps: 4}\n" +
+         outputs;
+}
+
 // A run folder as `upanel run --vtk --images` leaves it, from a tiny wing run.
 fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report) {
   const fs::path dir = render::testing::FreshDirectory(name);
@@ -48,7 +59,7 @@ fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report
   c << "step,time_s,component,station_m,strip_station_m,surface,x_over_c,cp\n"
     << "4,0.1,0,0.5,0.5,upper,0.1,-1.2\n4,0.1,0,0.5,0.5,upper,0.5,-0.4\n"
     << "4,0.1,0,0.5,0.5,lower,0.1,0.3\n4,0.1,0,0.5,0.5,lower,0.5,0.1\n";
-  std::ofstream(dir / "case.yaml") << "name: tiny_wing\nmotion:\n  name: not this\n";
+  std::ofstream(dir / "case.yaml") << TinyWingCase();
   return dir;
 }
 
@@ -131,8 +142,8 @@ TEST(RenderCommand, PlotsEachFitWithItsDataAndGathersAGalleryPage) {
 TEST(RenderCommand, TakesTheViewAndSizeFromTheRunsCaseUnlessTold) {
   std::vector<std::string> report;
   const fs::path dir = MakeRunFolder("render_command_case_view", &report);
-  std::ofstream(dir / "case.yaml") << "name: tiny_wing\noutputs:\n  view: top\n  camera: []\n"
-                                   << "  image_size: [400, 300]\n";
+  std::ofstream(dir / "case.yaml")
+      << TinyWingCase("outputs:\n  view: top\n  camera: []\n  image_size: [400, 300]\n");
   RenderCommandOptions o;
   o.run_dir = dir.string();
   ASSERT_EQ(RenderCommand(o), 0);
@@ -146,6 +157,21 @@ TEST(RenderCommand, TakesTheViewAndSizeFromTheRunsCaseUnlessTold) {
   ASSERT_EQ(RenderCommand(o), 0);
   ASSERT_TRUE(render::ReadPng((dir / "figures" / "cp_side.png").string(), &image, &error)) << error;
   EXPECT_EQ(image.width, 320);
+}
+
+TEST(RenderCommand, ACaseFileTheLoaderRefusesIsAnErrorWithItsPosition) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_bad_case", &report);
+  std::ofstream(dir / "case.yaml") << TinyWingCase("outputs:\n  view: diagonal\n");
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RenderCommand(o), 1);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("case.yaml:7:9: outputs.view: expected one of iso, top, front, side, got "
+                     "'diagonal'"),
+            std::string::npos)
+      << err;
 }
 
 TEST(RenderCommand, AFolderWithoutHistoryIsAnError) {

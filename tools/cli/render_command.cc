@@ -1,25 +1,25 @@
 #include "tools/cli/render_command.h"
 
-#include <yaml-cpp/yaml.h>
-
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
 #include "render/charts.h"
-#include "render/csv_table.h"
 #include "render/gallery_index.h"
 #include "render/image_sequence.h"
 #include "render/vtk_export.h"
+#include "solver/case_io/case_file.h"
+#include "solver/case_io/csv_table.h"
+#include "solver/case_io/output_schema.h"
 
 namespace upanel {
 
 namespace fs = std::filesystem;
+namespace schema = columns;
 
 namespace {
 
@@ -32,49 +32,60 @@ bool ParseRange(const std::string& text, double* lo, double* hi) {
   return std::sscanf(text.c_str(), "%lf,%lf%c", lo, hi, &extra) == 2 && *hi > *lo;
 }
 
-// The case name from DIR/case.yaml's top-level "name:" line; the folder name without one.
-std::string CaseName(const fs::path& dir) {
-  std::ifstream in(dir / "case.yaml");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("name:", 0) != 0) continue;
-    std::string v = line.substr(5);
-    const auto b = v.find_first_not_of(" \t\"'");
-    const auto e = v.find_last_not_of(" \t\r\"'");
-    if (b != std::string::npos) return v.substr(b, e - b + 1);
-  }
-  return fs::absolute(dir).lexically_normal().filename().string();
+// A run folder's case.yaml, read by the solver's case loader like any case file: nullopt for a
+// folder without one (a bare history, a folder of fit tables); a case it refuses throws
+// CaseError with the loader's FILE:LINE:COLUMN message.
+std::optional<Case> LoadRunCase(const fs::path& dir) {
+  const fs::path file = dir / output_files::kCase;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  return LoadCase(file.string());
 }
 
-// The frame settings a run's resolved case.yaml asks for (outputs.view, camera, image_size) fill
-// whatever the command line left empty; then the built-in defaults.
-void ResolveFrameSettings(const fs::path& dir, RenderCommandOptions* o) {
-  YAML::Node outputs;
-  try {
-    outputs = YAML::LoadFile((dir / "case.yaml").string())["outputs"];
-  } catch (const std::exception&) {
-    outputs = YAML::Node();
-  }
-  if (outputs && outputs.IsMap()) {
-    try {
-      if (o->view.empty() && o->camera.empty()) {
-        const YAML::Node cam = outputs["camera"];
-        if (cam && cam.IsSequence() && cam.size() >= 6) {
-          for (size_t i = 0; i < cam.size(); ++i)
-            o->camera += (i ? "," : "") + cam[i].as<std::string>();
-        }
-        if (outputs["view"]) o->view = outputs["view"].as<std::string>();
-      }
-      const YAML::Node size = outputs["image_size"];
-      if (o->size.empty() && size && size.IsSequence() && size.size() == 2) {
-        o->size = size[0].as<std::string>() + "x" + size[1].as<std::string>();
-      }
-    } catch (const std::exception&) {
-      // A case.yaml that upanel did not write: fall back to the defaults below.
+// The case's name; the folder's for a folder without a case.
+std::string CaseName(const std::optional<Case>& c, const fs::path& dir) {
+  return c ? c->name : fs::absolute(dir).lexically_normal().filename().string();
+}
+
+// The 3-D view: the command line's --camera or --view, else the case's outputs.camera or view;
+// the size: --size, else the case's outputs.image_size. Without a case, the case loader's defaults
+// (a default CaseOutputs). `view_name` names the picture: the preset, or "camera".
+bool FrameScene(const RenderCommandOptions& o, const CaseOutputs& outputs,
+                render::SceneOptions* scene, std::string* view_name, std::string* error) {
+  if (!o.camera.empty()) {
+    render::CameraPose pose;
+    if (!render::ParseCameraPose(o.camera, &pose)) {
+      *error = "--camera: cannot read '" + o.camera + "'";
+      return false;
+    }
+    scene->camera = pose;
+    *view_name = "camera";
+  } else if (!o.view.empty()) {
+    render::ParseViewPreset(o.view, &scene->view);
+    *view_name = o.view;
+  } else {
+    render::ParseViewPreset(outputs.view, &scene->view);
+    *view_name = outputs.view;
+    if (!outputs.camera.empty()) {
+      scene->camera = CaseCamera(outputs.camera);
+      *view_name = "camera";
     }
   }
-  if (o->view.empty()) o->view = "iso";
-  if (o->size.empty()) o->size = "1024x768";
+  scene->width = outputs.image_width;
+  scene->height = outputs.image_height;
+  if (!o.size.empty()) ParseImageSize(o.size, &scene->width, &scene->height);
+  return true;
+}
+
+// A table of the run folder, or false with the reader's FILE:LINE message.
+bool ReadTable(const fs::path& path, CsvTable* table, std::string* error) {
+  try {
+    *table = CsvTable::Read(path.string());
+    return true;
+  } catch (const CsvError& e) {
+    *error = e.what();
+    return false;
+  }
 }
 
 struct Figures {
@@ -84,7 +95,7 @@ struct Figures {
 
 // Reference tables given on the command line, read once.
 struct References {
-  std::vector<std::pair<std::string, render::CsvTable>> tables;
+  std::vector<std::pair<std::string, CsvTable>> tables;
   // The curves of every table that has both columns.
   std::vector<render::ReferenceCurve> For(const std::string& x, const std::string& y) const {
     std::vector<render::ReferenceCurve> out;
@@ -114,8 +125,12 @@ void Chart(render::ChartRenderer& charts, render::ChartSpec spec, const fs::path
 void FitFigures(render::ChartRenderer& charts, const fs::path& csv, const fs::path& out,
                 const std::string& name, Figures* figures) {
   std::string error;
-  render::CsvTable fit;
-  if (!render::CsvTable::Read(csv.string(), &fit, &error) || fit.columns().size() < 3) {
+  CsvTable fit;
+  if (!ReadTable(csv, &fit, &error)) {
+    figures->problems.push_back(error);
+    return;
+  }
+  if (fit.columns().size() < 3) {
     figures->problems.push_back(csv.string() + ": not a fit table");
     return;
   }
@@ -160,6 +175,15 @@ bool HasSpread(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+render::CameraPose CaseCamera(const std::vector<double>& camera) {
+  render::CameraPose pose;
+  pose.position = Vec3(camera.at(0), camera.at(1), camera.at(2));
+  pose.focal_point = Vec3(camera.at(3), camera.at(4), camera.at(5));
+  if (camera.size() >= 9) pose.view_up = Vec3(camera[6], camera[7], camera[8]);
+  if (camera.size() == 10) pose.view_angle_deg = camera[9];
+  return pose;
+}
 
 bool ParseImageSize(const std::string& text, int* width, int* height) {
   int w = 0, h = 0;
@@ -215,10 +239,18 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
 
 int WriteFitFigures(const std::string& fit_csv, const std::string& out_dir,
                     std::vector<std::string>* written, std::string* error) {
+  const fs::path dir = fs::path(fit_csv).parent_path();
+  std::optional<Case> run_case;
+  try {
+    run_case = LoadRunCase(dir);
+  } catch (const CaseError& e) {
+    *error = e.what();
+    return 1;
+  }
   auto charts = render::ChartRenderer::Create(error);
   if (!charts) return 1;
   Figures figures;
-  FitFigures(*charts, fit_csv, out_dir, CaseName(fs::path(fit_csv).parent_path()), &figures);
+  FitFigures(*charts, fit_csv, out_dir, CaseName(run_case, dir), &figures);
   for (const render::GalleryEntry& e : figures.entries) written->push_back(e.image);
   if (!figures.problems.empty()) {
     *error = figures.problems.front();
@@ -262,10 +294,15 @@ int IndexCommand(const IndexCommandOptions& options) {
   return 0;
 }
 
-int RenderCommand(const RenderCommandOptions& given) {
-  const fs::path dir(given.run_dir);
-  RenderCommandOptions options = given;
-  ResolveFrameSettings(dir, &options);
+int RenderCommand(const RenderCommandOptions& options) {
+  const fs::path dir(options.run_dir);
+  std::optional<Case> run_case;
+  try {
+    run_case = LoadRunCase(dir);
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "upanel render: %s\n", e.what());
+    return 1;
+  }
   const fs::path out = options.out_dir.empty() ? dir / "figures" : fs::path(options.out_dir);
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -273,18 +310,18 @@ int RenderCommand(const RenderCommandOptions& given) {
     std::fprintf(stderr, "upanel render: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
-  const std::string name = CaseName(dir);
+  const std::string name = CaseName(run_case, dir);
   std::string error;
 
-  render::CsvTable history;
-  if (!render::CsvTable::Read((dir / "history.csv").string(), &history, &error)) {
+  CsvTable history;
+  if (!ReadTable(dir / output_files::kHistory, &history, &error)) {
     std::fprintf(stderr, "upanel render: %s\n", error.c_str());
     return 1;
   }
   References refs;
   for (const std::string& r : options.references) {
-    render::CsvTable t;
-    if (!render::CsvTable::Read(r, &t, &error)) {
+    CsvTable t;
+    if (!ReadTable(r, &t, &error)) {
       std::fprintf(stderr, "upanel render: %s\n", error.c_str());
       return 1;
     }
@@ -298,10 +335,11 @@ int RenderCommand(const RenderCommandOptions& given) {
 
   Figures figures;
   // 1. Histories.
-  const std::string x = history.FirstOf({"revolutions", "Vt_over_c", "time_s"});
+  const std::string x =
+      history.FirstOf({schema::kRevolutions.name, schema::kVtOverC.name, schema::kTime.name});
   if (x.empty()) {
-    std::fprintf(stderr, "upanel render: %s/history.csv has no revolutions, Vt_over_c or time_s\n",
-                 dir.c_str());
+    std::fprintf(stderr, "upanel render: %s has no %s, %s or %s column\n", history.source().c_str(),
+                 schema::kRevolutions.name, schema::kVtOverC.name, schema::kTime.name);
     return 1;
   }
   struct Coefficient {
@@ -309,16 +347,17 @@ int RenderCommand(const RenderCommandOptions& given) {
     const char* what;
   };
   const std::vector<Coefficient> coefficients = {
-      {{"CL_wind", "CL"}, "lift coefficient"},
-      {{"CD_wind", "CD"}, "induced drag coefficient"},
-      {{"Cm_pitch", "Cm"}, "pitching-moment coefficient about the reference point"}};
+      {{schema::kCLWind.name, schema::kCL.name}, "lift coefficient"},
+      {{schema::kCDWind.name, schema::kCD.name}, "induced drag coefficient"},
+      {{schema::kCmPitch.name, schema::kCm.name},
+       "pitching-moment coefficient about the reference point"}};
   for (const Coefficient& c : coefficients) {
     const std::string y = history.FirstOf(c.names);
     if (y.empty()) continue;
     std::vector<std::string> ys = {y};
-    if (y == "CL_wind")  // per-component CL_wind[NAME], when there are several components
+    if (y == schema::kCLWind.name)  // per-component CL_wind[NAME], when there are several components
       for (const std::string& col : history.columns())
-        if (col.rfind("CL_wind[", 0) == 0) ys.push_back(col);
+        if (IsComponentCLColumn(col)) ys.push_back(col);
     render::ChartSpec spec = render::HistoryChart(history, x, ys, refs.For(x, y));
     spec.options.title = name + ": " + y + " against " + x;
     // An impulsive start puts its added-mass impulse into the first step; a range that holds it
@@ -337,9 +376,9 @@ int RenderCommand(const RenderCommandOptions& given) {
           &figures);
   }
   // 2. Loops, when the incidence varies.
-  const std::string alpha = history.Has("alpha_deg") ? "alpha_deg" : "";
+  const std::string alpha = history.Has(schema::kAlpha.name) ? schema::kAlpha.name : "";
   if (!alpha.empty() && HasSpread(history.Numbers(alpha))) {
-    const std::vector<double> t = history.Numbers("time_s");
+    const std::vector<double> t = history.Numbers(schema::kTime.name);
     const double half = t.empty() ? -INFINITY : 0.5 * t.back();
     for (const Coefficient& c : {coefficients[0], coefficients[2]}) {
       const std::string y = history.FirstOf(c.names);
@@ -352,22 +391,27 @@ int RenderCommand(const RenderCommandOptions& given) {
     }
   }
   // 3. Section loads.
-  render::CsvTable table;
-  if (fs::is_regular_file(dir / "sections.csv", ec) &&
-      render::CsvTable::Read((dir / "sections.csv").string(), &table, &error)) {
-    render::ChartSpec spec =
-        render::SpanwiseLoadingChart(table, "cl", refs.For("span_station_m", "cl"));
+  // A table that is there but cannot be read is a problem to report, not a figure to skip quietly.
+  const auto optional_table = [&](const char* file, CsvTable* table) {
+    if (!fs::is_regular_file(dir / file, ec)) return false;
+    if (ReadTable(dir / file, table, &error)) return true;
+    figures.problems.push_back(error);
+    return false;
+  };
+  CsvTable table;
+  if (optional_table(output_files::kSections, &table)) {
+    render::ChartSpec spec = render::SpanwiseLoadingChart(
+        table, schema::kSectionCl.name, refs.For(schema::kSpanStation.name, schema::kSectionCl.name));
     spec.options.title = name + ": " + spec.options.title;
     Chart(*charts, spec, out, "spanwise_cl.png",
           "Section lift coefficient on the local speed and chord against the span station, last step.",
           name, &figures);
   }
-  if (fs::is_regular_file(dir / "chordwise.csv", ec) &&
-      render::CsvTable::Read((dir / "chordwise.csv").string(), &table, &error)) {
+  if (optional_table(output_files::kChordwise, &table)) {
     int k = 0;
-    for (const std::string& s : table.Distinct("station_m")) {
-      render::ChartSpec spec = render::ChordwiseCpChart(table, std::strtod(s.c_str(), nullptr),
-                                                        refs.For("x_over_c", "cp"));
+    for (const std::string& s : table.Distinct(schema::kStation.name)) {
+      render::ChartSpec spec = render::ChordwiseCpChart(
+          table, std::strtod(s.c_str(), nullptr), refs.For(schema::kXOverC.name, schema::kCp.name));
       spec.options.title = name + ": " + spec.options.title;
       Chart(*charts, spec, out, "chordwise_cp_" + std::to_string(k++) + ".png",
             "-Cp against x/c on the upper and lower surface at span station " + s + " m, last step.",
@@ -375,10 +419,9 @@ int RenderCommand(const RenderCommandOptions& given) {
     }
   }
   // 3a. A 2-D run's wake: the vortex chain in shedding order.
-  if (fs::is_regular_file(dir / "wake_vortices.csv", ec) &&
-      render::CsvTable::Read((dir / "wake_vortices.csv").string(), &table, &error) &&
-      table.Has("x_m") && table.Has("z_m")) {
-    render::ChartSpec spec = render::HistoryChart(table, "x_m", {"z_m"});
+  if (optional_table(output_files::kWakeVortices, &table) && table.Has(schema::kWakeX.name) &&
+      table.Has(schema::kWakeZ.name)) {
+    render::ChartSpec spec = render::HistoryChart(table, schema::kWakeX.name, {schema::kWakeZ.name});
     spec.options.title = name + ": wake vortices at the last step";
     spec.options.x_title = "X (inertial) [m]";
     spec.options.y_title = "Z (inertial) [m]";
@@ -412,15 +455,10 @@ int RenderCommand(const RenderCommandOptions& given) {
     }
     if (fs::is_regular_file(wake_series, ec)) render::ReadPvdCollection(wake_series.string(), &wakes, &error);
     render::SceneOptions scene;
-    ParseImageSize(options.size, &scene.width, &scene.height);
-    render::ParseViewPreset(options.view, &scene.view);
-    if (!options.camera.empty()) {
-      render::CameraPose pose;
-      if (!render::ParseCameraPose(options.camera, &pose)) {
-        std::fprintf(stderr, "upanel render: --camera: cannot read '%s'\n", options.camera.c_str());
-        return 1;
-      }
-      scene.camera = pose;
+    std::string view;
+    if (!FrameScene(options, run_case ? run_case->outputs : CaseOutputs(), &scene, &view, &error)) {
+      std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+      return 1;
     }
     scene.case_name = name;
     double lo = 0, hi = 0;
@@ -445,7 +483,6 @@ int RenderCommand(const RenderCommandOptions& given) {
       return render::ReadVtkStep((base / surfaces[i].file).string(), wake, &s, &error) &&
              renderer->RenderPng(s, png.string(), &error);
     };
-    const std::string view = options.camera.empty() ? options.view : std::string("camera");
     const std::string file = "cp_" + view + ".png";
     if (!render_step(surfaces.size() - 1, out / file)) {
       std::fprintf(stderr, "upanel render: %s\n", error.c_str());

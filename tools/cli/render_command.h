@@ -54,7 +54,8 @@ struct RenderCommandOptions {
   std::string out_dir;                       // "" -> run_dir/figures
   bool vtk = false, images = false;
   int every = 1;
-  // Empty: the run's case.yaml outputs.view / camera / image_size, else iso and 1024x768.
+  // Empty: the run's case.yaml outputs.view / camera / image_size (the run folder's case.yaml is
+  // read by the solver's LoadCase; a folder without one gets the case defaults, iso and 1024x768).
   std::string view;
   std::string size;
   std::string camera;                        // "" -> the view preset
@@ -94,6 +95,10 @@ std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRu
 std::vector<std::string> FinishRunObservers(
     const std::vector<std::unique_ptr<SimulationObserver>>& observers,
     const RenderRunOptions& options, bool* ok);
+
+// A case file's outputs.camera (6, 9 or 10 numbers, as LoadCase checked them): position, focal
+// point [, view up [, view angle]].
+render::CameraPose CaseCamera(const std::vector<double>& camera);
 
 // "WxH" -> width, height (each 16..16384). False for anything else.
 bool ParseImageSize(const std::string& text, int* width, int* height);
