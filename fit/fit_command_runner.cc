@@ -12,17 +12,19 @@
 #include "fit/fit_error.h"
 #include "fit/history_table.h"
 #include "fit/indicial_fit.h"
-#include "fit/json_writer.h"
 #include "fit/lift_curve_fit.h"
 #include "fit/line_fit.h"
 #include "fit/oscillation_derivatives.h"
 #include "fit/oscillation_fit.h"
 #include "fit/run_case_values.h"
+#include "solver/case_io/json_text.h"
+#include "solver/case_io/output_schema.h"
 
 namespace upanel::fit {
 namespace {
 
 namespace fs = std::filesystem;
+namespace schema = upanel::columns;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kRad = std::numbers::pi / 180.0;
 constexpr int kReportVersion = 1;
@@ -40,12 +42,12 @@ RunInput ReadInput(const std::string& path) {
   std::error_code ec;
   const fs::path p(path);
   if (fs::is_directory(p, ec)) {
-    const fs::path history = p / "history.csv";
+    const fs::path history = p / output_files::kHistory;
     if (!fs::is_regular_file(history, ec)) {
       throw FitError(path + ": a run directory needs a history.csv, and there is none");
     }
     in.table = HistoryTable::Read(history.string());
-    const fs::path case_file = p / "case.yaml";
+    const fs::path case_file = p / output_files::kCase;
     if (fs::is_regular_file(case_file, ec)) in.run_case = RunCaseValues::Read(case_file.string());
   } else if (fs::is_regular_file(p, ec)) {
     in.table = HistoryTable::Read(path);
@@ -76,9 +78,11 @@ std::optional<double> CaseOscillation(const RunInput& in, RunCaseValues::Oscilla
   return ((*in.run_case).*which).*member;
 }
 
-bool IsTwoD(const HistoryTable& t) { return t.Has("CL") && !t.Has("CL_wind"); }
+bool IsTwoD(const HistoryTable& t) { return t.Has(schema::kCL.name) && !t.Has(schema::kCLWind.name); }
 
-std::string LiftColumn(const HistoryTable& t) { return t.FirstPresent({"CL", "CL_wind"}, "lift"); }
+std::string LiftColumn(const HistoryTable& t) {
+  return t.FirstPresent({schema::kCL.name, schema::kCLWind.name}, "lift");
+}
 
 // A run's final value: the mean of its last `rows` rows.
 double TailMean(const HistoryTable& t, const std::string& column, int rows) {
@@ -98,81 +102,61 @@ std::string Plus(const Estimate& e, const char* unit = "") {
 
 // --- report pieces -------------------------------------------------------------------------
 
-void WriteEstimate(JsonWriter& j, const std::string& key, const Estimate& e, const std::string& units) {
-  j.Key(key);
-  j.BeginObject();
-  j.Field("value", e.value);
-  j.Field("sigma", e.sigma);
-  j.Field("units", units);
-  j.EndObject();
+Json EstimateJson(const Estimate& e, const std::string& units) {
+  return {{"value", e.value}, {"sigma", e.sigma}, {"units", units}};
 }
 
 // A derivative with respect to an angle or an angular rate, per rad and per deg.
-void WriteAngleDerivative(JsonWriter& j, const std::string& name, const std::string& definition,
-                          const std::string& axes, const std::string& sign, const Estimate& fit,
-                          const Estimate* integral) {
-  j.BeginObject();
-  j.Field("name", name);
-  j.Field("definition", definition);
-  j.Field("axes", axes);
-  j.Field("sign_convention", sign);
-  j.Field("value", fit.value);
-  j.Field("sigma", fit.sigma);
-  j.Field("units", "1/rad");
-  WriteEstimate(j, "per_rad", fit, "1/rad");
-  WriteEstimate(j, "per_deg", fit.PerDegree(), "1/deg");
-  j.Field("method", "Ceres harmonic fit; sigma from ceres::Covariance scaled by RSS/(n-p)");
+Json AngleDerivativeJson(const std::string& name, const std::string& definition,
+                         const std::string& axes, const std::string& sign, const Estimate& fit,
+                         const Estimate* integral) {
+  Json d;
+  d["name"] = name;
+  d["definition"] = definition;
+  d["axes"] = axes;
+  d["sign_convention"] = sign;
+  d["value"] = fit.value;
+  d["sigma"] = fit.sigma;
+  d["units"] = "1/rad";
+  d["per_rad"] = EstimateJson(fit, "1/rad");
+  d["per_deg"] = EstimateJson(fit.PerDegree(), "1/deg");
+  d["method"] = "Ceres harmonic fit; sigma from ceres::Covariance scaled by RSS/(n-p)";
   if (integral) {
-    j.Key("eq22_integration");
-    j.BeginObject();
-    j.Field("method", "trapezoid integral over the window's whole cycles (paper Eq. 22); "
-                      "sigma = cycle-to-cycle scatter / sqrt(cycles)");
-    WriteEstimate(j, "per_rad", *integral, "1/rad");
-    WriteEstimate(j, "per_deg", integral->PerDegree(), "1/deg");
-    j.EndObject();
+    Json& e = d["eq22_integration"];
+    e["method"] = "trapezoid integral over the window's whole cycles (paper Eq. 22); "
+                  "sigma = cycle-to-cycle scatter / sqrt(cycles)";
+    e["per_rad"] = EstimateJson(*integral, "1/rad");
+    e["per_deg"] = EstimateJson(integral->PerDegree(), "1/deg");
   }
-  j.EndObject();
+  return d;
 }
 
-void WriteFitQuality(JsonWriter& j, const LeastSquaresResult& r) {
-  j.Key("fit");
-  j.BeginObject();
-  j.Field("points", r.points);
-  j.Field("parameters", r.parameters);
-  j.Field("iterations", r.iterations);
-  j.Field("converged", r.converged);
-  j.Field("termination", r.termination);
-  j.Field("residual_rms", r.residual_rms);
-  j.Field("residual_sigma", r.residual_sigma);
-  j.Key("parameters_fitted");
-  j.BeginObject();
+Json FitQualityJson(const LeastSquaresResult& r) {
+  Json f;
+  f["points"] = r.points;
+  f["parameters"] = r.parameters;
+  f["iterations"] = r.iterations;
+  f["converged"] = r.converged;
+  f["termination"] = r.termination;
+  f["residual_rms"] = r.residual_rms;
+  f["residual_sigma"] = r.residual_sigma;
+  Json& fitted = f["parameters_fitted"] = Json::object();
   for (std::size_t i = 0; i < r.names.size(); ++i) {
-    j.Key(r.names[i]);
-    j.BeginObject();
-    j.Field("value", r.values[i]);
-    j.Field("sigma", r.sigmas[i]);
-    j.EndObject();
+    fitted[r.names[i]] = {{"value", r.values[i]}, {"sigma", r.sigmas[i]}};
   }
-  j.EndObject();
-  j.EndObject();
+  return f;
 }
 
-void WriteWindow(JsonWriter& j, const CycleWindow& w) {
-  j.Key("window");
-  j.BeginObject();
-  j.Field("cycles_available", w.cycles_available);
-  j.Field("cycles_skipped", w.cycles_skipped);
-  j.Field("skip_detected", w.detected);
-  j.Field("cycles_used", w.cycles_used);
-  j.Field("t_begin_s", w.t_begin);
-  j.Field("t_end_s", w.t_end);
-  j.Field("samples", static_cast<int>(w.count));
-  j.EndObject();
-}
-
-void WriteHeader(JsonWriter& j, const FitCommandOptions& o) {
-  j.Field("kind", o.kind);
-  j.Field("report_version", kReportVersion);
+Json WindowJson(const CycleWindow& w) {
+  Json j;
+  j["cycles_available"] = w.cycles_available;
+  j["cycles_skipped"] = w.cycles_skipped;
+  j["skip_detected"] = w.detected;
+  j["cycles_used"] = w.cycles_used;
+  j["t_begin_s"] = w.t_begin;
+  j["t_end_s"] = w.t_end;
+  j["samples"] = static_cast<int>(w.count);
+  return j;
 }
 
 // --- the oscillation kinds --------------------------------------------------------------------
@@ -206,15 +190,17 @@ OscillationSetup SetUpOscillation(const FitCommandOptions& o, const RunInput& in
     t.Column(o.motion_column);  // a named column must exist
     s.motion_column = o.motion_column;
   } else if (pitch) {
-    s.motion_column = t.Has("theta_deg") ? "theta_deg" : (t.Has("alpha_deg") ? "alpha_deg" : "");
+    s.motion_column = t.Has(schema::kTheta.name) ? schema::kTheta.name
+                                                 : (t.Has(schema::kAlpha.name) ? schema::kAlpha.name : "");
   } else {
-    s.motion_column = t.Has("heave_m") ? "heave_m" : (t.Has("z0_m") ? "z0_m" : "");
+    s.motion_column = t.Has(schema::kHeave.name) ? schema::kHeave.name
+                                                 : (t.Has(schema::kZ0.name) ? schema::kZ0.name : "");
   }
   const double unit = pitch ? kRad : 1.0;  // the motion in radians (pitch) or metres (heave)
   if (!s.motion_column.empty()) {
     std::vector<double> x = t.Column(s.motion_column);
     for (double& v : x) v *= unit;
-    s.from_history = FitHarmonicMotion(t.Column("time_s"), x, s.omega,
+    s.from_history = FitHarmonicMotion(t.Column(schema::kTime.name), x, s.omega,
                                        t.source() + ": motion column '" + s.motion_column + "'");
   }
   const std::optional<double> option_amplitude =
@@ -258,7 +244,7 @@ std::vector<OscillationFit> FitColumns(const FitCommandOptions& o, const RunInpu
   options.harmonics = o.harmonics;
   options.fit_omega = o.fit_omega;
   options.cycles_skip = o.cycles_skip;
-  const std::vector<double>& t = in.table.Column("time_s");
+  const std::vector<double>& t = in.table.Column(schema::kTime.name);
   if (options.cycles_skip < 0) {
     int skip = 0;
     for (const auto& c : columns) {
@@ -282,36 +268,35 @@ std::vector<OscillationFit> FitColumns(const FitCommandOptions& o, const RunInpu
   return fits;
 }
 
-void WriteMotion(JsonWriter& j, const OscillationSetup& s, bool pitch) {
-  j.Key("motion");
-  j.BeginObject();
-  j.Field("form", pitch ? "alpha(t) = alpha0 + alpha1 sin(omega t + phase), nose-up positive"
-                        : "Z(t) = Z0 + h0 sin(omega t + phase), displacement positive UP");
-  j.Field("column", s.motion_column.empty() ? std::string("(none)") : s.motion_column);
+Json MotionJson(const OscillationSetup& s, bool pitch) {
+  Json j;
+  j["form"] = pitch ? "alpha(t) = alpha0 + alpha1 sin(omega t + phase), nose-up positive"
+                    : "Z(t) = Z0 + h0 sin(omega t + phase), displacement positive UP";
+  j["column"] = s.motion_column.empty() ? std::string("(none)") : s.motion_column;
   if (pitch) {
-    j.Field("amplitude_deg", s.motion.amplitude * kDeg);
+    j["amplitude_deg"] = s.motion.amplitude * kDeg;
   } else {
-    j.Field("amplitude_m", s.motion.amplitude);
+    j["amplitude_m"] = s.motion.amplitude;
   }
-  j.Field("amplitude_source", s.amplitude_source);
-  j.Field("phase_deg", s.motion.phase * kDeg);
-  j.Field("phase_source", s.phase_source);
+  j["amplitude_source"] = s.amplitude_source;
+  j["phase_deg"] = s.motion.phase * kDeg;
+  j["phase_source"] = s.phase_source;
   if (s.from_history) {
     if (pitch) {
-      j.Field("history_mean_deg", s.from_history->mean * kDeg);
-      j.Field("history_amplitude_deg", s.from_history->amplitude * kDeg);
+      j["history_mean_deg"] = s.from_history->mean * kDeg;
+      j["history_amplitude_deg"] = s.from_history->amplitude * kDeg;
     } else {
-      j.Field("history_mean_m", s.from_history->mean);
-      j.Field("history_amplitude_m", s.from_history->amplitude);
+      j["history_mean_m"] = s.from_history->mean;
+      j["history_amplitude_m"] = s.from_history->amplitude;
     }
-    j.Field("history_phase_deg", s.from_history->phase * kDeg);
+    j["history_phase_deg"] = s.from_history->phase * kDeg;
   }
-  j.Field("omega_rad_s", s.omega);
-  j.Field("speed_m_s", s.speed);
-  j.Field("chord_m", s.chord);
-  j.Field("reduced_frequency", s.k);
-  j.Field("reduced_frequency_definition", "k = omega c / (2 V)");
-  j.EndObject();
+  j["omega_rad_s"] = s.omega;
+  j["speed_m_s"] = s.speed;
+  j["chord_m"] = s.chord;
+  j["reduced_frequency"] = s.k;
+  j["reduced_frequency_definition"] = "k = omega c / (2 V)";
+  return j;
 }
 
 // CSV rows for one run of an oscillation kind: time, motion, and each column with its fit.
@@ -319,13 +304,13 @@ void WriteOscillationCsv(std::ostream& csv, bool first_run, int run, const RunIn
                          const OscillationSetup& s, const std::vector<std::string>& columns,
                          const std::vector<OscillationFit>& fits) {
   if (first_run) {
-    csv << "run,time_s";
+    csv << "run," << schema::kTime.name;
     if (!s.motion_column.empty()) csv << ',' << s.motion_column;
     for (const auto& c : columns) csv << ',' << c << ',' << c << "_fit";
     csv << '\n';
   }
   const CycleWindow& w = fits.front().window;
-  const std::vector<double>& t = in.table.Column("time_s");
+  const std::vector<double>& t = in.table.Column(schema::kTime.name);
   for (std::size_t i = 0; i < w.count; ++i) {
     char buffer[64];
     std::snprintf(buffer, sizeof(buffer), "%d,%.10g", run, t[w.first + i]);
@@ -358,33 +343,41 @@ std::string CoefficientSign(const std::string& column) {
   return "nose-up alpha positive; as the history column";
 }
 
-void RunPitchDamping(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+// The fields every oscillation run reports before its coefficients.
+Json OscillationRunJson(const RunInput& in, const OscillationSetup& s, bool pitch,
+                        const CycleWindow& window) {
+  Json run;
+  run["input"] = in.label;
+  run["history"] = in.table.source();
+  if (in.run_case) run["case"] = in.run_case->path;
+  run["motion"] = MotionJson(s, pitch);
+  run["window"] = WindowJson(window);
+  return run;
+}
+
+void RunPitchDamping(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
                      std::ostream& csv, std::ostream& out) {
-  j.Field("sign_convention", "nose-up positive: alpha, pitching moment and pitch rate");
-  j.Field("rate_normalisation", "alpha_dot c / (2 V)");
-  j.Key("runs");
-  j.BeginArray();
+  j["sign_convention"] = "nose-up positive: alpha, pitching moment and pitch rate";
+  j["rate_normalisation"] = "alpha_dot c / (2 V)";
+  Json& runs = j["runs"] = Json::array();
   for (std::size_t r = 0; r < inputs.size(); ++r) {
     const RunInput& in = inputs[r];
     const OscillationSetup s = SetUpOscillation(o, in, true);
     std::vector<std::string> columns = o.columns;
     if (columns.empty()) {
-      for (const char* c : {"Cm", "Cm_pitch", "CL", "CL_wind"}) {
+      for (const char* c : {schema::kCm.name, schema::kCmPitch.name, schema::kCL.name, schema::kCLWind.name}) {
         if (in.table.Has(c)) columns.push_back(c);
       }
-      if (columns.empty()) in.table.FirstPresent({"Cm", "Cm_pitch", "CL", "CL_wind"}, "coefficient");
+      if (columns.empty()) {
+        in.table.FirstPresent(
+            {schema::kCm.name, schema::kCmPitch.name, schema::kCL.name, schema::kCLWind.name}, "coefficient");
+      }
     }
     const std::vector<OscillationFit> fits = FitColumns(o, in, s, columns);
     const bool two_d = IsTwoD(in.table);
 
-    j.BeginObject();
-    j.Field("input", in.label);
-    j.Field("history", in.table.source());
-    if (in.run_case) j.Field("case", in.run_case->path);
-    WriteMotion(j, s, true);
-    WriteWindow(j, fits.front().window);
-    j.Key("coefficients");
-    j.BeginArray();
+    Json run = OscillationRunJson(in, s, true, fits.front().window);
+    Json& coefficients = run["coefficients"] = Json::array();
     out << in.label << " (k = " << s.k << ", " << fits.front().window.cycles_used << " cycles after skipping "
         << fits.front().window.cycles_skipped << "):\n";
     for (std::size_t c = 0; c < columns.size(); ++c) {
@@ -392,81 +385,65 @@ void RunPitchDamping(const FitCommandOptions& o, const std::vector<RunInput>& in
       const std::string& col = columns[c];
       const std::string axes = CoefficientAxes(col, two_d);
       const std::string sign = CoefficientSign(col);
-      j.BeginObject();
-      j.Field("column", col);
-      WriteEstimate(j, "mean", d.mean, "1");
-      j.Key("derivatives");
-      j.BeginArray();
-      WriteAngleDerivative(j, col + "_alpha", "d" + col + "/d alpha = in-phase first harmonic / alpha1",
-                           axes, sign, d.static_derivative, &d.static_integral);
-      WriteAngleDerivative(j, col + "_q+" + col + "_alphadot",
-                           "d" + col + "/d(alpha_dot c/(2V)) = out-of-phase first harmonic / (alpha1 k) (Eq. 22)",
-                           axes, sign, d.rate_derivative, &d.rate_integral);
-      j.EndArray();
-      WriteFitQuality(j, fits[c].least_squares);
-      j.EndObject();
+      Json coefficient;
+      coefficient["column"] = col;
+      coefficient["mean"] = EstimateJson(d.mean, "1");
+      coefficient["derivatives"] = Json::array(
+          {AngleDerivativeJson(col + "_alpha", "d" + col + "/d alpha = in-phase first harmonic / alpha1",
+                               axes, sign, d.static_derivative, &d.static_integral),
+           AngleDerivativeJson(col + "_q+" + col + "_alphadot",
+                               "d" + col + "/d(alpha_dot c/(2V)) = out-of-phase first harmonic / (alpha1 k) (Eq. 22)",
+                               axes, sign, d.rate_derivative, &d.rate_integral)});
+      coefficient["fit"] = FitQualityJson(fits[c].least_squares);
+      coefficients.push_back(std::move(coefficient));
       out << "  " << col << "_alpha = " << Plus(d.static_derivative, " 1/rad") << "; " << col << "_q+"
           << col << "_alphadot = " << Plus(d.rate_derivative, " 1/rad") << " = "
           << Plus(d.rate_derivative.PerDegree(), " 1/deg") << " (Eq. 22 integration "
           << d.rate_integral.value << " 1/rad)\n";
     }
-    j.EndArray();
-    j.EndObject();
+    runs.push_back(std::move(run));
     WriteOscillationCsv(csv, r == 0, static_cast<int>(r), in, s, columns, fits);
   }
-  j.EndArray();
 }
 
-void RunHeave(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+void RunHeave(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
               std::ostream& csv, std::ostream& out) {
-  j.Field("sign_convention",
+  j["sign_convention"] =
           "displacement positive UP in the history (heave_m, z0_m); lift positive up. phase_vs_up_deg is "
           "the lift's phase relative to the upward displacement; phase_vs_down_deg relative to the "
           "DOWNWARD displacement h = -Z, the convention of Theodorsen and of the reference table "
-          "theodorsen_function_and_heave_lift.csv (= phase_vs_up_deg - 180, wrapped); positive = lift leads");
-  j.Key("runs");
-  j.BeginArray();
+          "theodorsen_function_and_heave_lift.csv (= phase_vs_up_deg - 180, wrapped); positive = lift leads";
+  Json& runs = j["runs"] = Json::array();
   for (std::size_t r = 0; r < inputs.size(); ++r) {
     const RunInput& in = inputs[r];
     const OscillationSetup s = SetUpOscillation(o, in, false);
     std::vector<std::string> columns = o.columns;
     if (columns.empty()) columns.push_back(LiftColumn(in.table));
     const std::vector<OscillationFit> fits = FitColumns(o, in, s, columns);
-    j.BeginObject();
-    j.Field("input", in.label);
-    j.Field("history", in.table.source());
-    if (in.run_case) j.Field("case", in.run_case->path);
-    WriteMotion(j, s, false);
-    WriteWindow(j, fits.front().window);
-    j.Key("coefficients");
-    j.BeginArray();
+    Json run = OscillationRunJson(in, s, false, fits.front().window);
+    Json& coefficients = run["coefficients"] = Json::array();
     out << in.label << " (k = " << s.k << ", h0 = " << s.motion.amplitude << " m):\n";
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const HeaveResponse h = ComputeHeaveResponse(fits[c], s.motion.amplitude, s.chord);
-      j.BeginObject();
-      j.Field("column", columns[c]);
-      WriteEstimate(j, "mean", fits[c].mean, "1");
-      WriteEstimate(j, "amplitude", h.magnitude, "1");
-      WriteEstimate(j, "amplitude_per_h0_over_b", h.magnitude_per_h0_over_b, "1 (b = c/2)");
-      WriteEstimate(j, "phase_vs_up_deg", h.phase_vs_up_deg, "deg");
-      WriteEstimate(j, "phase_vs_down_deg", h.phase_vs_down_deg, "deg");
-      WriteEstimate(j, "in_phase_vs_up", h.in_phase, "1");
-      WriteEstimate(j, "out_of_phase_vs_up", h.out_of_phase, "1");
-      j.Key("integration");
-      j.BeginObject();
-      j.Field("amplitude", h.magnitude_integral);
-      j.Field("phase_vs_down_deg", h.phase_vs_down_integral_deg);
-      j.EndObject();
-      WriteFitQuality(j, fits[c].least_squares);
-      j.EndObject();
+      Json coefficient;
+      coefficient["column"] = columns[c];
+      coefficient["mean"] = EstimateJson(fits[c].mean, "1");
+      coefficient["amplitude"] = EstimateJson(h.magnitude, "1");
+      coefficient["amplitude_per_h0_over_b"] = EstimateJson(h.magnitude_per_h0_over_b, "1 (b = c/2)");
+      coefficient["phase_vs_up_deg"] = EstimateJson(h.phase_vs_up_deg, "deg");
+      coefficient["phase_vs_down_deg"] = EstimateJson(h.phase_vs_down_deg, "deg");
+      coefficient["in_phase_vs_up"] = EstimateJson(h.in_phase, "1");
+      coefficient["out_of_phase_vs_up"] = EstimateJson(h.out_of_phase, "1");
+      coefficient["integration"] = {{"amplitude", h.magnitude_integral},
+                                    {"phase_vs_down_deg", h.phase_vs_down_integral_deg}};
+      coefficient["fit"] = FitQualityJson(fits[c].least_squares);
+      coefficients.push_back(std::move(coefficient));
       out << "  " << columns[c] << ": |C1|/(h0/b) = " << Plus(h.magnitude_per_h0_over_b)
           << ", phase vs downward displacement = " << Plus(h.phase_vs_down_deg, " deg") << '\n';
     }
-    j.EndArray();
-    j.EndObject();
+    runs.push_back(std::move(run));
     WriteOscillationCsv(csv, r == 0, static_cast<int>(r), in, s, columns, fits);
   }
-  j.EndArray();
 }
 
 // --- lift curve, indicial, rate slope ------------------------------------------------------------
@@ -482,7 +459,7 @@ void WritePointsCsv(std::ostream& csv, const std::string& x_name, const std::str
   }
 }
 
-void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
                   std::ostream& csv, std::ostream& out) {
   std::vector<double> alpha, cl;
   std::string cl_column;
@@ -501,55 +478,46 @@ void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& input
   AlphaRange range;
   if (o.alpha_min_deg) range.min_deg = *o.alpha_min_deg;
   if (o.alpha_max_deg) range.max_deg = *o.alpha_max_deg;
-  j.Field("source", ramp ? "every row of one history (a slow ramp)"
-                         : "each run's final value (mean of the last tail_rows rows)");
-  j.Field("tail_rows", o.tail_rows);
-  j.Field("alpha_column", o.alpha_column);
-  j.Field("column", cl_column);
-  j.Field("sign_convention", "alpha nose-up positive; lift up positive");
-  j.Key("inputs");
-  j.BeginArray();
-  for (const RunInput& in : inputs) j.Value(in.label);
-  j.EndArray();
-  j.Key("range_deg");
-  j.BeginArray();
-  j.Value(range.min_deg);
-  j.Value(range.max_deg);
-  j.EndArray();
-  j.Field("model", o.model);
+  j["source"] = ramp ? "every row of one history (a slow ramp)"
+                     : "each run's final value (mean of the last tail_rows rows)";
+  j["tail_rows"] = o.tail_rows;
+  j["alpha_column"] = o.alpha_column;
+  j["column"] = cl_column;
+  j["sign_convention"] = "alpha nose-up positive; lift up positive";
+  Json& labels = j["inputs"] = Json::array();
+  for (const RunInput& in : inputs) labels.push_back(in.label);
+  j["range_deg"] = Json::array({range.min_deg, range.max_deg});
+  j["model"] = o.model;
   if (o.model == "linear") {
     const LinearLiftCurve c = FitLinearLiftCurve(alpha, cl, range);
-    j.Field("form", "CL = CL_alpha (alpha - alpha0)");
-    j.Key("derivatives");
-    j.BeginArray();
-    WriteAngleDerivative(j, cl_column + "_alpha", "d" + cl_column + "/d alpha, lift-curve slope",
-                         "lift " + cl_column + ", wind axes", "nose-up alpha positive; lift up positive",
-                         c.slope_per_rad, nullptr);
-    j.EndArray();
-    WriteEstimate(j, "alpha0", c.alpha0_deg, "deg");
-    WriteFitQuality(j, c.least_squares);
-    WritePointsCsv(csv, "alpha_deg", cl_column, c.alpha_deg, c.cl, c.fitted);
+    j["form"] = "CL = CL_alpha (alpha - alpha0)";
+    j["derivatives"] = Json::array(
+        {AngleDerivativeJson(cl_column + "_alpha", "d" + cl_column + "/d alpha, lift-curve slope",
+                             "lift " + cl_column + ", wind axes",
+                             "nose-up alpha positive; lift up positive", c.slope_per_rad, nullptr)});
+    j["alpha0"] = EstimateJson(c.alpha0_deg, "deg");
+    j["fit"] = FitQualityJson(c.least_squares);
+    WritePointsCsv(csv, schema::kAlpha.name, cl_column, c.alpha_deg, c.cl, c.fitted);
     out << cl_column << "_alpha = " << Plus(c.slope_per_rad, " 1/rad") << " = "
         << Plus(c.SlopePerDeg(), " 1/deg") << ", alpha0 = " << Plus(c.alpha0_deg, " deg") << '\n';
   } else {
     const PolhamusLiftCurve c = FitPolhamusLiftCurve(alpha, cl, range);
-    j.Field("form", "CL = Kp sin(alpha) cos^2(alpha) + Kv cos(alpha) sin^2(alpha) (Polhamus suction analogy)");
-    WriteEstimate(j, "Kp", c.kp, "1");
-    WriteEstimate(j, "Kv", c.kv, "1");
-    WriteFitQuality(j, c.least_squares);
-    WritePointsCsv(csv, "alpha_deg", cl_column, c.alpha_deg, c.cl, c.fitted);
+    j["form"] = "CL = Kp sin(alpha) cos^2(alpha) + Kv cos(alpha) sin^2(alpha) (Polhamus suction analogy)";
+    j["Kp"] = EstimateJson(c.kp, "1");
+    j["Kv"] = EstimateJson(c.kv, "1");
+    j["fit"] = FitQualityJson(c.least_squares);
+    WritePointsCsv(csv, schema::kAlpha.name, cl_column, c.alpha_deg, c.cl, c.fitted);
     out << "Kp = " << Plus(c.kp) << ", Kv = " << Plus(c.kv) << '\n';
   }
 }
 
-void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
                  std::ostream& csv, std::ostream& out) {
   IndicialOptions options;
   if (o.s_min) options.s_min = *o.s_min;
   if (o.s_max) options.s_max = *o.s_max;
-  j.Field("form", "CL(s) = CL_inf (1 - A1 exp(-b1 s) - A2 exp(-b2 s)), s = 2 V t / c (semi-chords), b1 <= b2");
-  j.Key("runs");
-  j.BeginArray();
+  j["form"] = "CL(s) = CL_inf (1 - A1 exp(-b1 s) - A2 exp(-b2 s)), s = 2 V t / c (semi-chords), b1 <= b2";
+  Json& runs = j["runs"] = Json::array();
   for (std::size_t r = 0; r < inputs.size(); ++r) {
     const RunInput& in = inputs[r];
     const HistoryTable& t = in.table;
@@ -558,14 +526,14 @@ void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs
     if (!o.s_column.empty()) {
       s = t.Column(o.s_column);
       s_source = "column " + o.s_column;
-    } else if (t.Has("Vt_over_c")) {
-      s = t.Column("Vt_over_c");
+    } else if (t.Has(schema::kVtOverC.name)) {
+      s = t.Column(schema::kVtOverC.name);
       for (double& v : s) v *= 2.0;
       s_source = "2 * Vt_over_c";
     } else {
       const double v = Need(o.speed, CaseValue(in, &RunCaseValues::speed), in, "flight speed", "--speed");
       const double c = Need(o.chord, CaseValue(in, &RunCaseValues::chord), in, "reference chord", "--chord");
-      s = t.Column("time_s");
+      s = t.Column(schema::kTime.name);
       for (double& x : s) x *= 2.0 * v / c;
       s_source = "2 V time_s / c";
     }
@@ -576,20 +544,20 @@ void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs
     } catch (const FitError& e) {
       throw FitError(in.label + ": column '" + col + "': " + e.what());
     }
-    j.BeginObject();
-    j.Field("input", in.label);
-    j.Field("column", col);
-    j.Field("s_source", s_source);
-    j.Field("s_min", options.s_min);
-    j.Field("s_max", options.s_max);
-    WriteEstimate(j, "CL_inf", f.cl_inf, "1");
-    WriteEstimate(j, "A1", f.a1, "1");
-    WriteEstimate(j, "b1", f.b1, "1/semichord");
-    WriteEstimate(j, "A2", f.a2, "1");
-    WriteEstimate(j, "b2", f.b2, "1/semichord");
-    j.Field("phi_at_s0", f.Phi(0.0));
-    WriteFitQuality(j, f.least_squares);
-    j.EndObject();
+    Json run;
+    run["input"] = in.label;
+    run["column"] = col;
+    run["s_source"] = s_source;
+    run["s_min"] = options.s_min;
+    run["s_max"] = options.s_max;
+    run["CL_inf"] = EstimateJson(f.cl_inf, "1");
+    run["A1"] = EstimateJson(f.a1, "1");
+    run["b1"] = EstimateJson(f.b1, "1/semichord");
+    run["A2"] = EstimateJson(f.a2, "1");
+    run["b2"] = EstimateJson(f.b2, "1/semichord");
+    run["phi_at_s0"] = f.Phi(0.0);
+    run["fit"] = FitQualityJson(f.least_squares);
+    runs.push_back(std::move(run));
     // One header for all runs: the lift column is named in the JSON (CL or CL_wind).
     if (r == 0) csv << "run,s,CL,CL_fit,CL_over_CL_inf,CL_over_CL_inf_fit\n";
     for (std::size_t i = 0; i < f.s.size(); ++i) {
@@ -601,22 +569,21 @@ void RunIndicial(const FitCommandOptions& o, const std::vector<RunInput>& inputs
     out << in.label << ": CL_inf = " << Plus(f.cl_inf) << ", A1 = " << Plus(f.a1) << ", b1 = " << Plus(f.b1)
         << ", A2 = " << Plus(f.a2) << ", b2 = " << Plus(f.b2) << '\n';
   }
-  j.EndArray();
 }
 
-void RunRateSlope(const FitCommandOptions& o, const std::vector<RunInput>& inputs, JsonWriter& j,
+void RunRateSlope(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
                   std::ostream& csv, std::ostream& out) {
   if (!o.rates_deg_s.empty() && o.rates_deg_s.size() != inputs.size()) {
     throw FitError("--rates gives " + std::to_string(o.rates_deg_s.size()) + " rates for " +
                    std::to_string(inputs.size()) + " inputs");
   }
-  const std::string col = o.columns.empty() ? "Cl_roll" : o.columns.front();
+  const std::string col = o.columns.empty() ? schema::kClRoll.name : o.columns.front();
   std::vector<double> rate, moment;
   std::vector<std::string> rate_source;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const RunInput& in = inputs[i];
     moment.push_back(TailMean(in.table, col, o.tail_rows));
-    const auto coning = CaseValue(in, &RunCaseValues::coning_rate_deg_s);
+    const auto coning = CaseValue(in, &RunCaseValues::coning_deg_s);
     if (!o.rates_deg_s.empty()) {
       rate.push_back(o.rates_deg_s[i]);
       rate_source.push_back("--rates");
@@ -629,33 +596,31 @@ void RunRateSlope(const FitCommandOptions& o, const std::vector<RunInput>& input
     }
   }
   const LineFit f = FitLine(rate, moment);
-  j.Field("form", col + " = intercept + slope * rate");
-  j.Field("column", col);
-  j.Field("sign_convention", "as the history: roll right-wing-down positive, rates in deg/s");
-  j.Key("runs");
-  j.BeginArray();
+  j["form"] = col + " = intercept + slope * rate";
+  j["column"] = col;
+  j["sign_convention"] = "as the history: roll right-wing-down positive, rates in deg/s";
+  Json& runs = j["runs"] = Json::array();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    j.BeginObject();
-    j.Field("input", inputs[i].label);
-    j.Field("rate_deg_s", rate[i]);
-    j.Field("rate_source", rate_source[i]);
-    j.Field(col, moment[i]);
-    j.EndObject();
+    Json run;
+    run["input"] = inputs[i].label;
+    run["rate_deg_s"] = rate[i];
+    run["rate_source"] = rate_source[i];
+    run[col] = moment[i];
+    runs.push_back(std::move(run));
   }
-  j.EndArray();
-  WriteEstimate(j, "intercept", f.intercept, "1");
-  WriteEstimate(j, "slope_per_deg_s", f.slope, "1/(deg/s)");
-  WriteEstimate(j, "slope_per_rad_s", f.slope.Scaled(kDeg), "1/(rad/s)");
+  j["intercept"] = EstimateJson(f.intercept, "1");
+  j["slope_per_deg_s"] = EstimateJson(f.slope, "1/(deg/s)");
+  j["slope_per_rad_s"] = EstimateJson(f.slope.Scaled(kDeg), "1/(rad/s)");
   // Non-dimensional rate Omega b / (2V) (rad), from the first input's speed and span.
   const auto speed = o.speed ? o.speed : CaseValue(inputs.front(), &RunCaseValues::speed);
   const auto span = o.span ? o.span : CaseValue(inputs.front(), &RunCaseValues::span);
   if (speed && span) {
-    WriteEstimate(j, "slope_per_nondimensional_rate", f.slope.Scaled(kDeg * 2.0 * *speed / *span),
-                  "1/rad, rate normalised as Omega b / (2V)");
-    j.Field("speed_m_s", *speed);
-    j.Field("span_m", *span);
+    j["slope_per_nondimensional_rate"] = EstimateJson(f.slope.Scaled(kDeg * 2.0 * *speed / *span),
+                                                      "1/rad, rate normalised as Omega b / (2V)");
+    j["speed_m_s"] = *speed;
+    j["span_m"] = *span;
   }
-  WriteFitQuality(j, f.least_squares);
+  j["fit"] = FitQualityJson(f.least_squares);
   WritePointsCsv(csv, "rate_deg_s", col, f.x, f.y, f.fitted);
   out << col << " slope = " << Plus(f.slope, " per deg/s") << " = " << Plus(f.slope.Scaled(kDeg), " per rad/s")
       << '\n';
@@ -702,16 +667,15 @@ int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& e
     std::vector<RunInput> inputs;
     for (const auto& path : o.inputs) inputs.push_back(ReadInput(path));
 
-    std::ostringstream json, csv;
-    JsonWriter j(json);
-    j.BeginObject();
-    WriteHeader(j, o);
+    std::ostringstream csv;
+    Json j;
+    j["kind"] = o.kind;
+    j["report_version"] = kReportVersion;
     if (o.kind == "pitch-damping") RunPitchDamping(o, inputs, j, csv, out);
     if (o.kind == "heave") RunHeave(o, inputs, j, csv, out);
     if (o.kind == "lift-curve") RunLiftCurve(o, inputs, j, csv, out);
     if (o.kind == "indicial") RunIndicial(o, inputs, j, csv, out);
     if (o.kind == "rate-slope") RunRateSlope(o, inputs, j, csv, out);
-    j.EndObject();
 
     fs::path dir = o.out_dir;
     if (dir.empty()) {
@@ -724,7 +688,7 @@ int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& e
     if (ec) throw FitError(dir.string() + ": cannot create the output directory: " + ec.message());
     const fs::path json_path = dir / ("fit_" + o.kind + ".json");
     const fs::path csv_path = dir / ("fit_" + o.kind + ".csv");
-    WriteFileAtomically(json_path, json.str());
+    WriteFileAtomically(json_path, JsonText(j));
     WriteFileAtomically(csv_path, csv.str());
     out << "wrote " << json_path.string() << " and " << csv_path.string() << '\n';
     return 0;

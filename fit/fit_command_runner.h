@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/case_io/output_schema.h"
+
 namespace upanel::fit {
 
 struct FitCommandOptions {
@@ -37,8 +39,8 @@ struct FitCommandOptions {
   std::vector<std::string> inputs;   // run directories or CSV files
   std::vector<std::string> columns;  // coefficient columns; empty: the kind's default
   std::string motion_column;         // pitch / heave motion; empty: alpha_deg or theta_deg, heave_m or z0_m
-  std::string alpha_column = "alpha_deg";
-  std::string rate_column = "phi_rate_deg_s";
+  std::string alpha_column = columns::kAlpha.name;
+  std::string rate_column = columns::kPhiRate.name;
   std::string s_column;              // indicial; empty: 2 * Vt_over_c, else 2 V time_s / c
   int cycles_skip = -1;              // < 0: detect the start-up transient
   int harmonics = 1;

@@ -1,46 +1,17 @@
 #include "fit/history_table.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <istream>
 #include <ostream>
-#include <sstream>
 #include <utility>
 
 #include "fit/fit_error.h"
+#include "solver/case_io/csv_table.h"
 
 namespace upanel::fit {
 namespace {
-
-std::string Trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-// Accepts what strtod accepts for a whole field ("nan" and "inf" included, so a history cut
-// short by a non-physical state still reads; the fits then refuse non-finite data).
-bool ParseNumber(const std::string& field, double* value) {
-  if (field.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(field.c_str(), &end);
-  return end == field.c_str() + field.size() && errno != ERANGE;
-}
 
 std::string FormatNumber(double v) {
   char buffer[64];
@@ -71,50 +42,17 @@ HistoryTable HistoryTable::Read(const std::string& path) {
 }
 
 HistoryTable HistoryTable::Parse(std::istream& in, const std::string& source) {
-  HistoryTable table;
-  table.source_ = source;
-  std::string line;
-  int line_number = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string trimmed = Trim(line);
-    if (trimmed.empty()) continue;
-    if (trimmed.front() == '#') {
-      if (!have_header) table.comments_.push_back(trimmed.substr(1));
-      continue;
-    }
-    std::vector<std::string> fields = SplitFields(trimmed);
-    if (!have_header) {
-      for (const auto& name : fields) {
-        if (name.empty()) {
-          throw FitError(source + ":" + std::to_string(line_number) + ": empty column name in the header");
-        }
-        if (std::count(fields.begin(), fields.end(), name) > 1) {
-          throw FitError(source + ":" + std::to_string(line_number) + ": column '" + name +
-                         "' appears twice in the header");
-        }
-      }
-      table.names_ = std::move(fields);
-      table.columns_.assign(table.names_.size(), {});
-      have_header = true;
-      continue;
-    }
-    if (fields.size() != table.names_.size()) {
-      throw FitError(source + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
-                     " values for " + std::to_string(table.names_.size()) + " columns");
-    }
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      double v = 0.0;
-      if (!ParseNumber(fields[i], &v)) {
-        throw FitError(source + ":" + std::to_string(line_number) + ": column '" + table.names_[i] +
-                       "': expected a number, got '" + fields[i] + "'");
-      }
-      table.columns_[i].push_back(v);
-    }
+  try {
+    const CsvTable csv = CsvTable::Parse(in, source);
+    HistoryTable table;
+    table.source_ = source;
+    table.names_ = csv.columns();
+    table.comments_ = csv.comments();
+    for (const std::string& name : table.names_) table.columns_.push_back(csv.NumericColumn(name));
+    return table;
+  } catch (const CsvError& e) {
+    throw FitError(e.what());
   }
-  if (!have_header) throw FitError(source + ": no header row (the file is empty or all comments)");
-  return table;
 }
 
 bool HistoryTable::Has(const std::string& name) const {
@@ -147,7 +85,7 @@ std::string HistoryTable::NameList() const {
 }
 
 void HistoryTable::Write(std::ostream& out) const {
-  for (const auto& c : comments_) out << '#' << c << '\n';
+  for (const auto& c : comments_) out << "# " << c << '\n';
   for (std::size_t i = 0; i < names_.size(); ++i) out << (i ? "," : "") << names_[i];
   out << '\n';
   for (std::size_t r = 0; r < rows(); ++r) {

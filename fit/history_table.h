@@ -1,17 +1,15 @@
 // HistoryTable: a numeric CSV table as upanel writes history.csv, read whole into memory.
 //
-// Format: any number of '#' comment lines (kept in `comments`, without the '#'), then one header
-// row of column names, then rows of comma-separated numbers, one value per column. Blank lines are
-// skipped; '\r' line ends and spaces around fields are tolerated. The reference CSVs under
-// tests/data (source header in '#' lines) have the same shape and are read with this class too.
+// Read and Parse go through the project's one CSV reader (CsvTable, solver/case_io/csv_table.h):
+// '#' comment lines (kept in `comments`, trimmed, without the '#'), one header row of column
+// names, then rows with one value per column; blank lines, '\r' line ends and spaces around
+// fields are tolerated. Here every cell must be a number ("nan" and "inf" included); anything
+// else is a FitError with file:line. The reference CSVs under tests/data (source header in '#'
+// lines) have the same shape and are read with this class too.
 //
-// Column lookup is by name. A missing name is an input error, not a programmer error: Column()
-// throws FitError naming the file, the missing column and the columns that are there.
-//
-// 3-D histories carry step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,
-// phi_rate_deg_s,theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CY_wind,
-// CX_body,CY_body,CZ_body,Cl_roll,Cm_pitch,Cn_yaw,...; 2-D histories step,time_s,Vt_over_c,
-// alpha_deg,heave_m,CL,CD,Cm,bound_circulation,wake_circulation.
+// Column lookup is by name; the names upanel writes are the output schema's
+// (solver/case_io/output_schema.h). A missing name is an input error, not a programmer error:
+// Column() throws FitError naming the file, the missing column and the columns that are there.
 #pragma once
 
 #include <cstddef>
@@ -49,7 +47,7 @@ class HistoryTable {
   // "a, b, c": the column names, for messages.
   std::string NameList() const;
 
-  // Writes the table back in the same format (comments, header, rows; shortest round-trip
+  // Writes the table back in the same format ("# " comments, header, rows; shortest round-trip
   // numbers), so tests and tools can produce history-shaped files.
   void Write(std::ostream& out) const;
 

@@ -1,19 +1,29 @@
 // RunCaseValues: the few numbers of a run's case.yaml that the fits need to normalise derivatives
-// (flight speed, reference chord and span, the oscillation's frequency, amplitude and phase).
+// (flight speed, reference chord and span, the oscillation's frequency, amplitude and phase, the
+// coning rate).
 //
-// It reads the case file upanel writes beside history.csv (the resolved case, the same schema as
-// the gallery's case files): mode, motion.speed, motion.pitch / motion.heave {amplitude_deg or
-// amplitude, mean_deg, phase_deg, reduced_frequency or omega}, motion.coning_rate_deg_s,
-// reference.{speed, chord, span, point_x}, and the chord from geometry.chord (2-D) or the first
-// wing's root_chord / first section chord (3-D) when reference.chord is absent or zero. It is
-// deliberately lenient: keys it does not need are ignored (the solver's case reader is the
-// validator), and every value is optional — the command reports which one is missing and which
-// option gives it. A reduced frequency is turned into omega = 2 k V / c with the reference chord,
-// as the solver does.
+// The case file is read by the solver's own loader (LoadCase, solver/case_io/case_file.h): the
+// same validation, the same defaults and the same resolved frequencies as the run itself, so a
+// case the solver would refuse is refused here too (FitError carrying the loader's
+// FILE:LINE:COLUMN message). The values are taken from the loaded Case as follows:
+//   speed   reference.speed (3-D, when resolved), else motion.speed, the speed reduced
+//           frequencies refer to; 2-D: motion.speed
+//   chord   Case::FrequencyChord(): reference.chord, else the first wing's root chord; 2-D: the
+//           chord
+//   span    reference.span (3-D, when resolved)
+//   pitch, heave  present, amplitude (deg or m), mean_deg, phase_deg, omega (resolved by the
+//           loader) and k = omega c / (2 V)
+//   coning  motion.coning.rate_deg_s
+// A value the case does not give (a zero "derived" reference value of a case that was never
+// run, a 3-D case without a wing) is left empty, and the command says which option gives it.
 #pragma once
 
 #include <optional>
 #include <string>
+
+namespace upanel {
+struct Case;
+}
 
 namespace upanel::fit {
 
@@ -23,21 +33,22 @@ struct RunCaseValues {
     std::optional<double> amplitude;          // pitch [deg], heave [m]
     std::optional<double> mean_deg;           // pitch only
     std::optional<double> phase_deg;
-    std::optional<double> omega;              // [rad/s], given or from the reduced frequency
-    std::optional<double> reduced_frequency;  // k = omega c / (2 V), given or from omega
+    std::optional<double> omega;              // [rad/s]
+    std::optional<double> reduced_frequency;  // k = omega c / (2 V)
   };
 
   std::string path;
   bool two_d = false;
-  std::optional<double> speed;    // reference speed, else motion.speed [m/s]
-  std::optional<double> chord;    // reference chord [m]
-  std::optional<double> span;     // reference span [m]
-  std::optional<double> point_x;  // 2-D moment reference [chords from the LE]
+  std::optional<double> speed;    // [m/s]
+  std::optional<double> chord;    // [m]
+  std::optional<double> span;     // [m]
   Oscillation pitch, heave;
-  std::optional<double> coning_rate_deg_s;
+  std::optional<double> coning_deg_s;  // motion.coning.rate_deg_s
 
-  // Throws FitError when the file cannot be read or is not YAML (file:line:column in the message).
+  static RunCaseValues FromCase(const Case& c);
+  // LoadCase, then FromCase; throws FitError with the loader's message for a case it refuses.
   static RunCaseValues Read(const std::string& path);
+  // The same for YAML text in memory (`path` names it and anchors relative file names).
   static RunCaseValues Parse(const std::string& text, const std::string& path);
 };
 

@@ -35,7 +35,7 @@ TEST(HistoryTable, MissingColumnNamesTheFileTheColumnAndTheAvailableOnes) {
 
 TEST(HistoryTable, BadRowsAreReportedWithFileAndLine) {
   std::istringstream short_row("a,b\n1,2\n3\n");
-  EXPECT_TRUE(Contains(FitErrorOf([&] { HistoryTable::Parse(short_row, "h.csv"); }), "h.csv:3: 1 values for 2 columns"));
+  EXPECT_TRUE(Contains(FitErrorOf([&] { HistoryTable::Parse(short_row, "h.csv"); }), "h.csv:3: expected 2 cells, got 1"));
   std::istringstream text("# c\na,b\n1,x\n");
   EXPECT_TRUE(Contains(FitErrorOf([&] { HistoryTable::Parse(text, "h.csv"); }),
                        "h.csv:3: column 'b': expected a number, got 'x'"));
@@ -61,6 +61,7 @@ TEST(HistoryTable, ReadsTheReferenceTablesWithTheirSourceHeader) {
   EXPECT_EQ(t.rows(), 17u);
 }
 
+// RunCaseValues reads a case through the solver's LoadCase, so the cases below are complete.
 TEST(RunCaseValues, ReadsSpeedChordAndPitchFrequencyOfATwoDCase) {
   const RunCaseValues v = RunCaseValues::Parse(R"(
 name: p
@@ -70,6 +71,7 @@ motion:
   speed: 2.0
   pitch: {mean_deg: 5, amplitude_deg: 4, reduced_frequency: 0.1, phase_deg: 30}
 reference: {point_x: 0.25}
+simulation: {steps: 10}
 )", "case.yaml");
   EXPECT_TRUE(v.two_d);
   EXPECT_DOUBLE_EQ(*v.speed, 2.0);
@@ -82,19 +84,44 @@ reference: {point_x: 0.25}
 
 TEST(RunCaseValues, TakesTheThreeDChordFromTheReferenceOrTheFirstWing) {
   const RunCaseValues wing = RunCaseValues::Parse(R"(
+name: w
 geometry:
-  - wing: {span: 4.0, root_chord: 0.8}
+  - wing: {airfoil: naca0012, span: 4.0, root_chord: 0.8, chordwise_panels: 4, spanwise_panels: 2}
 motion: {speed: 10, heave: {amplitude: 0.1, omega: 5}}
+simulation: {steps: 1}
 )", "c.yaml");
   EXPECT_FALSE(wing.two_d);
   EXPECT_DOUBLE_EQ(*wing.chord, 0.8);
   EXPECT_DOUBLE_EQ(*wing.heave.reduced_frequency, 5.0 * 0.8 / 20.0);
   const RunCaseValues reference = RunCaseValues::Parse(
-      "geometry: [{wing: {root_chord: 0.8}}]\nreference: {chord: 1.2, span: 6, speed: 12}\nmotion: {speed: 10}\n", "c.yaml");
+      "name: r\ngeometry: [{wing: {airfoil: naca0012, span: 4, root_chord: 0.8, chordwise_panels: 4, "
+      "spanwise_panels: 2}}]\nreference: {chord: 1.2, span: 6, speed: 12}\nmotion: {speed: 10}\n"
+      "simulation: {steps: 1}\n",
+      "c.yaml");
   EXPECT_DOUBLE_EQ(*reference.chord, 1.2);
   EXPECT_DOUBLE_EQ(*reference.speed, 12.0);
   EXPECT_DOUBLE_EQ(*reference.span, 6.0);
   EXPECT_TRUE(Contains(FitErrorOf([] { RunCaseValues::Parse("a: [1, 2\n", "bad.yaml"); }), "bad.yaml:"));
+}
+
+TEST(RunCaseValues, RefusesWhatTheSolversLoaderRefusesWithItsPosition) {
+  // The key the fits once read on their own, motion.coning_rate_deg_s, is not in the schema.
+  const std::string message = FitErrorOf([] {
+    RunCaseValues::Parse("name: c\ngeometry: [{wing: {airfoil: naca0012, span: 4, root_chord: 1}}]\n"
+                         "motion: {speed: 10, coning_rate_deg_s: 5}\nsimulation: {steps: 1}\n",
+                         "c.yaml");
+  });
+  EXPECT_TRUE(Contains(message, "c.yaml:3:"));
+  EXPECT_TRUE(Contains(message, "motion.coning_rate_deg_s: expected one of"));
+}
+
+TEST(RunCaseValues, TakesTheConingRateFromMotionConing) {
+  const RunCaseValues v = RunCaseValues::Parse(
+      "name: c\ngeometry: [{wing: {airfoil: naca0012, span: 4, root_chord: 1, chordwise_panels: 4, "
+      "spanwise_panels: 2}}]\nmotion: {speed: 10, coning: {rate_deg_s: 20}}\nsimulation: {steps: 1}\n",
+      "c.yaml");
+  ASSERT_TRUE(v.coning_deg_s.has_value());
+  EXPECT_DOUBLE_EQ(*v.coning_deg_s, 20.0);
 }
 
 }  // namespace

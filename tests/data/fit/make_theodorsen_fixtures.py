@@ -4,7 +4,9 @@
   theodorsen_pitch_k0.1/  2-D flat plate pitching about c/4, alpha = 5 + 5 sin(w t) deg, k = 0.1
   theodorsen_heave_k0.5/  2-D flat plate heaving, Z (up) = 0.05 sin(w t) m (h0/b = 0.1), k = 0.5
 
-Each has a history.csv in upanel's 2-D column layout and a case.yaml in the gallery's schema.
+Each has a history.csv in upanel's 2-D column layout and a case.yaml that upanel's case loader
+accepts (upanel fit reads it with LoadCase): the NACA 0012 section stands in for the flat plate
+(the fits never use the contour), and simulation.steps/time_step match the history's rows.
 The coefficients are Theodorsen's closed-form harmonic response (NACA Rep. 496), with C(k) taken
 from theodorsen_function_and_heave_lift.csv (same folder), so the fixture has no start-up
 transient. V = 1 m/s, c = 1 m. Run from this folder:  python3 make_theodorsen_fixtures.py
@@ -64,9 +66,10 @@ def pitch(k=0.1, mean_deg=5.0, amp_deg=5.0, cycles=4, per_cycle=40):
         f"C(k) = {ck.real:.6f} {ck.imag:+.6f} i from theodorsen_function_and_heave_lift.csv. CD, circulations: 0 (not modelled).",
         "Written by tests/data/fit/make_theodorsen_fixtures.py."], rows)
     write_case("theodorsen_pitch_k0.1", f"""# FIXTURE for tests/fit (see history.csv): the case a 2-D pitch run would resolve to.
-name: theodorsen_pitch_k0.1
+name: theodorsen_pitch_k0_1
 mode: 2d
 geometry:
+  airfoil: naca0012
   chord: {C:g}
 motion:
   speed: {V:g}
@@ -79,6 +82,9 @@ motion:
     pivot_x: 0.25
 reference:
   point_x: 0.25
+simulation:
+  steps: {cycles * per_cycle}
+  time_step: {dt!r}
 """)
 
 
@@ -102,9 +108,10 @@ def heave(k=0.5, h0=0.05, cycles=4, per_cycle=40):
         f"|CL|/(h0/b) = {abs(q):.6f}, phase vs downward h = {math.degrees(cmath.phase(q)):.3f} deg.",
         "Written by tests/data/fit/make_theodorsen_fixtures.py."], rows)
     write_case("theodorsen_heave_k0.5", f"""# FIXTURE for tests/fit (see history.csv): the case a 2-D heave run would resolve to.
-name: theodorsen_heave_k0.5
+name: theodorsen_heave_k0_5
 mode: 2d
 geometry:
+  airfoil: naca0012
   chord: {C:g}
 motion:
   speed: {V:g}
@@ -115,6 +122,9 @@ motion:
     phase_deg: 0
 reference:
   point_x: 0.25
+simulation:
+  steps: {cycles * per_cycle}
+  time_step: {dt!r}
 """)
 
 
