@@ -625,6 +625,19 @@ void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
 
 // --- the two modes --------------------------------------------------------------------------
 
+// The heave and pitch laws in the solver's units (m, rad, rad/s); MotionOptions and
+// two_d::Motion2DOptions name these fields alike.
+template <typename MotionOptionsT>
+void SetHarmonicLaws(const CaseMotion& m, MotionOptionsT* mo) {
+  mo->heave_amplitude = m.heave.amplitude;
+  mo->heave_omega = m.heave.omega;
+  mo->heave_phase = m.heave.phase_deg * kDeg;
+  mo->pitch_mean = m.pitch.mean * kDeg;
+  mo->pitch_amplitude = m.pitch.amplitude * kDeg;
+  mo->pitch_omega = m.pitch.omega;
+  mo->pitch_phase = m.pitch.phase_deg * kDeg;
+}
+
 void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   const CaseNode geometry = root["geometry"];
   const std::string expected = "a list of components (- wing: ... or - body: ...)";
@@ -698,13 +711,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   mo.speed = m.speed;
   mo.alpha = m.alpha_deg * kDeg;
   mo.beta = m.beta_deg * kDeg;
-  mo.heave_amplitude = m.heave.amplitude;
-  mo.heave_omega = m.heave.omega;
-  mo.heave_phase = m.heave.phase_deg * kDeg;
-  mo.pitch_mean = m.pitch.mean * kDeg;
-  mo.pitch_amplitude = m.pitch.amplitude * kDeg;
-  mo.pitch_omega = m.pitch.omega;
-  mo.pitch_phase = m.pitch.phase_deg * kDeg;
+  SetHarmonicLaws(m, &mo);
   mo.rotation_rates = m.rotation.rates_deg_s * kDeg;
   mo.coning_rate = m.coning_rate_deg_s * kDeg;
   if (!m.table.empty()) {
@@ -782,13 +789,7 @@ void Load2D(const Loader& L, const CaseNode& root, Case* c) {
   two_d::Motion2DOptions& mo = c->motion_2d;
   mo.speed = m.speed;
   mo.alpha0 = m.alpha_deg * kDeg;
-  mo.heave_amplitude = m.heave.amplitude;
-  mo.heave_omega = m.heave.omega;
-  mo.heave_phase = m.heave.phase_deg * kDeg;
-  mo.pitch_mean = m.pitch.mean * kDeg;
-  mo.pitch_amplitude = m.pitch.amplitude * kDeg;
-  mo.pitch_omega = m.pitch.omega;
-  mo.pitch_phase = m.pitch.phase_deg * kDeg;
+  SetHarmonicLaws(m, &mo);
   mo.pivot_x = m.pivot_x;
   mo.impulsive_start = true;
   std::string error;
