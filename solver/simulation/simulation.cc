@@ -27,6 +27,14 @@ Mesh Validated(Mesh mesh) {
   return mesh;
 }
 
+// Options are checked before anything is built from them (the body system uses
+// far_field_factor).
+SimulationOptions Validated(SimulationOptions options) {
+  std::string err;
+  if (!options.IsValid(&err)) throw std::invalid_argument("simulation: " + err);
+  return options;
+}
+
 }  // namespace
 
 bool SimulationOptions::IsValid(std::string* error) const {
@@ -60,14 +68,14 @@ std::string SimulationSummary::BriefReport() const {
 Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     : mesh_(Validated(std::move(mesh))),
       motion_(std::move(motion)),
-      options_(std::move(options)),
+      options_(Validated(std::move(options))),
       topology_(mesh_),
       panels_body_(BuildPanels(mesh_, mesh_.nodes_body)),
       system_(panels_body_, options_.far_field_factor),
       loads_(mesh_, topology_, panels_body_),
-      wake_(static_cast<int>(mesh_.shedding_lines.size())) {
-  std::string err;
-  if (!options_.IsValid(&err)) throw std::invalid_argument("simulation: " + err);
+      wake_(static_cast<int>(mesh_.shedding_lines.size())),
+      influence_(InfluenceEvaluator::Create({InfluenceOptions::Method::kDirect,
+                                             options_.far_field_factor})) {
   for (const SheddingLine& line : mesh_.shedding_lines) {
     if (line.nodes.size() != line.upper_panels.size() + 1 ||
         line.upper_panels.size() != line.lower_panels.size() || line.upper_panels.empty()) {
@@ -188,29 +196,22 @@ std::vector<Vec3> Simulation::EdgeNodes(int line) const {
 }
 
 std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const {
-  const int n = static_cast<int>(x.size());
-  std::vector<Vec3> v(n, Vec3::Zero());
-  const double core = options_.wake.core_radius;
-  // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left.
+  // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left,
+  // after the wake's segments.
   std::vector<VortexSegment> segments = wake_.Segments();
   for (const MeshEdge& e : topology_.edges()) {
     double g = -mu_(e.panel_left);
     if (e.panel_right >= 0) g += mu_(e.panel_right);
     if (g != 0.0) segments.push_back({nodes_inertial_[e.a], nodes_inertial_[e.b], g});
   }
-  const Vec3 freestream = motion_.options().freestream_inertial;
-  const int np = static_cast<int>(panels_inertial_.size());
-  const double far = options_.far_field_factor;
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
-    Vec3 u = freestream;
-    for (int j = 0; j < np; ++j) {
-      if (sigma_(j) != 0.0) u += sigma_(j) * SourceVelocity(panels_inertial_[j], x[i], core, far);
-    }
-    for (const VortexSegment& s : segments) u += s.gamma * VortexSegmentVelocity(s.a, s.b, x[i], core);
-    v[i] = u;
-  }
-  return v;
+  VelocitySources sources;
+  sources.uniform = motion_.options().freestream_inertial;
+  // Before the first step there are no inertial panels yet, and no sources either.
+  sources.source_panels = {panels_inertial_,
+                           std::span<const double>(sigma_.data(), panels_inertial_.size())};
+  sources.source_core_radius = options_.wake.core_radius;
+  sources.vortices = {segments, options_.wake.core_radius};
+  return influence_->Velocity(sources, x);
 }
 
 StepResult Simulation::Step() {
@@ -240,18 +241,20 @@ StepResult Simulation::Step() {
   std::vector<Panel> frozen;
   std::vector<double> frozen_mu;
   wake_.FrozenPanels(&frozen, &frozen_mu);
+  std::vector<Vec3> collocation(n);
+  for (int i = 0; i < n; ++i) collocation[i] = panels_inertial_[i].centroid;
+  PotentialSources frozen_wake;
+  frozen_wake.doublet_panels = {frozen, frozen_mu};
+  const std::vector<double> phi_wake = influence_->Potential(frozen_wake, collocation);
+  for (int i = 0; i < n; ++i) b(i) -= phi_wake[i];
+  // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
   const std::vector<Panel> newest = wake_.NewestPanels();
-  const int nw = static_cast<int>(frozen.size());
   const int m = static_cast<int>(newest.size());
   Eigen::MatrixXd u(n, m);
   const double far = options_.far_field_factor;
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    const Vec3& x = panels_inertial_[i].centroid;
-    double s = 0.0;
-    for (int w = 0; w < nw; ++w) s += frozen_mu[w] * DoubletPotential(frozen[w], x, far);
-    b(i) -= s;
-    for (int k = 0; k < m; ++k) u(i, k) = DoubletPotential(newest[k], x, far);
+    for (int k = 0; k < m; ++k) u(i, k) = DoubletPotential(newest[k], collocation[i], far);
   }
   auto t1 = Clock::now();
   r.timings.rhs = Seconds(t0, t1);

@@ -20,12 +20,14 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "solver/geometry/mesh.h"
 #include "solver/geometry/mesh_topology.h"
 #include "solver/geometry/panel.h"
+#include "solver/influence/influence_evaluator.h"
 #include "solver/kinematics/motion.h"
 #include "solver/linear_system/body_system.h"
 #include "solver/loads/surface_loads.h"
@@ -144,6 +146,7 @@ class Simulation {
   Wake wake_;
   std::vector<KuttaPair> kutta_;
   std::vector<SimulationObserver*> observers_;
+  std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities
 
   int step_ = 0;
   MotionState state_;

@@ -1,6 +1,7 @@
 #include "solver/wake/wake.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace upanel {
 
@@ -42,6 +43,26 @@ void Wake::Truncate(int max_rows) {
 void Wake::Age(double dt) {
   for (WakeSheet& s : sheets_)
     for (double& a : s.age) a += dt;
+}
+
+void Wake::SetSheets(std::vector<WakeSheet> sheets, const std::vector<int>& edges_per_line) {
+  auto fail = [](const std::string& m) { throw std::invalid_argument("wake: " + m); };
+  if (sheets.size() != sheets_.size() || edges_per_line.size() != sheets_.size()) {
+    fail(std::to_string(sheets.size()) + " sheets for " + std::to_string(sheets_.size()) +
+         " shedding lines");
+  }
+  for (size_t l = 0; l < sheets.size(); ++l) {
+    const WakeSheet& s = sheets[l];
+    const std::string which = "sheet " + std::to_string(l) + ": ";
+    const size_t width = static_cast<size_t>(edges_per_line[l]) + 1;
+    if (s.node_rows.size() != s.mu.size() + 1) fail(which + "needs one node row more than panel rows");
+    if (s.age.size() != s.mu.size()) fail(which + "needs one age per panel row");
+    for (const auto& row : s.node_rows)
+      if (row.size() != width) fail(which + "a node row is not " + std::to_string(width) + " wide");
+    for (const auto& row : s.mu)
+      if (row.size() + 1 != width) fail(which + "a doublet row is not one per edge");
+  }
+  sheets_ = std::move(sheets);
 }
 
 namespace {

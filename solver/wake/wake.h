@@ -3,10 +3,11 @@
 //   Shed(te_nodes, f)       a new node row at the shedding edges; the newest panel row (unknown
 //                           strengths, set by the Kutta condition) spans from the edge to f of
 //                           the way to where the previous row's edge nodes were convected;
-//   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on (Kelvin);
-//   Convect(velocities, dt) every node moves with the local velocity (rollup), or with the
-//                           freestream only when frozen;
-//   Truncate(rows)          drops the oldest rows beyond the limit.
+//   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on;
+//   Nodes() / SetNodes(x)   the convection: Simulation moves every node with the local velocity
+//                           (rollup), or with the freestream only when frozen, and puts it back;
+//   Age(dt), Truncate(rows) the rows grow older; the oldest beyond the limit are dropped.
+// SetSheets replaces the whole wake, to continue a run from a SimulationState.
 // Panel (r, k) of a sheet lies between node rows r and r+1 (row 0 at the shedding edge, r grows
 // with age) and nodes k, k+1; its corners (N[r][k], N[r+1][k], N[r+1][k+1], N[r][k+1]) give a
 // normal toward the upper side when the line's nodes are ordered as Mesh requires.
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "solver/geometry/panel.h"
+#include "solver/influence/vortex_segment.h"
 
 namespace upanel {
 
@@ -24,12 +26,6 @@ struct WakeSheet {
   std::vector<double> age;                    // [panel row] time since shed [s]
   int Edges() const { return node_rows.empty() ? 0 : static_cast<int>(node_rows[0].size()) - 1; }
   int PanelRows() const { return static_cast<int>(mu.size()); }
-};
-
-// A straight vortex segment with the net circulation of the panels on either side.
-struct VortexSegment {
-  Vec3 a, b;
-  double gamma = 0.0;
 };
 
 class Wake {
@@ -46,6 +42,10 @@ class Wake {
   void SetNewestStrengths(int line, const std::vector<double>& mu);
   void Truncate(int max_panel_rows);
   void Age(double dt);
+  // Replaces every sheet (one per line, in line order). Throws std::invalid_argument when the
+  // count or a sheet's shape is wrong (node rows = panel rows + 1, all rows `edges` + 1 wide, one
+  // mu per edge and one age per panel row); `edges_per_line` gives each line's edge count.
+  void SetSheets(std::vector<WakeSheet> sheets, const std::vector<int>& edges_per_line);
 
   // Newest-row panels of every sheet, line by line (the Kutta unknowns).
   std::vector<Panel> NewestPanels() const;
@@ -61,7 +61,7 @@ class Wake {
   void SetNodes(const std::vector<Vec3>& nodes);
 
   // Per line and edge k: the circulation of the shed (spanwise) segments behind the edge, taken
-  // positive along +k, i.e. -mu_newest when Kelvin holds.
+  // positive along +k. It telescopes to -mu of the newest row: bookkeeping, not a check.
   std::vector<std::vector<double>> ShedCirculation() const;
 
   const std::vector<WakeSheet>& sheets() const { return sheets_; }

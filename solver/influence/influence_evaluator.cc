@@ -1,0 +1,27 @@
+#include "solver/influence/influence_evaluator.h"
+
+#include <stdexcept>
+
+#include "solver/influence/direct_evaluator.h"
+
+namespace upanel {
+
+bool InfluenceOptions::IsValid(std::string* error) const {
+  if (!(far_field_factor >= 1.0)) {
+    if (error) *error = "far_field_factor must be >= 1";
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<InfluenceEvaluator> InfluenceEvaluator::Create(const InfluenceOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument("influence: " + error);
+  switch (options.method) {
+    case InfluenceOptions::Method::kDirect:
+      return std::make_unique<DirectEvaluator>(options.far_field_factor);
+  }
+  throw std::invalid_argument("influence: unknown method");
+}
+
+}  // namespace upanel
