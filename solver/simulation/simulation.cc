@@ -74,6 +74,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       system_(panels_body_, options_.far_field_factor),
       loads_(mesh_, topology_, panels_body_),
       wake_(static_cast<int>(mesh_.shedding_lines.size())),
+      steady_wake_(static_cast<int>(mesh_.shedding_lines.size())),
       influence_(InfluenceEvaluator::Create({InfluenceOptions::Method::kDirect,
                                              options_.far_field_factor})) {
   for (const SheddingLine& line : mesh_.shedding_lines) {
@@ -87,10 +88,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     }
   }
   ResolveDefaults();
-  state_ = motion_.At(0.0);
-  nodes_inertial_.resize(mesh_.nodes_body.size());
-  for (size_t i = 0; i < nodes_inertial_.size(); ++i)
-    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
+  PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
   // Over the first step the flow has no perturbation yet (mu = 0 at rest), so the starting nodes
   // drift with the inertial freestream only; this keeps a fixed body in a wind identical to a
@@ -102,6 +100,12 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   }
   mu_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
   sigma_ = Eigen::VectorXd::Zero(mesh_.PanelCount());
+}
+
+Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options,
+                       const SimulationState& state)
+    : Simulation(std::move(mesh), std::move(motion), std::move(options)) {
+  Restore(state);
 }
 
 void Simulation::ResolveDefaults() {
@@ -189,6 +193,21 @@ void Simulation::ResolveDefaults() {
   }
 }
 
+void Simulation::PlaceBody(const MotionState& state) {
+  state_ = state;
+  nodes_inertial_.resize(mesh_.nodes_body.size());
+  for (size_t i = 0; i < nodes_inertial_.size(); ++i)
+    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
+  panels_inertial_ = BuildPanels(mesh_, nodes_inertial_);
+}
+
+std::vector<int> Simulation::EdgesPerLine() const {
+  std::vector<int> edges;
+  for (const SheddingLine& line : mesh_.shedding_lines)
+    edges.push_back(static_cast<int>(line.upper_panels.size()));
+  return edges;
+}
+
 std::vector<Vec3> Simulation::EdgeNodes(int line) const {
   std::vector<Vec3> out;
   for (int id : mesh_.shedding_lines[line].nodes) out.push_back(nodes_inertial_[id]);
@@ -198,7 +217,7 @@ std::vector<Vec3> Simulation::EdgeNodes(int line) const {
 std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const {
   // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left,
   // after the wake's segments.
-  std::vector<VortexSegment> segments = wake_.Segments();
+  std::vector<VortexSegment> segments = (steady_ ? steady_wake_ : wake_).Segments();
   for (const MeshEdge& e : topology_.edges()) {
     double g = -mu_(e.panel_left);
     if (e.panel_right >= 0) g += mu_(e.panel_right);
@@ -222,11 +241,9 @@ StepResult Simulation::Step() {
   r.time = step_ * dt;
 
   // 1. Motion.
-  state_ = motion_.At(r.time);
+  steady_ = false;
+  PlaceBody(motion_.At(r.time));
   r.state = state_;
-  for (size_t i = 0; i < nodes_inertial_.size(); ++i)
-    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
-  panels_inertial_ = BuildPanels(mesh_, nodes_inertial_);
 
   // 2. Shed.
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
@@ -375,7 +392,29 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   mu_ = system_.Solve(b, u, kutta_);
   sigma_ = sigma;
   r.linear_residual = system_.last_relative_residual();
-  state_ = state;
+  // The field of this solution: the body placed at t and the trailing panels, in inertial axes.
+  PlaceBody(state);
+  {
+    std::vector<WakeSheet> sheets;
+    int offset = 0;
+    for (const SheddingLine& line : mesh_.shedding_lines) {
+      WakeSheet sheet;
+      sheet.node_rows.resize(2);
+      for (size_t k = 0; k < line.nodes.size(); ++k) {
+        const Vec3& x = mesh_.nodes_body[line.nodes[k]];
+        sheet.node_rows[0].push_back(state.ToInertial(x));
+        sheet.node_rows[1].push_back(
+            state.ToInertial(x + wake_length * state.OnsetVelocity(x).normalized()));
+      }
+      sheet.mu.emplace_back();
+      for (size_t k = 0; k < line.upper_panels.size(); ++k, ++offset)
+        sheet.mu[0].push_back(mu_(kutta_[offset].upper) - mu_(kutta_[offset].lower));
+      sheet.age.push_back(0.0);
+      sheets.push_back(std::move(sheet));
+    }
+    steady_wake_.SetSheets(std::move(sheets), EdgesPerLine());
+    steady_ = true;
+  }
   loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration, &velocity_,
                  &cp_);
   IntegrateLoads(&r);
@@ -400,6 +439,55 @@ void Simulation::IntegrateLoads(StepResult* r) {
     r->components.push_back(
         loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
   }
+}
+
+SimulationState Simulation::State() const {
+  SimulationState s;
+  s.step = step_;
+  s.time_step = options_.time_step;
+  s.motion = state_;
+  s.wake = wake_.sheets();
+  s.mu_history = mu_history_;
+  s.mu = mu_;
+  s.sigma = sigma_;
+  s.cp = cp_;
+  s.velocity_body = velocity_;
+  s.total = total_;
+  if (steady_) s.steady_wake = steady_wake_.sheets();
+  return s;
+}
+
+void Simulation::Restore(const SimulationState& s) {
+  auto fail = [](const std::string& m) { throw std::invalid_argument("simulation: restore: " + m); };
+  const long n = mesh_.PanelCount();
+  if (s.step < 0) fail("negative step");
+  if (s.time_step != options_.time_step) {
+    fail("the state was advanced with time step " + std::to_string(s.time_step) + " s, this run has " +
+         std::to_string(options_.time_step) + " s");
+  }
+  if (s.mu.size() != n || s.sigma.size() != n) fail("mu and sigma need one value per panel");
+  if (s.mu_history.size() > 2) fail("at most two previous doublet solutions");
+  for (const Eigen::VectorXd& m : s.mu_history)
+    if (m.size() != n) fail("a previous doublet solution needs one value per panel");
+  if (!s.cp.empty() && static_cast<long>(s.cp.size()) != n) fail("cp needs one value per panel");
+  if (!s.velocity_body.empty() && static_cast<long>(s.velocity_body.size()) != n)
+    fail("velocity_body needs one value per panel");
+  // Sheets that do not fit the mesh throw here, before anything is changed.
+  const int lines = static_cast<int>(mesh_.shedding_lines.size());
+  Wake wake(lines), steady_wake(lines);
+  wake.SetSheets(s.wake, EdgesPerLine());
+  if (!s.steady_wake.empty()) steady_wake.SetSheets(s.steady_wake, EdgesPerLine());
+  wake_ = std::move(wake);
+  steady_wake_ = std::move(steady_wake);
+  steady_ = !s.steady_wake.empty();
+  step_ = s.step;
+  PlaceBody(s.motion);
+  mu_history_ = s.mu_history;
+  mu_ = s.mu;
+  sigma_ = s.sigma;
+  cp_ = s.cp;
+  velocity_ = s.velocity_body;
+  total_ = s.total;
 }
 
 SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& on_step) {

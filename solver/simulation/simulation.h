@@ -16,6 +16,8 @@
 //      body and the whole wake (rollup) or by the freestream only (frozen wake); truncation.
 // A non-physical state (NaN, a wake node moving more than a reference chord in a step) ends the
 // run: Step() returns ok = false with a message and Run() stops, leaving earlier results valid.
+// What a step reads besides mesh, motion and options is one SimulationState: State() copies it,
+// Restore() (or the four-argument constructor) continues from it, bit-identically.
 #pragma once
 
 #include <chrono>
@@ -31,6 +33,7 @@
 #include "solver/kinematics/motion.h"
 #include "solver/linear_system/body_system.h"
 #include "solver/loads/surface_loads.h"
+#include "solver/simulation/simulation_state.h"
 #include "solver/simulation/snapshot.h"
 #include "solver/wake/wake.h"
 
@@ -96,6 +99,8 @@ class Simulation {
   // Throws std::invalid_argument for invalid options or an unusable motion, MeshError (from
   // CheckMesh) for a mesh with zero-area or inverted panels, inconsistent normals or open bodies.
   Simulation(Mesh mesh, Motion motion, SimulationOptions options);
+  // The same, then continues from `state` (see Restore).
+  Simulation(Mesh mesh, Motion motion, SimulationOptions options, const SimulationState& state);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -103,8 +108,15 @@ class Simulation {
   // The steady solution for the motion state at time t (a translating body): each shedding edge
   // trails one straight panel along the local relative wind, `wake_length` long [m; 0 -> 200
   // reference spans], with mu = mu_upper - mu_lower, and Cp without a dmu/dt term. Leaves the
-  // time-stepping state (wake, history) untouched apart from the latest-results accessors.
+  // time-stepping state (step, wake, mu history) untouched; the latest-results accessors, the
+  // body placement and InducedVelocity describe the steady solution until the next Step().
   StepResult SolveSteady(double t = 0.0, double wake_length = 0.0);
+  // Everything a later Step() reads (see SimulationState); a copy.
+  SimulationState State() const;
+  // Continues from a state made by State() of a Simulation with the same mesh, motion and
+  // options: the following steps are bit-identical to those of the Simulation it came from.
+  // Throws std::invalid_argument when the state does not fit (time step, panel count, sheets).
+  void Restore(const SimulationState& state);
   // Runs options().steps steps (or until a non-physical state); `on_step` may be null.
   SimulationSummary Run(const std::function<void(const StepResult&)>& on_step = nullptr);
 
@@ -127,7 +139,8 @@ class Simulation {
   std::vector<ChordwiseCut> Chordwise(const std::vector<double>& stations) const;
   SimulationSnapshot Snapshot() const;
 
-  // Velocity induced at inertial points by the body and the wake (plus the inertial freestream).
+  // Velocity at inertial points [m/s, inertial axes]: the inertial freestream plus what the body
+  // and the wake of the latest solution induce (after SolveSteady, its straight trailing wake).
   std::vector<Vec3> InducedVelocity(const std::vector<Vec3>& x_inertial) const;
 
  private:
@@ -135,6 +148,8 @@ class Simulation {
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
   Eigen::VectorXd Sources(const MotionState& state) const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
+  void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_
+  std::vector<int> EdgesPerLine() const;
 
   Mesh mesh_;
   Motion motion_;
@@ -144,10 +159,14 @@ class Simulation {
   BodySystem system_;
   SurfaceLoads loads_;
   Wake wake_;
+  // SolveSteady's straight trailing wake while its solution is the latest (steady_), else unused.
+  Wake steady_wake_;
+  bool steady_ = false;
   std::vector<KuttaPair> kutta_;
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities
 
+  // The state (SimulationState) in working form; the body's inertial geometry follows state_.
   int step_ = 0;
   MotionState state_;
   std::vector<Vec3> nodes_inertial_;
