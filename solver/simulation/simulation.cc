@@ -217,7 +217,7 @@ std::vector<Vec3> Simulation::EdgeNodes(int line) const {
 std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const {
   // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left,
   // after the wake's segments.
-  std::vector<VortexSegment> segments = (steady_ ? steady_wake_ : wake_).Segments();
+  std::vector<VortexSegment> segments = field_wake().Segments();
   for (const MeshEdge& e : topology_.edges()) {
     double g = -mu_(e.panel_left);
     if (e.panel_right >= 0) g += mu_(e.panel_right);
@@ -294,19 +294,6 @@ StepResult Simulation::Step() {
   }
   auto t2 = Clock::now();
   r.timings.solve = Seconds(t1, t2);
-
-  // Kelvin: each edge's bound circulation plus what its wake strip has shed.
-  {
-    const auto shed = wake_.ShedCirculation();
-    int offset = 0;
-    for (size_t l = 0; l < shed.size(); ++l) {
-      for (size_t k = 0; k < shed[l].size(); ++k) {
-        const double bound = mu(kutta_[offset + k].upper) - mu(kutta_[offset + k].lower);
-        r.kelvin_residual = std::max(r.kelvin_residual, std::abs(bound + shed[l][k]));
-      }
-      offset += static_cast<int>(shed[l].size());
-    }
-  }
 
   if (!mu.allFinite()) {
     r.ok = false;
@@ -497,7 +484,6 @@ SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& 
   for (int i = 0; i < options_.steps; ++i) {
     StepResult r = Step();
     s.max_linear_residual = std::max(s.max_linear_residual, r.linear_residual);
-    s.max_kelvin_residual = std::max(s.max_kelvin_residual, r.kelvin_residual);
     if (!r.ok) {
       s.termination = Termination::kNonPhysical;
       s.message = r.message;

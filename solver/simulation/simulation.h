@@ -9,7 +9,8 @@
 //   3. Right-hand side: sigma = n.v_onset - v_N (Eq. 14 with transpiration, Eq. 11b) and the
 //      frozen wake's doublet potential at every collocation point (Eq. 16).
 //   4. Solve: the factored body matrix with the newest row as a low-rank Kutta update
-//      (see BodySystem); the newest row's doublet = mu_upper - mu_lower, then frozen (Kelvin).
+//      (see BodySystem); the newest row's doublet = mu_upper - mu_lower, then frozen: the wake is
+//      closed doublet rings, so Kelvin holds by construction (CheckCirculation checks the field).
 //   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments.
 //   6. Observers get a snapshot.
 //   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
@@ -22,6 +23,7 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,7 +76,10 @@ struct StepResult {
   std::vector<Coefficients> components;
   int wake_panels = 0;
   double linear_residual = 0.0;  // |A mu - b| / |b| of the full (Kutta-coupled) system
-  double kelvin_residual = 0.0;  // max |bound + shed circulation| over shedding edges [m^2/s]
+  // Not computed (NaN). It was bound + shed circulation, zero by construction; Kelvin and Kutta
+  // are checked on the velocity field by CheckCirculation (circulation_check.h), which costs
+  // field evaluations on two loops per edge. Kept until the case runner stops writing it.
+  double kelvin_residual = std::numeric_limits<double>::quiet_NaN();
   double max_bound_circulation = 0.0;
   StepTimings timings;
 };
@@ -88,7 +93,7 @@ struct SimulationSummary {
   double wall_time = 0.0;        // [s]
   int panels = 0, wake_panels = 0;
   double max_linear_residual = 0.0;
-  double max_kelvin_residual = 0.0;
+  double max_kelvin_residual = std::numeric_limits<double>::quiet_NaN();  // as kelvin_residual
   StepResult last;
   std::string BriefReport() const;
 };
@@ -126,11 +131,15 @@ class Simulation {
   const Mesh& mesh() const { return mesh_; }
   const Motion& motion() const { return motion_; }
   const Wake& wake() const { return wake_; }
+  // The wake the latest solution goes with (InducedVelocity's): wake() after a Step(), the
+  // straight trailing wake after SolveSteady.
+  const Wake& field_wake() const { return steady_ ? steady_wake_ : wake_; }
   const std::vector<Panel>& panels_body() const { return panels_body_; }
   const BodySystem& system() const { return system_; }
   int step() const { return step_; }
 
-  // Results of the latest step.
+  // Results of the latest step (or steady solution).
+  const MotionState& motion_state() const { return state_; }  // the body placement they are for
   const Eigen::VectorXd& mu() const { return mu_; }
   const Eigen::VectorXd& sigma() const { return sigma_; }
   const std::vector<double>& cp() const { return cp_; }

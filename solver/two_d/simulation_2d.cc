@@ -38,8 +38,8 @@ std::string Simulation2DSummary::BriefReport() const {
                      : termination == Termination::kNumericalFailure ? "numerical failure"
                                                                      : "running";
   s << "Simulation2D " << what << ": " << steps << " steps, t = " << simulated_time << " s, "
-    << wake_vortices << " wake vortices, max residual " << max_relative_residual
-    << ", max Kelvin error " << max_kelvin_error << ", " << wall_seconds << " s wall";
+    << wake_vortices << " wake vortices, max residual " << max_relative_residual << ", "
+    << wall_seconds << " s wall";
   if (!message.empty()) s << " (" << message << ")";
   return s.str();
 }
@@ -283,13 +283,10 @@ Step2DResult Simulation2D::Step() {
   for (double g : circulations_) wake += g;
   r.wake_circulation = wake;
 
-  const double kelvin = std::abs(r.bound_circulation + r.wake_circulation) /
-                        std::max(std::abs(r.bound_circulation), 1e-300);
   summary_.steps = step_;
   summary_.simulated_time = state_.time;
   summary_.wake_vortices = static_cast<int>(vortices_.size());
   summary_.max_relative_residual = std::max(summary_.max_relative_residual, r.relative_residual);
-  if (r.bound_circulation != 0.0) summary_.max_kelvin_error = std::max(summary_.max_kelvin_error, kelvin);
   if (!mu_.allFinite() || !std::isfinite(r.cl) || !std::isfinite(r.cm)) {
     failed_ = true;
     failed_result_ = r;
@@ -308,6 +305,51 @@ Simulation2DSummary Simulation2D::Run(std::vector<Step2DResult>* history) {
   }
   if (!failed_) summary_.termination = Simulation2DSummary::Termination::kCompleted;
   return summary_;
+}
+
+Simulation2DState Simulation2D::Checkpoint() const {
+  Simulation2DState s;
+  s.step = step_;
+  s.time_step = dt_;
+  s.body = state_;
+  s.sigma = sigma_;
+  s.mu = mu_;
+  s.mu_wake = mu_wake_;
+  s.mu_prev = mu_prev_;
+  s.mu_prev2 = mu_prev2_;
+  s.smooth_history = smooth_history_;
+  s.vortices = vortices_;
+  s.circulations = circulations_;
+  s.chain_end_strength = chain_end_strength_;
+  s.summary = summary_;
+  return s;
+}
+
+void Simulation2D::Restore(const Simulation2DState& s) {
+  auto fail = [](const std::string& m) {
+    throw std::invalid_argument("Simulation2D::Restore: " + m);
+  };
+  const long n = body_.size();
+  if (s.step < 0 || s.smooth_history < 0 || s.smooth_history > 2) fail("step or history out of range");
+  if (s.time_step != dt_) fail("the state was advanced with another time step");
+  if (s.sigma.size() != n || s.mu.size() != n || s.mu_prev.size() != n || s.mu_prev2.size() != n)
+    fail("sigma, mu and the previous solutions need one value per panel");
+  if (s.vortices.size() != s.circulations.size()) fail("one circulation per wake vortex");
+  if (s.summary.termination == Simulation2DSummary::Termination::kNumericalFailure)
+    fail("the state is of a failed run");
+  step_ = s.step;
+  state_ = s.body;
+  sigma_ = s.sigma;
+  mu_ = s.mu;
+  mu_wake_ = s.mu_wake;
+  mu_prev_ = s.mu_prev;
+  mu_prev2_ = s.mu_prev2;
+  smooth_history_ = s.smooth_history;
+  vortices_ = s.vortices;
+  circulations_ = s.circulations;
+  chain_end_strength_ = s.chain_end_strength;
+  summary_ = s.summary;
+  failed_ = false;
 }
 
 void Simulation2D::ConvectWake() {

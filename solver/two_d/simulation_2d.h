@@ -21,7 +21,7 @@
 //   * Wake: after each solve the newest sheet is converted into a point vortex at its centre whose
 //     circulation is the change of the wake doublet, G = -(mu_w(t_n) - mu_w(t_{n-1})); so the
 //     bound circulation (mu_w, about +y) + the sum of the wake circulations = 0 (Kelvin) at every
-//     step. For the potential the body sees (the Dirichlet condition needs a single-valued
+//     step, by this bookkeeping; CheckCirculation2D checks it on the velocity field. For the potential the body sees (the Dirichlet condition needs a single-valued
 //     potential inside the body and phi -> 0 at infinity) the vortices are joined into a chain of
 //     constant doublet segments, sheet end -> newest -> ... -> oldest vortex, each segment's
 //     strength the cumulative circulation behind it; velocity for velocity this is the same as the
@@ -65,6 +65,7 @@
 // between V dt = c/20 and c/80.)
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -112,8 +113,27 @@ struct Simulation2DSummary {
   double wall_seconds = 0.0;       // spent inside Step()
   int wake_vortices = 0;
   double max_relative_residual = 0.0;
-  double max_kelvin_error = 0.0;   // max |bound + wake| / max(|bound|, V c 1e-300)
+  // Not computed (NaN): bound + wake circulation was zero by construction. CheckCirculation2D
+  // (simulation/circulation_check.h) checks Kelvin on the velocity field instead. Kept until the
+  // case runner stops reading it.
+  double max_kelvin_error = std::numeric_limits<double>::quiet_NaN();
   std::string BriefReport() const;
+};
+
+// Everything Step() reads besides the airfoil, motion and options, so that a run can be copied
+// and continued (Simulation2D::Checkpoint / Restore), bit-identically.
+struct Simulation2DState {
+  int step = 0;
+  double time_step = 0.0;           // [s], checked on Restore
+  BodyState2D body;                 // placement of the last solve
+  Eigen::VectorXd sigma, mu;        // [m/s], [m^2/s]
+  double mu_wake = 0.0;             // the trailing-edge wake doublet (Kutta: mu_upper - mu_lower)
+  Eigen::VectorXd mu_prev, mu_prev2;  // previous solutions, for d(mu)/dt
+  int smooth_history = 0;           // how many of them continue smoothly
+  std::vector<Vec2> vortices;       // wake, oldest first, inertial [m]
+  std::vector<double> circulations;  // about +y [m^2/s]
+  double chain_end_strength = 0.0;  // wake doublet where the chain meets the body
+  Simulation2DSummary summary;
 };
 
 class Simulation2D {
@@ -128,6 +148,11 @@ class Simulation2D {
   // Takes options.steps steps, or stops at a numerical failure; appends to `history` if given.
   Simulation2DSummary Run(std::vector<Step2DResult>* history = nullptr);
   const Simulation2DSummary& Summary() const { return summary_; }
+  // A copy of the state, and continuing from one made by a Simulation2D with the same airfoil,
+  // motion and options. Restore throws std::invalid_argument for a state that does not fit or
+  // comes from a run that failed.
+  Simulation2DState Checkpoint() const;
+  void Restore(const Simulation2DState& state);
 
   // The steady solution at incidence `alpha` with a straight semi-infinite wake along the flight
   // path (the steady Kutta problem), at flight speed `speed`. Uses chord and moment_reference_x
@@ -140,6 +165,9 @@ class Simulation2D {
   const std::vector<Vec2>& WakeVortices() const { return vortices_; }        // inertial axes
   const std::vector<double>& WakeCirculations() const { return circulations_; }
   const BodyState2D& State() const { return state_; }
+  const Eigen::VectorXd& mu() const { return mu_; }          // of the last solve [m^2/s]
+  const Eigen::VectorXd& sigma() const { return sigma_; }    // [m/s]
+  double wake_doublet() const { return mu_wake_; }           // at the trailing edge [m^2/s]
   double time_step() const { return dt_; }
   double core_radius() const { return core_; }
   int step_count() const { return step_; }

@@ -122,21 +122,6 @@ std::vector<VortexSegment> Wake::Segments() const {
   return out;
 }
 
-std::vector<std::vector<double>> Wake::ShedCirculation() const {
-  std::vector<std::vector<double>> out;
-  for (const WakeSheet& s : sheets_) {
-    std::vector<double> g(s.Edges(), 0.0);
-    for (int r = 1; r <= s.PanelRows(); ++r) {
-      for (int k = 0; k < s.Edges(); ++k) {
-        if (r < s.PanelRows()) g[k] += s.mu[r][k];
-        g[k] -= s.mu[r - 1][k];
-      }
-    }
-    out.push_back(std::move(g));
-  }
-  return out;
-}
-
 std::vector<Vec3> Wake::Nodes() const {
   std::vector<Vec3> out;
   for (const WakeSheet& s : sheets_)

@@ -3,7 +3,9 @@
 //   Shed(te_nodes, f)       a new node row at the shedding edges; the newest panel row (unknown
 //                           strengths, set by the Kutta condition) spans from the edge to f of
 //                           the way to where the previous row's edge nodes were convected;
-//   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on;
+//   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on (each panel
+//                           a closed vortex ring, so the shed circulation is the change of the
+//                           bound one: Kelvin by construction);
 //   Nodes() / SetNodes(x)   the convection: Simulation moves every node with the local velocity
 //                           (rollup), or with the freestream only when frozen, and puts it back;
 //   Age(dt), Truncate(rows) the rows grow older; the oldest beyond the limit are dropped.
@@ -59,10 +61,6 @@ class Wake {
   // All node positions, flattened line by line, row by row; and the inverse.
   std::vector<Vec3> Nodes() const;
   void SetNodes(const std::vector<Vec3>& nodes);
-
-  // Per line and edge k: the circulation of the shed (spanwise) segments behind the edge, taken
-  // positive along +k. It telescopes to -mu of the newest row: bookkeeping, not a check.
-  std::vector<std::vector<double>> ShedCirculation() const;
 
   const std::vector<WakeSheet>& sheets() const { return sheets_; }
   int PanelCount() const;

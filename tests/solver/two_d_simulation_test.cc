@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "solver/simulation/circulation_check.h"
 #include "solver/two_d/harmonic_fit.h"
 #include "solver/two_d/simulation_2d.h"
 
@@ -210,7 +211,7 @@ TEST(TwoDSimulation, SteadyStartHoldsTheSteadySolution) {
   }
 }
 
-TEST(TwoDSimulation, KelvinHoldsAtEveryStepWithRollupHeaveAndPitch) {
+TEST(TwoDSimulation, KelvinHoldsOnTheVelocityFieldWithRollupHeaveAndPitch) {
   Motion2DOptions m;
   m.speed = 2.0;
   m.alpha0 = 3 * kDeg;
@@ -229,13 +230,15 @@ TEST(TwoDSimulation, KelvinHoldsAtEveryStepWithRollupHeaveAndPitch) {
   ASSERT_EQ(summary.termination, Simulation2DSummary::Termination::kCompleted)
       << summary.BriefReport();
   ASSERT_EQ(history.size(), 150u);
-  double largest = 0.0;
-  for (const Step2DResult& r : history) {
-    largest = std::max(largest, std::abs(r.bound_circulation));
-    EXPECT_NEAR(r.bound_circulation + r.wake_circulation, 0.0, 1e-14 * m.speed * o.chord)
-        << "step " << r.step;
-  }
-  EXPECT_GT(largest, 0.01);  // the check is not vacuous
+  // Kelvin on the velocity field: the circulation around the airfoil and the newest vortices is
+  // minus the rest of the wake, and around everything zero (bound + wake circulation in the
+  // history is zero by the shedding bookkeeping alone; this is the independent check).
+  const CirculationCheck2D c = CheckCirculation2D(sim);
+  EXPECT_GT(c.crossing, 10);
+  EXPECT_GT(std::abs(c.bound), 0.01);  // the check is not vacuous
+  // Measured 9e-6: the default core (V dt) limits it where the loop crosses the wake.
+  EXPECT_TRUE(c.Passed(3e-5)) << "Kutta " << c.kutta_error << ", Kelvin " << c.kelvin_error
+                              << ", closed " << c.closed_error;
   EXPECT_EQ(summary.wake_vortices, 150);
   EXPECT_EQ(static_cast<int>(sim.WakeVortices().size()), 150);
   EXPECT_LT(summary.max_relative_residual, 1e-12);
@@ -300,6 +303,38 @@ TEST(TwoDHarmonicFit, RecoversAmplitudePhaseAndTrend) {
   EXPECT_NEAR(f.mean, 0.4, 1e-12);
   EXPECT_NEAR(f.trend, 0.01, 1e-12);
   EXPECT_THROW(FitHarmonic({1, 2}, {1, 2}, 1.0), std::invalid_argument);
+}
+
+TEST(TwoDSimulation, ContinuingFromACheckpointIsBitIdentical) {
+  Motion2DOptions m;
+  m.alpha0 = 2 * kDeg;
+  m.pitch_amplitude = 4 * kDeg;
+  m.pitch_omega = 1.5;
+  m.heave_amplitude = 0.05;
+  m.heave_omega = 1.0;
+  Simulation2DOptions o;
+  o.rollup = true;
+  const Airfoil a = Airfoil::Naca4("0012", 40);
+  Simulation2D whole(a, m, o);
+  std::vector<Step2DResult> reference;
+  for (int k = 0; k < 40; ++k) reference.push_back(whole.Step());
+  Simulation2D first(a, m, o);
+  for (int k = 0; k < 25; ++k) first.Step();
+  Simulation2D second(a, m, o);
+  second.Restore(first.Checkpoint());
+  for (int k = 25; k < 40; ++k) {
+    const Step2DResult r = second.Step();
+    EXPECT_EQ(r.step, reference[k].step);
+    EXPECT_EQ(r.cl, reference[k].cl) << "step " << r.step;
+    EXPECT_EQ(r.cm, reference[k].cm) << "step " << r.step;
+    EXPECT_EQ(r.cp, reference[k].cp) << "step " << r.step;
+    EXPECT_EQ(r.wake_circulation, reference[k].wake_circulation) << "step " << r.step;
+  }
+  EXPECT_EQ(second.WakeVortices(), whole.WakeVortices());
+  Simulation2DOptions other = o;
+  other.time_step = 2 * whole.time_step();
+  Simulation2D coarser(a, m, other);
+  EXPECT_THROW(coarser.Restore(first.Checkpoint()), std::invalid_argument);
 }
 
 }  // namespace
