@@ -25,6 +25,8 @@ bool ImageSequenceOptions::IsValid(std::string* error) const {
   if (directory.empty()) return fail("directory is empty");
   if (name.empty() || name.find('/') != std::string::npos) return fail("name must be a file name");
   if (every < 1) return fail("every must be >= 1");
+  if (!movie.empty() && !(movie_frames_per_second > 0.0))
+    return fail("movie_frames_per_second must be > 0");
   return scene.IsValid(error);
 }
 
@@ -53,6 +55,12 @@ void ImageSequenceWriter::OnStep(const SimulationSnapshot& snapshot) {
   std::snprintf(name, sizeof name, "_%06d.png", snapshot.step);
   const std::string path = (fs::path(options_.directory) / (options_.name + name)).string();
   if (scene_->RenderPng(snapshot, path, &error_)) frames_.push_back(path);
+}
+
+void ImageSequenceWriter::OnFinish(const SimulationSummary& /*summary*/) {
+  // The frames written so far make a movie whether the run completed or stopped early.
+  if (options_.movie.empty()) return;
+  movie_ = EncodeMovie(frames_, options_.movie, options_.movie_frames_per_second);
 }
 
 std::string FindFfmpeg() {

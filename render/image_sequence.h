@@ -3,6 +3,7 @@
 // ImageSequenceWriter is the observer (Simulation::AddObserver) that renders every N-th step
 // with one SceneRenderer into DIR/<name>_NNNNNN.png (step number, six digits). Like
 // VtkSeriesWriter it never stops the run: the first failure is kept and later frames are skipped.
+// When the run ends (OnFinish) it encodes the frames into `movie`, if one is asked for.
 //
 // EncodeMovie turns the frames into an MP4 (H.264, yuv420p, even size) or an animated GIF
 // (palette made from the frames), chosen by the output's extension, by running ffmpeg when it
@@ -19,11 +20,21 @@
 
 namespace upanel::render {
 
+struct MovieResult {
+  enum class Status { kWritten, kSkippedNoFfmpeg, kNoFrames, kFailed };
+  Status status = Status::kFailed;
+  std::string path;     // the movie, when written
+  std::string message;  // what happened, one line (also for a skip)
+};
+
 struct ImageSequenceOptions {
   std::string directory;     // created (with parents) if missing
   std::string name = "frame";
   int every = 1;             // render the steps with step % every == 0
   SceneOptions scene;
+  // Encoded from the frames by OnFinish (EncodeMovie: .mp4 or .gif); empty: no movie.
+  std::string movie;
+  double movie_frames_per_second = 10.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -34,8 +45,12 @@ class ImageSequenceWriter : public SimulationObserver {
   static std::unique_ptr<ImageSequenceWriter> Create(ImageSequenceOptions options,
                                                      std::string* error);
   void OnStep(const SimulationSnapshot& snapshot) override;
+  void OnFinish(const SimulationSummary& summary) override;
 
   bool ok() const { return error_.empty(); }
+  // What OnFinish did about the movie (status kNoFrames with an empty message before it ran, or
+  // when no movie was asked for).
+  const MovieResult& movie() const { return movie_; }
   const std::string& error() const { return error_; }
   const std::vector<std::string>& frames() const { return frames_; }  // written, in order
   const ImageSequenceOptions& options() const { return options_; }
@@ -46,13 +61,7 @@ class ImageSequenceWriter : public SimulationObserver {
   std::unique_ptr<SceneRenderer> scene_;
   std::vector<std::string> frames_;
   std::string error_;
-};
-
-struct MovieResult {
-  enum class Status { kWritten, kSkippedNoFfmpeg, kNoFrames, kFailed };
-  Status status = Status::kFailed;
-  std::string path;     // the movie, when written
-  std::string message;  // what happened, one line (also for a skip)
+  MovieResult movie_{MovieResult::Status::kNoFrames, "", ""};
 };
 
 // `frames` in playing order (all the same size); `output` ends in .mp4 or .gif. Written as

@@ -1,7 +1,7 @@
 // Panel: the geometry of one constant-strength quadrilateral panel, derived from four corner
 // points (any frame). The kernels work in the panel's local frame (l, m, n): n the unit normal from
 // the diagonals, l along the first-to-third diagonal, m = n x l; the corners are projected onto the
-// mean plane through the centroid. Built by PanelSet for every panel of a Mesh each time the
+// mean plane through the centroid. Built by BuildPanels for every panel of a Mesh each time the
 // geometry moves.
 #pragma once
 

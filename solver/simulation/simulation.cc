@@ -225,9 +225,7 @@ std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const 
   }
   VelocitySources sources;
   sources.uniform = motion_.options().freestream_inertial;
-  // Before the first step there are no inertial panels yet, and no sources either.
-  sources.source_panels = {panels_inertial_,
-                           std::span<const double>(sigma_.data(), panels_inertial_.size())};
+  sources.source_panels = {panels_inertial_, std::span<const double>(sigma_.data(), sigma_.size())};
   sources.source_core_radius = options_.wake.core_radius;
   sources.vortices = {segments, options_.wake.core_radius};
   return influence_->Velocity(sources, x);
@@ -496,6 +494,7 @@ SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& 
   }
   s.wake_panels = wake_.PanelCount();
   s.wall_time = Seconds(start, Clock::now());
+  for (SimulationObserver* o : observers_) o->OnFinish(s);
   return s;
 }
 

@@ -122,7 +122,8 @@ class Simulation {
   // options: the following steps are bit-identical to those of the Simulation it came from.
   // Throws std::invalid_argument when the state does not fit (time step, panel count, sheets).
   void Restore(const SimulationState& state);
-  // Runs options().steps steps (or until a non-physical state); `on_step` may be null.
+  // Runs options().steps steps (or until a non-physical state); `on_step` may be null. Observers
+  // get OnFinish with the summary at the end.
   SimulationSummary Run(const std::function<void(const StepResult&)>& on_step = nullptr);
 
   void AddObserver(SimulationObserver* observer) { observers_.push_back(observer); }

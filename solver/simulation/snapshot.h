@@ -1,6 +1,9 @@
 // SimulationSnapshot: a plain copy of one step's state in the inertial frame, handed to
 // observers (the renderer, writers) so that they need not know the solver's internals and the
-// solver need not know VTK. SimulationObserver is the subscription interface.
+// solver need not know VTK. SimulationObserver is the subscription interface: Simulation calls
+// OnStep after each step's loads and, from Run(), OnFinish once when the run ends (completed or
+// stopped), so an observer can finish its files (a movie, a closing collection) without the caller
+// knowing its type.
 #pragma once
 
 #include <array>
@@ -31,10 +34,13 @@ struct SimulationSnapshot {
   Coefficients coefficients;
 };
 
+struct SimulationSummary;  // solver/simulation/simulation.h
+
 class SimulationObserver {
  public:
   virtual ~SimulationObserver() = default;
   virtual void OnStep(const SimulationSnapshot& snapshot) = 0;
+  virtual void OnFinish(const SimulationSummary& /*summary*/) {}
 };
 
 }  // namespace upanel

@@ -4,24 +4,15 @@
 
 #include <stdexcept>
 
-#include "solver/geometry/wing_builder.h"
 #include "solver/simulation/simulation.h"
+#include "support/rectangular_wing.h"
 
 namespace upanel {
 namespace {
 
 constexpr double kDeg = kPi / 180.0;
 
-Mesh CoarseWing() {
-  WingPlanform p;
-  p.span = 4.0;
-  p.root_chord = 1.0;
-  p.airfoil = Airfoil::Naca4("0012", 30);
-  WingOptions o = p.ToWingOptions();
-  o.chordwise_intervals = 4;
-  o.spanwise_intervals = {3};
-  return WingBuilder(o).Build();
-}
+Mesh CoarseWing() { return testing::RectangularWing(4.0, 4, 3, 30); }
 
 Motion PitchAndHeave() {
   MotionOptions mo;

@@ -6,9 +6,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
-#include "solver/geometry/wing_builder.h"
 #include "solver/simulation/circulation_check.h"
+#include "support/rectangular_wing.h"
 
 namespace upanel {
 namespace {
@@ -17,13 +18,6 @@ constexpr double kDeg = kPi / 180.0;
 
 // An AR 6 wing pitching about its quarter chord with a rolled-up wake, 16 steps.
 std::unique_ptr<Simulation> PitchingWing(SimulationOptions so) {
-  WingPlanform p;
-  p.span = 6.0;
-  p.root_chord = 1.0;
-  p.airfoil = Airfoil::Naca4("0012", 40);
-  WingOptions o = p.ToWingOptions();
-  o.chordwise_intervals = 8;
-  o.spanwise_intervals = {6};
   MotionOptions mo;
   mo.speed = 10.0;
   mo.alpha = 5.0 * kDeg;
@@ -31,7 +25,7 @@ std::unique_ptr<Simulation> PitchingWing(SimulationOptions so) {
   mo.pitch_amplitude = 4.0 * kDeg;
   mo.pitch_omega = 6.0;
   so.wake.rollup = true;
-  auto sim = std::make_unique<Simulation>(WingBuilder(o).Build(), Motion(mo), so);
+  auto sim = std::make_unique<Simulation>(testing::RectangularWing(6.0, 8, 6), Motion(mo), so);
   for (int i = 0; i < 16; ++i) {
     const StepResult r = sim->Step();
     EXPECT_TRUE(r.ok) << r.message;
@@ -105,6 +99,14 @@ std::unique_ptr<two_d::Simulation2D> PitchingAirfoil(double core_radius) {
   return sim;
 }
 
+// A loop around the airfoil alone, between the trailing edge and the newest vortex.
+CirculationCheckOptions AirfoilOnly() {
+  CirculationCheckOptions o;
+  o.clearance_chords = 0.0;
+  o.points = 4096;  // the loop passes a quarter of V dt from the trailing edge
+  return o;
+}
+
 void Print(const char* what, const CirculationCheck2D& c) {
   std::printf("2-D %s: %d vortices inside, Kutta %.2e, Kelvin %.2e, closed %.2e (of %.4g m^2/s)\n",
               what, c.crossing, c.kutta_error, c.kelvin_error, c.closed_error, c.bound);
@@ -114,10 +116,7 @@ TEST(CirculationCheck2D, AroundTheAirfoilOnlyItIsMinusTheWakeToRoundOff) {
   // A small core (1e-5 chords) lets the loop pass between the trailing edge and the newest vortex,
   // a quarter of V dt from each.
   const auto sim = PitchingAirfoil(1e-5);
-  CirculationCheckOptions o;
-  o.clearance_chords = 0.0;
-  o.points = 4096;
-  const CirculationCheck2D c = CheckCirculation2D(*sim, o);
+  const CirculationCheck2D c = CheckCirculation2D(*sim, AirfoilOnly());
   Print("airfoil only, small core", c);
   EXPECT_EQ(c.crossing, 0);
   EXPECT_TRUE(c.Passed(1e-6));  // measured 3e-14 (airfoil only), 4e-16 (closed)
@@ -136,9 +135,7 @@ TEST(CirculationCheck2D, HoldsToAFewPartsInAMillionWithTheDefaultCore) {
 
 TEST(CirculationCheck2D, CatchesAWrongKuttaSignAndAWrongSheddingSign) {
   const auto sim = PitchingAirfoil(1e-5);
-  CirculationCheckOptions o;
-  o.clearance_chords = 0.0;
-  o.points = 4096;
+  const CirculationCheckOptions o = AirfoilOnly();
   const two_d::Simulation2DState right = sim->Checkpoint();
 
   two_d::Simulation2DState wrong_kutta = right;

@@ -57,7 +57,9 @@ TEST(Rotor, TwoBladesInHoverCancelInPlaneForcesAndLiftUpward) {
     ASSERT_TRUE(r.ok) << r.message;
     const Vec3 f_inertial = r.state.body_to_inertial * r.total.force_body;
     EXPECT_LT(std::hypot(f_inertial.x(), f_inertial.y()), 1e-10) << "step " << r.step;
-    if (r.step > 2) EXPECT_GT(f_inertial.z(), 0.0) << "step " << r.step;
+    if (r.step > 2) {
+      EXPECT_GT(f_inertial.z(), 0.0) << "step " << r.step;
+    }
   }
   // Kelvin and Kutta on the velocity field, at the stations where the helical wake threads the
   // loops as a wing's would (the check skips the others).

@@ -7,24 +7,15 @@
 #include <cmath>
 #include <memory>
 
-#include "solver/geometry/wing_builder.h"
 #include "solver/simulation/simulation.h"
+#include "support/rectangular_wing.h"
 
 namespace upanel {
 namespace {
 
 constexpr double kDeg = kPi / 180.0;
 
-Mesh Ar6Wing() {
-  WingPlanform p;
-  p.span = 6.0;
-  p.root_chord = 1.0;
-  p.airfoil = Airfoil::Naca4("0012", 40);
-  WingOptions o = p.ToWingOptions();
-  o.chordwise_intervals = 12;
-  o.spanwise_intervals = {8};
-  return WingBuilder(o).Build();
-}
+Mesh Ar6Wing() { return testing::RectangularWing(6.0, 12, 8); }
 
 // Relative velocity [body axes] of the fluid at body point x_body, from the inertial field.
 Vec3 RelativeVelocity(const Simulation& sim, const MotionState& s, const Vec3& x_body) {
