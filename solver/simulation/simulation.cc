@@ -1,5 +1,6 @@
 #include "solver/simulation/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -231,6 +232,29 @@ std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const 
   return influence_->Velocity(sources, x);
 }
 
+int Simulation::NewestRowPieces() const {
+  // The sub-rows must be short beside the trailing-edge panels, whose collocation points see
+  // the shed vorticity closest: as many as the newest row is long in their chordwise lengths.
+  double ratio = 0.0;
+  int offset = 0;
+  for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
+    const SheddingLine& line = mesh_.shedding_lines[l];
+    const WakeSheet& sheet = wake_.sheets()[l];
+    for (size_t k = 0; k < line.upper_panels.size(); ++k) {
+      if (sheet.node_rows.size() < 2) continue;
+      const Vec3 row = 0.5 * (sheet.node_rows[1][k] + sheet.node_rows[1][k + 1] -
+                              sheet.node_rows[0][k] - sheet.node_rows[0][k + 1]);
+      const double edge = (mesh_.nodes_body[line.nodes[k + 1]] - mesh_.nodes_body[line.nodes[k]]).norm();
+      if (edge <= 0.0) continue;
+      const double te = 0.5 * (panels_body_[kutta_[offset + k].upper].area +
+                               panels_body_[kutta_[offset + k].lower].area) / edge;
+      if (te > 0.0) ratio = std::max(ratio, row.norm() / te);
+    }
+    offset += static_cast<int>(line.upper_panels.size());
+  }
+  return std::clamp(static_cast<int>(std::ceil(ratio)), 4, 32);
+}
+
 StepResult Simulation::Step() {
   StepResult r;
   const double dt = options_.time_step;
@@ -245,7 +269,7 @@ StepResult Simulation::Step() {
 
   // 2. Shed.
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
-    wake_.Shed(l, EdgeNodes(l), options_.wake.newest_row_fraction);
+    wake_.Shed(l, EdgeNodes(l));
   }
 
   // 3. Right-hand side.
@@ -265,11 +289,37 @@ StepResult Simulation::Step() {
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
   const std::vector<Panel> newest = wake_.NewestPanels();
   const int m = static_cast<int>(newest.size());
+  // The linear newest row as pieces + 1 constant sub-rows: boundaries (vortices of equal
+  // strength) at the midpoints (q + 1/2) / pieces, the first and last sub-rows half as long.
+  // Sub-row q carries (1 - q/pieces) mu_edge + (q/pieces) mu_previous; a sheet with no older row
+  // (the first step of an impulsive start) keeps a constant row, the concentrated starting vortex.
+  const int pieces = NewestRowPieces();
+  std::vector<double> breaks = {0.0};
+  for (int q = 0; q < pieces; ++q) breaks.push_back((q + 0.5) / pieces);
+  breaks.push_back(1.0);
+  const std::vector<Panel> sub = wake_.NewestSubPanels(breaks);
+  std::vector<bool> has_prev;
+  const std::vector<double> prev = wake_.PreviousRowStrengths(&has_prev);
   Eigen::MatrixXd u(n, m);
   const double far = options_.far_field_factor;
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < m; ++k) u(i, k) = DoubletPotential(newest[k], collocation[i], far);
+    const Vec3& x = collocation[i];
+    for (int k = 0; k < m; ++k) {
+      if (!has_prev[k]) {
+        u(i, k) = DoubletPotential(newest[k], x, far);
+        continue;
+      }
+      double unit = 0.0, known = 0.0;
+      for (int q = 0; q <= pieces; ++q) {
+        const double d = DoubletPotential(sub[k * (pieces + 1) + q], x, far);
+        const double f = static_cast<double>(q) / pieces;
+        unit += (1.0 - f) * d;
+        known += f * prev[k] * d;
+      }
+      u(i, k) = unit;
+      b(i) -= known;
+    }
   }
   auto t1 = Clock::now();
   r.timings.rhs = Seconds(t0, t1);
@@ -289,6 +339,7 @@ StepResult Simulation::Step() {
       offset += static_cast<int>(w.size());
       wake_.SetNewestStrengths(l, w);
     }
+    wake_.PlaceNewestRowEnd(options_.wake.newest_row_fraction);
   }
   auto t2 = Clock::now();
   r.timings.solve = Seconds(t1, t2);
@@ -424,6 +475,17 @@ void Simulation::IntegrateLoads(StepResult* r) {
     r->components.push_back(
         loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
   }
+  std::vector<std::vector<double>> edge_mu;
+  size_t offset = 0;
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    std::vector<double> m(line.upper_panels.size());
+    for (size_t k = 0; k < m.size(); ++k, ++offset)
+      m[k] = mu_(kutta_[offset].upper) - mu_(kutta_[offset].lower);
+    edge_mu.push_back(std::move(m));
+  }
+  r->trefftz = TrefftzPlaneLoads(mesh_, panels_body_, edge_mu,
+                                 state_.OnsetVelocity(options_.reference.point_body),
+                                 options_.reference);
 }
 
 SimulationState Simulation::State() const {

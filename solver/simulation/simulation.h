@@ -5,12 +5,21 @@
 // What one Step() does, in this order (t_n = n dt, the body at rest before t = 0):
 //   1. Motion: G1(t_n), G2(t_n) -> body placement, v0_body, omega_body (Eqs. 1, 2, 9, 17).
 //   2. Shed: every shedding line gets a new wake node row at its current (inertial) position;
-//      the newest panel row spans from there to the row convected last step.
+//      the newest panel row spans from there to the row convected last step (one step's travel).
 //   3. Right-hand side: sigma = n.v_onset - v_N (Eq. 14 with transpiration, Eq. 11b) and the
-//      frozen wake's doublet potential at every collocation point (Eq. 16).
+//      frozen wake's doublet potential at every collocation point (Eq. 16). The newest row's
+//      doublet varies linearly from mu_upper - mu_lower at the edge (unknown) to last step's value
+//      at its far end (known), as in the 2-D mode: the vorticity shed during the step is spread
+//      over the stretch the edge travelled, not lumped. It is integrated as sub-rows of constant
+//      strength, vortices at the midpoints of equal sub-intervals, as many as the row is long
+//      in trailing-edge panel lengths (4 to 32). Lumping it in one vortex halfway (the constant
+//      row used before) made the unsteady lift first order in dt: AR 20 heave at k 0.3, 40 steps
+//      per cycle, midspan |cl| 2.6 % above its dt -> 0 value; now 0.25 %.
 //   4. Solve: the factored body matrix with the newest row as a low-rank Kutta update
 //      (see BodySystem); the newest row's doublet = mu_upper - mu_lower, then frozen: the wake is
 //      closed doublet rings, so Kelvin holds by construction (CheckCirculation checks the field).
+//      The newest row's far end then moves to `wake.newest_row_fraction` of its length (0.5:
+//      the shed vorticity of the step sits at the middle of the stretch it was shed over).
 //   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments.
 //   6. Observers get a snapshot.
 //   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
@@ -35,6 +44,7 @@
 #include "solver/kinematics/motion.h"
 #include "solver/linear_system/body_system.h"
 #include "solver/loads/surface_loads.h"
+#include "solver/loads/trefftz_drag.h"
 #include "solver/simulation/simulation_state.h"
 #include "solver/simulation/snapshot.h"
 #include "solver/wake/wake.h"
@@ -45,9 +55,9 @@ struct WakeOptions {
   bool rollup = true;            // false: frozen wake (nodes move with the freestream only)
   int max_rows = 0;              // keep at most this many panel rows per sheet (0: no limit)
   double core_radius = 0.0;      // Vatistas n=2 core [m]; 0 -> 0.1 x (mean shed row length)
-  // Length of the newest row as a fraction of one step's travel: 0.5 puts the vorticity shed
-  // during a step at the middle of the stretch it was shed over, which makes the unsteady lift
-  // converge much faster in dt than the plain old-edge-to-new-edge row (1.0); see the tests.
+  // Where the vorticity shed during a step is lumped once the step is solved, as a fraction of
+  // the step's travel behind the edge: 0.5 at the middle of the stretch it was shed over; 1.0
+  // at its far end (the plain old-edge-to-new-edge row), which is first order in dt.
   double newest_row_fraction = 0.5;
 };
 
@@ -81,6 +91,9 @@ struct StepResult {
   // field evaluations on two loops per edge. Kept until the case runner stops writing it.
   double kelvin_residual = std::numeric_limits<double>::quiet_NaN();
   double max_bound_circulation = 0.0;
+  // Far field: the Trefftz-plane induced drag and lift of the present Kutta doublets on the
+  // shedding lines, projected along the wind (trefftz_drag.h says which wake that is).
+  TrefftzLoads trefftz;
   StepTimings timings;
 };
 
@@ -156,6 +169,7 @@ class Simulation {
  private:
   void ResolveDefaults();
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
+  int NewestRowPieces() const;  // sub-rows of the linear newest row this step (see Step 3)
   Eigen::VectorXd Sources(const MotionState& state) const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
   void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_

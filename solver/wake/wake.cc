@@ -12,13 +12,9 @@ void Wake::Start(int line, const std::vector<Vec3>& edge_nodes) {
   s.age.clear();
 }
 
-void Wake::Shed(int line, const std::vector<Vec3>& edge_nodes, double fraction) {
+void Wake::Shed(int line, const std::vector<Vec3>& edge_nodes) {
   WakeSheet& s = sheets_.at(line);
   if (s.node_rows.empty()) throw std::logic_error("Wake::Shed before Start");
-  std::vector<Vec3>& previous = s.node_rows.front();
-  for (size_t k = 0; k < previous.size(); ++k) {
-    previous[k] = edge_nodes[k] + fraction * (previous[k] - edge_nodes[k]);
-  }
   s.node_rows.insert(s.node_rows.begin(), edge_nodes);
   s.mu.insert(s.mu.begin(), std::vector<double>(edge_nodes.size() - 1, 0.0));
   s.age.insert(s.age.begin(), 0.0);
@@ -79,6 +75,46 @@ std::vector<Panel> Wake::NewestPanels() const {
     for (int k = 0; k < s.Edges(); ++k) out.push_back(SheetPanel(s, 0, k));
   }
   return out;
+}
+
+std::vector<Panel> Wake::NewestSubPanels(const std::vector<double>& breaks) const {
+  std::vector<Panel> out;
+  for (const WakeSheet& s : sheets_) {
+    if (s.PanelRows() == 0) continue;
+    for (int k = 0; k < s.Edges(); ++k) {
+      const Vec3 a0 = s.node_rows[0][k], b0 = s.node_rows[0][k + 1];
+      const Vec3 a1 = s.node_rows[1][k], b1 = s.node_rows[1][k + 1];
+      for (size_t q = 0; q + 1 < breaks.size(); ++q) {
+        const double f0 = breaks[q], f1 = breaks[q + 1];
+        out.push_back(Panel::FromCorners({a0 + f0 * (a1 - a0), a0 + f1 * (a1 - a0),
+                                          b0 + f1 * (b1 - b0), b0 + f0 * (b1 - b0)}));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<double> Wake::PreviousRowStrengths(std::vector<bool>* has_previous) const {
+  std::vector<double> out;
+  has_previous->clear();
+  for (const WakeSheet& s : sheets_) {
+    if (s.PanelRows() == 0) continue;
+    for (int k = 0; k < s.Edges(); ++k) {
+      const bool has = s.PanelRows() >= 2;
+      out.push_back(has ? s.mu[1][k] : 0.0);
+      has_previous->push_back(has);
+    }
+  }
+  return out;
+}
+
+void Wake::PlaceNewestRowEnd(double fraction) {
+  for (WakeSheet& s : sheets_) {
+    if (s.node_rows.size() < 2) continue;
+    for (size_t k = 0; k < s.node_rows[1].size(); ++k) {
+      s.node_rows[1][k] = s.node_rows[0][k] + fraction * (s.node_rows[1][k] - s.node_rows[0][k]);
+    }
+  }
 }
 
 void Wake::FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const {

@@ -1,11 +1,12 @@
 // Wake: the vortex sheets shed from the body's shedding lines (Eq. 12), one structured sheet per
 // line, in the inertial frame. Owned by Simulation, which each step calls, in order:
-//   Shed(te_nodes, f)       a new node row at the shedding edges; the newest panel row (unknown
-//                           strengths, set by the Kutta condition) spans from the edge to f of
-//                           the way to where the previous row's edge nodes were convected;
+//   Shed(te_nodes)          a new node row at the shedding edges; the newest panel row (unknown
+//                           strengths, set by the Kutta condition) spans from the edge to where
+//                           the previous row's edge nodes were convected;
 //   SetNewestStrengths(mu)  after the solve: mu_upper - mu_lower, frozen from then on (each panel
 //                           a closed vortex ring, so the shed circulation is the change of the
 //                           bound one: Kelvin by construction);
+//   PlaceNewestRowEnd(f)    the newest row's far end moves to f of its length from the edge;
 //   Nodes() / SetNodes(x)   the convection: Simulation moves every node with the local velocity
 //                           (rollup), or with the freestream only when frozen, and puts it back;
 //   Age(dt), Truncate(rows) the rows grow older; the oldest beyond the limit are dropped.
@@ -36,11 +37,9 @@ class Wake {
 
   // Starts sheet `line` at its shedding-edge nodes at t = 0.
   void Start(int line, const std::vector<Vec3>& edge_nodes);
-  // Adds a node row at the current edge position (row 0) and an unknown-strength panel row. The
-  // previous newest row's leading nodes (convected one step) are pulled toward the edge to
-  // `fraction` of their distance, so that the vorticity shed during the last step sits at the
-  // centre of the interval it was shed over (fraction 0.5) rather than at its old end (1.0).
-  void Shed(int line, const std::vector<Vec3>& edge_nodes, double fraction = 1.0);
+  // Adds a node row at the current edge position (row 0) and an unknown-strength panel row
+  // reaching to the previous row's edge nodes, convected one step.
+  void Shed(int line, const std::vector<Vec3>& edge_nodes);
   void SetNewestStrengths(int line, const std::vector<double>& mu);
   void Truncate(int max_panel_rows);
   void Age(double dt);
@@ -51,6 +50,18 @@ class Wake {
 
   // Newest-row panels of every sheet, line by line (the Kutta unknowns).
   std::vector<Panel> NewestPanels() const;
+  // The newest row of every sheet cut into sub-rows between the fractions `breaks` (increasing,
+  // from 0 at the edge, row 0, to 1 at the far end, row 1): panel [e * (breaks.size() - 1) + q]
+  // is sub-row q of newest edge e, line by line.
+  std::vector<Panel> NewestSubPanels(const std::vector<double>& breaks) const;
+  // Per newest edge (line by line): the strength of the row behind the newest one, the value the
+  // wake doublet had one step ago at the far end of the newest row; `has_previous` is false (and
+  // the value 0) for a sheet with a single row.
+  std::vector<double> PreviousRowStrengths(std::vector<bool>* has_previous) const;
+  // Moves every sheet's row-1 nodes to `fraction` of the way from the edge (row 0) to where they
+  // are, after the solve: the vorticity shed during the step (the jump between the newest row and
+  // the one behind it) then sits there, 0.5 being the middle of the stretch it was shed over.
+  void PlaceNewestRowEnd(double fraction);
   // All frozen panels (rows >= 1) with their strengths.
   void FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const;
   // Vortex segments of the whole wake with net circulations (the newest row included), for
