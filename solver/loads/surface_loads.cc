@@ -29,7 +29,10 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
     if (dt > 0.0) {
       // mu before the first step is zero (the body starts from rest).
       const double m1 = hist.size() >= 1 ? hist.back()(i) : 0.0;
-      if (hist.size() >= 2) {
+      if (hist.size() >= 3) {
+        const double m2 = hist[hist.size() - 2](i), m3 = hist[hist.size() - 3](i);
+        dmu = (11.0 * mu(i) - 18.0 * m1 + 9.0 * m2 - 2.0 * m3) / (6.0 * dt);
+      } else if (hist.size() >= 2) {
         const double m2 = hist[hist.size() - 2](i);
         dmu = (3.0 * mu(i) - 4.0 * m1 + m2) / (2.0 * dt);
       } else {

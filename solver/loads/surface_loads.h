@@ -8,8 +8,11 @@
 // offsets measured along the surface (never across a shedding edge, where mu jumps).
 // Unsteady Bernoulli in the body frame, referred to the undisturbed pressure far away:
 //   Cp = (|v_onset|^2 - |v|^2) / V_ref^2 - (2 / V_ref^2) dmu/dt,
-// dmu/dt at the fixed panel by second-order backward differences (first order on the first step,
-// with mu = 0 at rest before t = 0). Forces and moments integrate -Cp n dS.
+// dmu/dt at the fixed panel by the third-order backward difference once three earlier steps
+// exist (second order with two, first order before, mu = 0 at rest before t = 0). Forces and
+// moments integrate -Cp n dS. Third order because the added-mass part of the lift is dmu/dt itself: with the
+// second-order form an AR 20 wing heaving at k 1 on 40 steps per cycle had a midspan lift
+// amplitude 1.2 % above its dt -> 0 value, with this one 0.5 %.
 #pragma once
 
 #include <vector>
@@ -48,7 +51,7 @@ class SurfaceLoads {
   SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body);
 
   // Surface velocities [body axes, m/s] and Cp for the given solution. mu_history holds the
-  // previous one or two steps' doublets (newest last), for dmu/dt.
+  // previous one to three steps' doublets (newest last), for dmu/dt.
   void Compute(const MotionState& state, const Eigen::VectorXd& mu,
                const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
                const std::vector<double>& transpiration, std::vector<Vec3>* velocity,

@@ -355,7 +355,7 @@ StepResult Simulation::Step() {
   loads_.Compute(state_, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
                  &velocity_, &cp_);
   mu_history_.push_back(mu_ = mu);
-  if (mu_history_.size() > 2) mu_history_.erase(mu_history_.begin());
+  if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
   IntegrateLoads(&r);
   r.wake_panels = wake_.PanelCount();
   auto t3 = Clock::now();
@@ -513,7 +513,7 @@ void Simulation::Restore(const SimulationState& s) {
          std::to_string(options_.time_step) + " s");
   }
   if (s.mu.size() != n || s.sigma.size() != n) fail("mu and sigma need one value per panel");
-  if (s.mu_history.size() > 2) fail("at most two previous doublet solutions");
+  if (s.mu_history.size() > 3) fail("at most three previous doublet solutions");
   for (const Eigen::VectorXd& m : s.mu_history)
     if (m.size() != n) fail("a previous doublet solution needs one value per panel");
   if (!s.cp.empty() && static_cast<long>(s.cp.size()) != n) fail("cp needs one value per panel");

@@ -196,7 +196,7 @@ class Simulation {
   std::vector<Vec3> nodes_inertial_;
   std::vector<Panel> panels_inertial_;
   Eigen::VectorXd mu_, sigma_;
-  std::vector<Eigen::VectorXd> mu_history_;  // previous two steps, newest last
+  std::vector<Eigen::VectorXd> mu_history_;  // previous three steps, newest last
   std::vector<double> cp_;
   std::vector<Vec3> velocity_;
   Coefficients total_;

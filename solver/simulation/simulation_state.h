@@ -24,7 +24,7 @@ struct SimulationState {
   double time_step = 0.0;             // [s], the resolved time step the state was advanced with
   MotionState motion;                 // body placement of the latest solution
   std::vector<WakeSheet> wake;        // one sheet per shedding line, inertial [m], mu [m^2/s]
-  // The previous one or two steps' body doublets, newest last, for dmu/dt (Eq. 19).
+  // The previous one to three steps' body doublets, newest last, for dmu/dt (Eq. 19).
   std::vector<Eigen::VectorXd> mu_history;
   // The latest solution (of Step() or of SolveSteady()).
   Eigen::VectorXd mu, sigma;          // [m^2/s], [m/s]

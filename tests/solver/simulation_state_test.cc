@@ -59,7 +59,7 @@ TEST(SimulationState, ContinuingFromACopiedStateIsBitIdenticalToTheUnbrokenRun) 
     copy = first.State();
   }  // the first run is gone: the copy carries everything
   ASSERT_EQ(copy.step, n);
-  ASSERT_EQ(copy.mu_history.size(), 2u);
+  ASSERT_EQ(copy.mu_history.size(), 3u);  // the third-order dmu/dt reads three steps back
   Simulation second(CoarseWing(), PitchAndHeave(), Options(), copy);
   for (int i = n; i < n + m; ++i) ExpectSameStep(second.Step(), reference[i]);
 

@@ -7,6 +7,8 @@
 // Before the linear newest row (the vorticity shed in a step lumped in one vortex halfway), heave
 // at k 0.3 gave |cl|/(h0/b) 1.3947, 1.3749, 1.3632 and phase 94.5, 93.0, 92.3 deg (40 steps 2.6 %
 // and 2.9 deg from the extrapolation); the bound here is the issue's: 1 % and 1 deg at 40 steps.
+// Heave at k 1 also needed the third-order dmu/dt (surface_loads.h): +1.22 % at 40 steps with the
+// second-order one.
 #include <gtest/gtest.h>
 
 #include <cmath>
