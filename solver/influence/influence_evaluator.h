@@ -48,10 +48,16 @@ struct PotentialSources {
 };
 
 struct InfluenceOptions {
-  enum class Method { kDirect };
+  enum class Method { kDirect, kTree };
   Method method = Method::kDirect;
-  // Direct: panels further than this many diameters act as point singularities (panel_kernels.h).
+  // Panels further than this many diameters act as point singularities (panel_kernels.h).
   double far_field_factor = 5.0;
+  // Tree: the Barnes-Hut opening angle, cell radius / distance below which a cell's multipole
+  // expansion replaces its sources (tree_evaluator.h). At 0.2 the velocity and potential errors
+  // are below 1e-5 of the largest over the targets, and an AR 6 run's CL is within 1e-6 of the
+  // direct run's (tree_evaluator_test.cc); 0.5 already costs 3e-4 in CL, since the right-hand
+  // side takes differences of the wake potential across the thin wing.
+  double tree_theta = 0.2;
 
   bool IsValid(std::string* error) const;
 };

@@ -54,6 +54,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("wake.newest_row_fraction must be in (0, 1]");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
   if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
+  if (std::string e; !influence.IsValid(&e)) return fail("influence: " + e);
   return true;
 }
 
@@ -76,8 +77,11 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       loads_(mesh_, topology_, panels_body_),
       wake_(static_cast<int>(mesh_.shedding_lines.size())),
       steady_wake_(static_cast<int>(mesh_.shedding_lines.size())),
-      influence_(InfluenceEvaluator::Create({InfluenceOptions::Method::kDirect,
-                                             options_.far_field_factor})) {
+      influence_(InfluenceEvaluator::Create([this] {
+        InfluenceOptions o = options_.influence;
+        o.far_field_factor = options_.far_field_factor;
+        return o;
+      }())) {
   for (const SheddingLine& line : mesh_.shedding_lines) {
     if (line.nodes.size() != line.upper_panels.size() + 1 ||
         line.upper_panels.size() != line.lower_panels.size() || line.upper_panels.empty()) {

@@ -67,6 +67,9 @@ struct SimulationOptions {
   ReferenceValues reference;     // zero entries are derived from the mesh and motion
   WakeOptions wake;
   double far_field_factor = 5.0; // point singularities beyond this many panel diameters
+  // The wake potential, rollup and field velocities: direct or tree, and the tree's accuracy.
+  // Its far_field_factor is not used: the one above serves the body and the wake alike.
+  InfluenceOptions influence;
   double max_node_step_chords = 1.0;  // a wake node moving further than this in a step stops the run
 
   bool IsValid(std::string* error) const;
