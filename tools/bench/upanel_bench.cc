@@ -1,20 +1,25 @@
 // upanel-bench: where the time of a step goes, against panel count and wake size, and what
 // factoring the body matrix once saves over refactoring it every step.
 //
-//   upanel-bench [--quick]
+//   upanel-bench [--quick] [--wake]
 //
 // For rectangular AR 6 wings of increasing panel count it runs an impulsive start with rollup
 // and reports the mean per-step seconds of the four phases (wake influence on the right-hand
 // side, solve, loads, rollup) at growing wake sizes; then, at each panel count, the time of one
 // Woodbury-updated solve against a fresh LU factorisation of the Kutta-coupled matrix, as a ratio
-// measured in the same run. Speeds are ratios; absolute seconds depend on the machine.
+// measured in the same run. Last (or alone, with --wake), the wake-velocity sum of rollup (every
+// wake node, every wake segment) at 1e3, 4e3 and 1.6e4 wake panels of a rolled-up sheet,
+// DirectEvaluator against TreeEvaluator at its default opening angle, with the tree's error.
+// Speeds are ratios; absolute seconds depend on the machine.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include <Eigen/Dense>
 
 #include "solver/geometry/wing_builder.h"
+#include "solver/influence/influence_evaluator.h"
 #include "solver/kernels/panel_kernels.h"
 #include "solver/simulation/simulation.h"
 
@@ -37,10 +42,73 @@ Mesh Wing(int chordwise, int spanwise_half) {
   return WingBuilder(o).Build();
 }
 
+// A wake of rows x spans panels behind a span-2 wing whose outer fifths wind about two tip
+// vortices, as a rolled-up sheet does: its nodes and its net segments (Wake::Segments' layout).
+void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<VortexSegment>* segments) {
+  auto node = [&](int r, int k) {
+    const double x = 0.05 * r, y = -1.0 + 2.0 * k / spans;
+    const double out = std::abs(y) - 0.6, side = y < 0.0 ? -1.0 : 1.0;
+    if (out <= 0.0) return Vec3(x, y, 0.0);
+    const double angle = 4.0 * x / (0.05 + out), radius = 0.2 - 0.5 * out;
+    return Vec3(x, side * (0.8 - radius * std::cos(angle)), side * radius * std::sin(angle));
+  };
+  auto mu = [&](int r, int k) {
+    if (r < 0 || r >= rows || k < 0 || k >= spans) return 0.0;
+    const double y = -1.0 + 2.0 * (k + 0.5) / spans;
+    return std::sqrt(1.0 - y * y);
+  };
+  for (int r = 0; r <= rows; ++r)
+    for (int k = 0; k <= spans; ++k) {
+      nodes->push_back(node(r, k));
+      if (r < rows) segments->push_back({node(r, k), node(r + 1, k), mu(r, k - 1) - mu(r, k)});
+      if (k < spans) segments->push_back({node(r, k), node(r, k + 1), mu(r, k) - mu(r - 1, k)});
+    }
+}
+
+void WakeVelocityBench() {
+  std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
+              InfluenceOptions().tree_theta);
+  std::printf("%12s %10s %10s %12s %12s %10s %12s\n", "wake_panels", "segments", "targets",
+              "direct_s", "tree_s", "speedup", "max_rel_err");
+  InfluenceOptions tree_options;
+  tree_options.method = InfluenceOptions::Method::kTree;
+  const auto direct = InfluenceEvaluator::Create({});
+  const auto tree = InfluenceEvaluator::Create(tree_options);
+  for (int spans : {20, 40, 80}) {
+    const int rows = 50 * spans / 20;  // 1e3, 4e3, 1.6e4 panels
+    std::vector<Vec3> nodes;
+    std::vector<VortexSegment> segments;
+    RolledWake(rows, spans, &nodes, &segments);
+    VelocitySources sources;
+    sources.vortices = {segments, 0.005};
+    double t0 = Now();
+    const std::vector<Vec3> vd = direct->Velocity(sources, nodes);
+    const double direct_s = Now() - t0;
+    t0 = Now();
+    const std::vector<Vec3> vt = tree->Velocity(sources, nodes);
+    const double tree_s = Now() - t0;
+    double err = 0.0, scale = 0.0;
+    for (size_t i = 0; i < vd.size(); ++i) {
+      err = std::max(err, (vt[i] - vd[i]).norm());
+      scale = std::max(scale, vd[i].norm());
+    }
+    std::printf("%12d %10zu %10zu %12.4f %12.4f %10.1f %12.1e\n", rows * spans, segments.size(),
+                nodes.size(), direct_s, tree_s, direct_s / tree_s, err / scale);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false, wake_only = false;
+  for (int i = 1; i < argc; ++i) {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    wake_only = wake_only || std::strcmp(argv[i], "--wake") == 0;
+  }
+  if (wake_only) {
+    WakeVelocityBench();
+    return 0;
+  }
   const int sizes[][2] = {{6, 6}, {10, 10}, {14, 16}};
   const int n_sizes = quick ? 2 : 3;
   const int steps = quick ? 20 : 40;
@@ -117,5 +185,6 @@ int main(int argc, char** argv) {
     std::printf("%8d %10d %14.5f %14.5f %10.1f   (|x1-x2|/|x2| = %.1e)\n", n, m, woodbury, refactor,
                 refactor / woodbury, (x1 - x2).norm() / x2.norm());
   }
+  WakeVelocityBench();
   return 0;
 }
