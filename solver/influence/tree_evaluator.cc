@@ -37,7 +37,7 @@ struct Element {
 
 struct TreeEvaluator::Tree {
   struct Cell {
-    Vec3 centre = Vec3::Zero();
+    Vec3 centre = Vec3::Zero();  // of the expansion: the members' mean centre
     double half = 0.0;     // half the box edge
     double radius = 0.0;   // max over members of |centre_j - c| + extent_j
     double reach = 0.0;    // max over members of |centre_j - c| + reach_j
@@ -79,13 +79,17 @@ struct TreeEvaluator::Tree {
     const int id = static_cast<int>(cells.size());
     cells.push_back({});
     Cell& c = cells[id];
-    c.centre = centre;
+    // The expansion centre is the members' mean centre, not the box centre: the radius, and
+    // with it the distance a target needs before the cell is accepted, is smallest about it.
+    Vec3 mean = Vec3::Zero();
+    for (int j = begin; j < end; ++j) mean += elements[j].centre;
+    c.centre = mean / (end - begin);
     c.half = half;
     c.begin = begin;
     c.end = end;
     c.child.fill(-1);
     for (int j = begin; j < end; ++j) {
-      const double d = (elements[j].centre - centre).norm();
+      const double d = (elements[j].centre - c.centre).norm();
       c.radius = std::max(c.radius, d + elements[j].extent);
       c.reach = std::max(c.reach, d + elements[j].reach);
     }

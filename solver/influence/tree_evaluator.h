@@ -4,7 +4,7 @@
 //
 // Each call builds an octree over the centres of its sources (panel centroids, segment midpoints;
 // at most kLeafSize per leaf) and, per cell, the Cartesian Taylor moments of order <= kOrder about
-// the cell's box centre (taylor_coefficients.h):
+// the mean of its members' centres (taylor_coefficients.h):
 //   - a source panel is the point source sigma*A at its centroid,
 //   - a doublet panel is the point doublet mu*A*n at its centroid,
 //   these being exactly what DirectEvaluator (panel_kernels.h) uses beyond far_field_factor
