@@ -73,8 +73,6 @@ inline constexpr OutputColumn kCnYaw{"Cn_yaw", "-", "Cn (yaw) = -M_z / (q S b): 
 inline constexpr OutputColumn kWakePanels{"wake_panels", "-", "wake panels after the step"};
 inline constexpr OutputColumn kLinearResidual{"linear_residual", "-",
                                               "|A mu - b| / |b| of the step's linear solve"};
-inline constexpr OutputColumn kKelvinResidual{"kelvin_residual", "m^2/s",
-                                              "max |bound + shed circulation| over shedding edges"};
 // After the columns above: one per component (NAME as in the case), then revolutions when the
 // motion has a rotation or coning law.
 inline constexpr OutputColumn kComponentCL{"CL_wind[NAME]", "-",
@@ -125,7 +123,7 @@ inline constexpr std::array kHistory3DColumns{
     columns::kAlpha,       columns::kBeta,         columns::kCLWind,        columns::kCDWind,
     columns::kCYWind,      columns::kCXBody,       columns::kCYBody,        columns::kCZBody,
     columns::kClRoll,      columns::kCmPitch,      columns::kCnYaw,         columns::kWakePanels,
-    columns::kLinearResidual, columns::kKelvinResidual,
+    columns::kLinearResidual,
 };
 inline constexpr std::array kHistory2DColumns{
     columns::kStep, columns::kTime, columns::kVtOverC2D, columns::kAlpha2D, columns::kHeave,

@@ -13,6 +13,7 @@
 #include "solver/case_io/csv_row.h"
 #include "solver/case_io/json_text.h"
 #include "solver/case_io/output_schema.h"
+#include "solver/simulation/circulation_check.h"
 #include "solver/simulation/simulation.h"
 #include "solver/two_d/simulation_2d.h"
 
@@ -109,6 +110,19 @@ std::string Vec3Text(const Vec3& v) {
   return s += ']';
 }
 
+// null when nothing was checked (the run stopped early; the errors: no edge had its loops), so
+// that a missing check never reads as a zero error.
+Json CirculationJson(const RunCirculationCheck& c) {
+  if (!c.done) return nullptr;
+  const bool any = c.edges_checked > 0;
+  return {{"edges", c.edges},
+          {"edges_checked", c.edges_checked},
+          {"scale_m2_s", any ? Json(c.scale) : Json(nullptr)},
+          {"kutta_error", any ? Json(c.kutta_error) : Json(nullptr)},
+          {"kelvin_error", any ? Json(c.kelvin_error) : Json(nullptr)},
+          {"closed_error", any ? Json(c.closed_error) : Json(nullptr)}};
+}
+
 Json SummaryJson(const RunSummary& s, double final_time, bool any_step) {
   Json j;
   j["upanel_version"] = UPANEL_VERSION;
@@ -132,7 +146,7 @@ Json SummaryJson(const RunSummary& s, double final_time, bool any_step) {
   Json& coefficients = j["final_coefficients"] = Json::object();
   for (const auto& [name, value] : s.final_coefficients) coefficients[name] = value;
   j["max_linear_residual"] = s.max_linear_residual;
-  j["max_kelvin_residual"] = s.max_kelvin_residual;
+  j["circulation_check"] = CirculationJson(s.circulation);
   j["files"] = s.files;
   return j;
 }
@@ -203,7 +217,6 @@ void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const Refe
   row.Set(kCnYaw, k.Cn);
   row.Set(kWakePanels, r.wake_panels);
   row.Set(kLinearResidual, r.linear_residual);
-  row.Set(kKelvinResidual, r.kelvin_residual);
   for (size_t i = 0; i < names.size(); ++i) row.Set(ComponentCLColumn(names[i]), r.components.at(i).CL);
   if (c.RotationDominated()) row.Set(kRevolutions, c.RevolutionRate() * r.time / (2.0 * kPi));
   row.Write(out);
@@ -305,7 +318,6 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   s.steps = ss.steps;
   s.wake_elements = ss.wake_panels;
   s.max_linear_residual = ss.max_linear_residual;
-  s.max_kelvin_residual = ss.max_kelvin_residual;
   if (any_step) s.final_coefficients = Final3D(last, names);
 
   if (s.termination == RunTermination::kCompleted && any_step) {
@@ -333,6 +345,14 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
       }
       folder.Commit(f.get());
     }
+    const CirculationCheck check = CheckCirculation(*sim);
+    s.circulation = {true,
+                     static_cast<int>(check.edges.size()),
+                     check.checked,
+                     check.scale,
+                     check.kutta_error,
+                     check.kelvin_error,
+                     check.closed_error};
   }
   s.wall_time = Since(start);
   FinishSummary(folder, &s, last.time, any_step);
@@ -458,11 +478,19 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
       wake_row.Write(wv);
     }
     folder.Commit(w.get());
+    const CirculationCheck2D check = CheckCirculation2D(*sim);
+    const bool checked = check.crossing >= 0;
+    s.circulation = {true,
+                     1,
+                     checked ? 1 : 0,
+                     std::abs(check.bound),
+                     check.kutta_error,
+                     check.kelvin_error,
+                     check.closed_error};
   }
   const two_d::Simulation2DSummary& ss = sim->Summary();
   s.wake_elements = static_cast<int>(sim->WakeVortices().size());
   s.max_linear_residual = ss.max_relative_residual;
-  s.max_kelvin_residual = ss.max_kelvin_error;
   if (any_step) {
     using namespace columns;
     s.final_coefficients = {{kCL.name, last.cl},

@@ -12,7 +12,9 @@
 //      loads to sections_history.csv every outputs.sections_every steps, and on_progress is
 //      called. A non-physical state ends the run early: the rows so far stay valid.
 //   4. On completion only: sections.csv and chordwise.csv of the last step, when asked for.
-//   5. summary.json: how the run ended and why, sizes, times, final coefficients, residuals.
+//   5. On completion only: CheckCirculation (CheckCirculation2D) on the last step's solution.
+//   6. summary.json: how the run ended and why, sizes, times, final coefficients, residuals and
+//      the circulation check.
 // Every file is written as DIR/.NAME.tmp and renamed when complete (AtomicFile), history.csv
 // included, also when the run ends on a non-physical state. I/O failures throw
 // std::runtime_error; the temporary files are then removed.
@@ -56,6 +58,20 @@ struct RunOptions {
 
 enum class RunTermination { kCompleted, kNonPhysical };
 
+// The circulation check of the last step (solver/simulation/circulation_check.h): the Kutta
+// condition and Kelvin's theorem measured on the computed velocity field by loop integrals, apart
+// from the wake's bookkeeping (which satisfies Kelvin by construction, so it checks nothing).
+struct RunCirculationCheck {
+  bool done = false;       // false: the run did not complete, so nothing was checked
+  int edges = 0;           // shedding edges (2-D: the trailing edge)
+  int edges_checked = 0;   // those whose wake reaches far enough behind the edge for the loops
+  double scale = 0.0;      // the largest |mu_upper - mu_lower| of the checked edges [m^2/s]
+  // Relative to scale, the largest over the checked edges of
+  double kutta_error = 0.0;   //   the field's bound circulation against mu_upper - mu_lower
+  double kelvin_error = 0.0;  //   bound + shed circulation, in the field
+  double closed_error = 0.0;  //   the circulation around the body and its whole wake
+};
+
 struct RunSummary {
   RunTermination termination = RunTermination::kCompleted;
   std::string message;                 // why the run stopped early
@@ -69,7 +85,7 @@ struct RunSummary {
   double wall_time = 0.0;              // [s], building the solver and stepping
   ReferenceValues reference;           // resolved; 2-D: chord and speed, point on the chord
   double max_linear_residual = 0.0;
-  double max_kelvin_residual = 0.0;    // 3-D: [m^2/s]; 2-D: relative to the bound circulation
+  RunCirculationCheck circulation;
   // The last completed step's coefficients, named as in history.csv; empty if none completed.
   std::vector<std::pair<std::string, double>> final_coefficients;
   std::vector<std::string> files;      // written into out_dir, in order

@@ -32,7 +32,6 @@
 
 #include <chrono>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,10 +88,6 @@ struct StepResult {
   std::vector<Coefficients> components;
   int wake_panels = 0;
   double linear_residual = 0.0;  // |A mu - b| / |b| of the full (Kutta-coupled) system
-  // Not computed (NaN). It was bound + shed circulation, zero by construction; Kelvin and Kutta
-  // are checked on the velocity field by CheckCirculation (circulation_check.h), which costs
-  // field evaluations on two loops per edge. Kept until the case runner stops writing it.
-  double kelvin_residual = std::numeric_limits<double>::quiet_NaN();
   double max_bound_circulation = 0.0;
   // Far field: the Trefftz-plane induced drag and lift of the present Kutta doublets on the
   // shedding lines, projected along the wind (trefftz_drag.h says which wake that is).
@@ -109,7 +104,6 @@ struct SimulationSummary {
   double wall_time = 0.0;        // [s]
   int panels = 0, wake_panels = 0;
   double max_linear_residual = 0.0;
-  double max_kelvin_residual = std::numeric_limits<double>::quiet_NaN();  // as kelvin_residual
   StepResult last;
   std::string BriefReport() const;
 };

@@ -65,7 +65,6 @@
 // between V dt = c/20 and c/80.)
 #pragma once
 
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -113,10 +112,6 @@ struct Simulation2DSummary {
   double wall_seconds = 0.0;       // spent inside Step()
   int wake_vortices = 0;
   double max_relative_residual = 0.0;
-  // Not computed (NaN): bound + wake circulation was zero by construction. CheckCirculation2D
-  // (simulation/circulation_check.h) checks Kelvin on the velocity field instead. Kept until the
-  // case runner stops reading it.
-  double max_kelvin_error = std::numeric_limits<double>::quiet_NaN();
   std::string BriefReport() const;
 };
 

@@ -17,7 +17,7 @@ using namespace cli_test;
 const char kHistoryColumns3D[] =
     "step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,phi_rate_deg_s,"
     "theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CY_wind,CX_body,CY_body,"
-    "CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual,kelvin_residual";
+    "CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual";
 
 int Column(const std::string& header, const std::string& name) {
   const std::vector<std::string> cols = Split(header);
@@ -95,7 +95,7 @@ TEST(Run3D, WritesHistorySummaryResolvedCaseAndSections) {
   const std::string summary = ReadFile(out / "summary.json");
   for (const char* key : {"upanel_version", "case", "mode", "termination", "message", "panels",
                           "wake_panels", "steps", "time_step_s", "wall_time_s", "reference",
-                          "final_coefficients", "max_linear_residual", "max_kelvin_residual",
+                          "final_coefficients", "max_linear_residual", "circulation_check",
                           "files"}) {
     std::string quoted(1, '"');
     quoted += key;
@@ -122,6 +122,33 @@ TEST(Run3D, WritesHistorySummaryResolvedCaseAndSections) {
                           "taper: 1\n", "mirror: true\n", "far_field_factor: 5\n"}) {
     EXPECT_NE(resolved.find(key), std::string::npos) << key;
   }
+}
+
+TEST(Run3D, SummaryCarriesTheCirculationCheckOfTheLastStep) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const CommandResult r =
+      RunUpanel({"run", CaseData("coarse_wing.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"circulation_check\": {"), std::string::npos) << summary;
+  // Three strips per half span: six shedding edges, all with a wake long enough for the loops.
+  // Measured 6.2e-5 (Kutta, Kelvin) and 1.1e-5 (closed), the sphere below the wing included.
+  EXPECT_EQ(JsonValue(summary, "edges"), "6");
+  EXPECT_EQ(JsonValue(summary, "edges_checked"), "6");
+  EXPECT_GT(std::strtod(JsonValue(summary, "scale_m2_s").c_str(), nullptr), 0.0);
+  for (const char* error : {"kutta_error", "kelvin_error", "closed_error"}) {
+    const std::string value = JsonValue(summary, error);
+    ASSERT_FALSE(value.empty() || value == "null") << error;
+    EXPECT_LT(std::strtod(value.c_str(), nullptr), 1e-4) << error;
+  }
+}
+
+TEST(Run3D, NonPhysicalRunHasNoCirculationCheck) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  RunUpanel({"run", CaseData("heave_nonphysical.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  EXPECT_EQ(JsonValue(ReadFile(out / "summary.json"), "circulation_check"), "null");
 }
 
 TEST(Run3D, ResolvedCaseRepeatsTheRunExactly) {
@@ -176,13 +203,17 @@ TEST(Run2D, WritesTheTwoDimensionalHistory) {
   EXPECT_EQ(Split(last)[0], "20");
   EXPECT_NEAR(Cell(last, 1), 20 * 0.05, 1e-12);  // time_s
   EXPECT_GT(Cell(last, 5), 0.0);                  // CL at about 5 deg
-  // Kelvin: the bound and the wake circulation cancel.
-  EXPECT_NEAR(Cell(last, 8) + Cell(last, 9), 0.0, 1e-9);
 
   const std::string summary = ReadFile(out / "summary.json");
   EXPECT_EQ(JsonValue(summary, "mode"), "\"2d\"");
   EXPECT_EQ(JsonValue(summary, "termination"), "\"completed\"");
   EXPECT_EQ(JsonValue(summary, "panels"), "40");
+  // Kelvin and Kutta on the velocity field: the wake (1 chord long) reaches the section loop.
+  // Measured 1.8e-4 (Kutta, Kelvin) and 2.7e-7 (closed) on these 40 panels.
+  EXPECT_EQ(JsonValue(summary, "edges_checked"), "1");
+  for (const char* error : {"kutta_error", "kelvin_error", "closed_error"}) {
+    EXPECT_LT(std::strtod(JsonValue(summary, error).c_str(), nullptr), 1e-3) << error;
+  }
 
   // The resolved case repeats the run exactly (the pitch law written as omega).
   const fs::path again = scratch / "again";
