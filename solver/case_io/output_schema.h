@@ -62,6 +62,14 @@ inline constexpr OutputColumn kBeta{"beta_deg", "deg", "sideslip of the relative
 inline constexpr OutputColumn kCLWind{"CL_wind", "-",
                                       "lift along (w x y_body) normalised (up for small alpha)"};
 inline constexpr OutputColumn kCDWind{"CD_wind", "-", "drag along the relative wind w"};
+// Far field, beside the pressure CD: the present Kutta doublets on the shedding lines projected
+// along the wind with a flat, straight wake behind them (trefftz_drag.h), not the rolled-up wake.
+inline constexpr OutputColumn kCDiTrefftz{"CDi_trefftz", "-",
+                                          "Trefftz-plane induced drag of the present Kutta doublets, "
+                                          "flat straight wake along the wind"};
+inline constexpr OutputColumn kCLTrefftz{"CL_trefftz", "-",
+                                         "lift of the same Trefftz-plane trace, rho V_ref Gamma "
+                                         "integrated over the span / (q S)"};
 inline constexpr OutputColumn kCYWind{"CY_wind", "-", "side force along CL_dir x CD_dir (starboard)"};
 inline constexpr OutputColumn kCXBody{"CX_body", "-", "force F_body,x / (q S), body axes"};
 inline constexpr OutputColumn kCYBody{"CY_body", "-", "force F_body,y / (q S), body axes"};
@@ -121,9 +129,9 @@ inline constexpr std::array kHistory3DColumns{
     columns::kY0,          columns::kZ0,           columns::kPhi,           columns::kTheta,
     columns::kPsi,         columns::kPhiRate,      columns::kThetaRate,     columns::kPsiRate,
     columns::kAlpha,       columns::kBeta,         columns::kCLWind,        columns::kCDWind,
-    columns::kCYWind,      columns::kCXBody,       columns::kCYBody,        columns::kCZBody,
-    columns::kClRoll,      columns::kCmPitch,      columns::kCnYaw,         columns::kWakePanels,
-    columns::kLinearResidual,
+    columns::kCDiTrefftz,  columns::kCLTrefftz,    columns::kCYWind,        columns::kCXBody,
+    columns::kCYBody,      columns::kCZBody,       columns::kClRoll,        columns::kCmPitch,
+    columns::kCnYaw,       columns::kWakePanels,   columns::kLinearResidual,
 };
 inline constexpr std::array kHistory2DColumns{
     columns::kStep, columns::kTime, columns::kVtOverC2D, columns::kAlpha2D, columns::kHeave,

@@ -208,6 +208,8 @@ void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const Refe
   row.Set(kBeta, k.beta * kRadToDeg);
   row.Set(kCLWind, k.CL);
   row.Set(kCDWind, k.CD);
+  row.Set(kCDiTrefftz, r.trefftz.CDi);
+  row.Set(kCLTrefftz, r.trefftz.CL);
   row.Set(kCYWind, k.CY);
   row.Set(kCXBody, k.force_body.x());
   row.Set(kCYBody, k.force_body.y());
@@ -227,7 +229,8 @@ std::vector<std::pair<std::string, double>> Final3D(const StepResult& r,
   const Coefficients& k = r.total;
   using namespace columns;
   std::vector<std::pair<std::string, double>> f = {
-      {kCLWind.name, k.CL},           {kCDWind.name, k.CD},         {kCYWind.name, k.CY},
+      {kCLWind.name, k.CL},           {kCDWind.name, k.CD},
+      {kCDiTrefftz.name, r.trefftz.CDi}, {kCLTrefftz.name, r.trefftz.CL}, {kCYWind.name, k.CY},
       {kCXBody.name, k.force_body.x()}, {kCYBody.name, k.force_body.y()}, {kCZBody.name, k.force_body.z()},
       {kClRoll.name, k.Cl},           {kCmPitch.name, k.Cm},        {kCnYaw.name, k.Cn},
       {kAlpha.name, k.alpha * kRadToDeg}, {kBeta.name, k.beta * kRadToDeg}};

@@ -16,8 +16,8 @@ using namespace cli_test;
 
 const char kHistoryColumns3D[] =
     "step,time_s,Vt_over_c,x0_m,y0_m,z0_m,phi_deg,theta_deg,psi_deg,phi_rate_deg_s,"
-    "theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CY_wind,CX_body,CY_body,"
-    "CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual";
+    "theta_rate_deg_s,psi_rate_deg_s,alpha_deg,beta_deg,CL_wind,CD_wind,CDi_trefftz,CL_trefftz,"
+    "CY_wind,CX_body,CY_body,CZ_body,Cl_roll,Cm_pitch,Cn_yaw,wake_panels,linear_residual";
 
 int Column(const std::string& header, const std::string& name) {
   const std::vector<std::string> cols = Split(header);
@@ -149,6 +149,39 @@ TEST(Run3D, NonPhysicalRunHasNoCirculationCheck) {
   const fs::path out = scratch / "out";
   RunUpanel({"run", CaseData("heave_nonphysical.yaml"), "--out", out.string(), "--quiet"}, scratch);
   EXPECT_EQ(JsonValue(ReadFile(out / "summary.json"), "circulation_check"), "null");
+}
+
+TEST(Run3D, TrefftzInducedDragOfARectangularWingIsNearTheEllipticValue) {
+  ScratchDir scratch;
+  // AR 6, frozen wake: after 40 steps (6.7 chords) the circulation is nearly steady.
+  WriteFile(scratch / "case.yaml",
+            "name: rectangular_ar6\n"
+            "geometry:\n"
+            "  - wing: {name: wing, airfoil: naca0012, span: 6.0, root_chord: 1.0,\n"
+            "           chordwise_panels: 6, spanwise_panels: 8}\n"
+            "motion: {speed: 10.0, alpha_deg: 5}\n"
+            "simulation: {steps: 40, wake: {rollup: false}}\n");
+  const fs::path out = scratch / "out";
+  const CommandResult r = RunUpanel(
+      {"run", (scratch / "case.yaml").string(), "--out", out.string(), "--quiet"}, scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  const int cdi = Column(history[0], "CDi_trefftz"), clt = Column(history[0], "CL_trefftz");
+  EXPECT_EQ(cdi, Column(history[0], "CD_wind") + 1);  // beside the pressure drag
+  const std::string summary = ReadFile(out / "summary.json");
+  const double CDi = std::strtod(JsonValue(summary, "CDi_trefftz").c_str(), nullptr);
+  const double CLt = std::strtod(JsonValue(summary, "CL_trefftz").c_str(), nullptr);
+  const double CL = std::strtod(JsonValue(summary, "CL_wind").c_str(), nullptr);
+  EXPECT_NEAR(Cell(history.back(), cdi), CDi, 1e-9 * CDi);  // the table has ten digits
+  EXPECT_NEAR(Cell(history.back(), clt), CLt, 1e-9 * CLt);
+  // A rectangular AR 6 wing is nearly elliptically loaded: CDi = CL^2 / (pi AR e), e about 1
+  // (measured e = 1.046 from CL_trefftz on 8 uniform panels per half span; 1.013 on 16).
+  ASSERT_GT(CDi, 0.0);
+  const double elliptic = CLt * CLt / (kPi * 6.0);
+  EXPECT_NEAR(CDi / elliptic, 1.0, 0.1) << "CDi " << CDi << ", CL_trefftz " << CLt;
+  // The far-field lift agrees with the pressure lift (measured 2.8 % apart).
+  EXPECT_NEAR(CLt / CL, 1.0, 0.05);
 }
 
 TEST(Run3D, ResolvedCaseRepeatsTheRunExactly) {
