@@ -39,15 +39,14 @@ fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report
   o.width = 320;
   o.height = 240;
   o.case_name = name;
-  std::vector<std::unique_ptr<SimulationObserver>> observers = MakeRunObservers(o);
-  EXPECT_EQ(observers.size(), 2u);
-  std::vector<SimulationObserver*> raw;
-  for (auto& p : observers) raw.push_back(p.get());
+  const RunObservers observers = MakeRunObservers(o);
+  std::vector<SimulationObserver*> raw = observers.List();
+  EXPECT_EQ(raw.size(), 2u);
   render::testing::SnapshotRecorder recorder;
   raw.push_back(&recorder);
   render::testing::RunWing(render::testing::CoarseWing(4, 2), 4, raw, 8.0);
   bool ok = false;
-  *report = FinishRunObservers(observers, o, &ok);
+  *report = FinishRunObservers(observers, &ok);
   EXPECT_TRUE(ok);
 
   std::ofstream h(dir / "history.csv");

@@ -26,6 +26,7 @@ namespace {
 constexpr const char* kVtkFolder = "vtk";
 constexpr const char* kSeriesName = "run";
 constexpr const char* kFramesFolder = "frames";
+constexpr const char* kMovieName = "frames.mp4";  // beside the frames folder
 
 bool ParseRange(const std::string& text, double* lo, double* hi) {
   char extra = 0;
@@ -506,7 +507,7 @@ int RenderCommand(const RenderCommandOptions& options) {
         frames.push_back((frames_dir / frame).string());
       }
       const render::MovieResult movie =
-          render::EncodeMovie(frames, (out / "frames.mp4").string(), 10.0);
+          render::EncodeMovie(frames, (out / kMovieName).string(), 10.0);
       std::printf("upanel render: %zu frames in %s; %s\n", frames.size(), frames_dir.c_str(),
                   movie.message.c_str());
       if (movie.status == render::MovieResult::Status::kFailed)
@@ -583,15 +584,22 @@ void AddRenderRunFlags(CLI::App* cmd, RenderRunOptions* options) {
       ->check(CameraValidator());
 }
 
-std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRunOptions& options) {
-  std::vector<std::unique_ptr<SimulationObserver>> observers;
+std::vector<SimulationObserver*> RunObservers::List() const {
+  std::vector<SimulationObserver*> list;
+  if (vtk) list.push_back(vtk.get());
+  if (images) list.push_back(images.get());
+  return list;
+}
+
+RunObservers MakeRunObservers(const RenderRunOptions& options) {
+  RunObservers observers;
   if (options.vtk) {
     render::VtkExportOptions v;
     v.directory = (fs::path(options.out_dir) / kVtkFolder).string();
     v.name = kSeriesName;
     v.every = options.every;
     v.component_names = options.component_names;
-    observers.push_back(std::make_unique<render::VtkSeriesWriter>(v));
+    observers.vtk = std::make_unique<render::VtkSeriesWriter>(v);
   }
   if (options.images) {
     render::ImageSequenceOptions i;
@@ -602,39 +610,38 @@ std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRu
     i.scene.view = options.view;
     i.scene.camera = options.camera;
     i.scene.case_name = options.case_name;
+    i.movie = (fs::path(options.out_dir) / kMovieName).string();
+    i.movie_frames_per_second = 10.0;
     std::string error;
-    auto writer = render::ImageSequenceWriter::Create(i, &error);
-    if (!writer) throw std::runtime_error("images: " + error);
-    observers.push_back(std::move(writer));
+    observers.images = render::ImageSequenceWriter::Create(i, &error);
+    if (!observers.images) throw std::runtime_error("images: " + error);
   }
   return observers;
 }
 
-std::vector<std::string> FinishRunObservers(
-    const std::vector<std::unique_ptr<SimulationObserver>>& observers,
-    const RenderRunOptions& options, bool* ok) {
+std::vector<std::string> FinishRunObservers(const RunObservers& observers, bool* ok) {
   std::vector<std::string> lines;
   *ok = true;
-  for (const auto& o : observers) {
-    if (const auto* v = dynamic_cast<const render::VtkSeriesWriter*>(o.get())) {
-      if (!v->ok()) {
-        *ok = false;
-        lines.push_back("vtk: " + v->error());
-      } else {
-        lines.push_back("vtk: " + std::to_string(v->written().size()) + " steps, " +
-                        v->CollectionPath());
-      }
-    } else if (const auto* s = dynamic_cast<const render::ImageSequenceWriter*>(o.get())) {
-      if (!s->ok()) {
-        *ok = false;
-        lines.push_back("images: " + s->error());
-        continue;
-      }
-      const render::MovieResult movie = render::EncodeMovie(
-          s->frames(), (fs::path(options.out_dir) / "frames.mp4").string(), 10.0);
+  if (const render::VtkSeriesWriter* v = observers.vtk.get()) {
+    if (!v->ok()) {
+      *ok = false;
+      lines.push_back("vtk: " + v->error());
+    } else {
+      lines.push_back("vtk: " + std::to_string(v->written().size()) + " steps, " +
+                      v->CollectionPath());
+    }
+  }
+  if (const render::ImageSequenceWriter* s = observers.images.get()) {
+    if (!s->ok()) {
+      *ok = false;
+      lines.push_back("images: " + s->error());
+    } else {
+      const render::MovieResult& movie = s->movie();
       if (movie.status == render::MovieResult::Status::kFailed) *ok = false;
-      lines.push_back("images: " + std::to_string(s->frames().size()) + " frames in " +
-                      s->options().directory + "; " + movie.message);
+      std::string line = "images: " + std::to_string(s->frames().size()) + " frames in " +
+                         s->options().directory;
+      if (!movie.message.empty()) line += "; " + movie.message;
+      lines.push_back(line);
     }
   }
   return lines;

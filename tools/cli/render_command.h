@@ -19,8 +19,9 @@
 // Exit status: 0 done; 1 missing inputs or a rendering failure (message on stderr).
 //
 // `upanel run ... --vtk --images [--every N] [--view V] [--size WxH] [--camera ...]` (flags by
-// AddRenderRunFlags) attaches the observers MakeRunObservers returns; after the run,
-// FinishRunObservers encodes the movie and reports what was written.
+// AddRenderRunFlags) attaches the observers MakeRunObservers returns (the image writer encodes
+// out_dir/frames.mp4 itself when the run finishes); after the run, FinishRunObservers reports
+// what they wrote.
 #pragma once
 
 #include <functional>
@@ -31,7 +32,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/image_sequence.h"
 #include "render/scene.h"
+#include "render/vtk_export.h"
 #include "solver/simulation/snapshot.h"
 
 namespace upanel {
@@ -86,15 +89,18 @@ int RenderCommand(const RenderCommandOptions& options);
 // Adds --vtk, --images, --every, --view, --size and --camera to `upanel run`, filling *options (which must
 // outlive the parse); out_dir, case_name and component_names are the caller's to fill.
 void AddRenderRunFlags(CLI::App* run_command, RenderRunOptions* options);
-// The observers for `upanel run --vtk --images`: a VtkSeriesWriter and/or an
-// ImageSequenceWriter (none when neither flag is set). Throws std::runtime_error when the
-// offscreen renderer cannot be made (the message says why).
-std::vector<std::unique_ptr<SimulationObserver>> MakeRunObservers(const RenderRunOptions& options);
-// After the run: encodes the frames into out_dir/frames.mp4 (when ffmpeg is on PATH) and returns
-// one line per observer saying what it wrote, or what went wrong; *ok is false when a writer failed.
-std::vector<std::string> FinishRunObservers(
-    const std::vector<std::unique_ptr<SimulationObserver>>& observers,
-    const RenderRunOptions& options, bool* ok);
+// The observers of `upanel run --vtk --images`, each null when its flag is not set; typed, so that
+// the report after the run reads each writer's results directly.
+struct RunObservers {
+  std::unique_ptr<render::VtkSeriesWriter> vtk;
+  std::unique_ptr<render::ImageSequenceWriter> images;  // encodes out_dir/frames.mp4 in OnFinish
+  std::vector<SimulationObserver*> List() const;        // the non-null ones, for RunOptions
+};
+// Throws std::runtime_error when the offscreen renderer cannot be made (the message says why).
+RunObservers MakeRunObservers(const RenderRunOptions& options);
+// After the run: one line per writer saying what it wrote (the frames and the movie, which needs
+// ffmpeg on PATH), or what went wrong; *ok is false when a writer or the movie failed.
+std::vector<std::string> FinishRunObservers(const RunObservers& observers, bool* ok);
 
 // A case file's outputs.camera (6, 9 or 10 numbers, as LoadCase checked them): position, focal
 // point [, view up [, view angle]].

@@ -49,28 +49,20 @@ int RunCommand(const RunCommandOptions& options) {
     // The case's outputs.view / camera / image_size, unless the command line gave its own.
     if (!render.view_given) {
       render::ParseViewPreset(c.outputs.view, &render.view);
-      const std::vector<double>& cam = c.outputs.camera;
-      if (!cam.empty()) {
-        render::CameraPose pose;
-        pose.position = Vec3(cam[0], cam[1], cam[2]);
-        pose.focal_point = Vec3(cam[3], cam[4], cam[5]);
-        if (cam.size() >= 9) pose.view_up = Vec3(cam[6], cam[7], cam[8]);
-        if (cam.size() == 10) pose.view_angle_deg = cam[9];
-        render.camera = pose;
-      }
+      if (!c.outputs.camera.empty()) render.camera = CaseCamera(c.outputs.camera);
     }
     if (!render.size_given) {
       render.width = c.outputs.image_width;
       render.height = c.outputs.image_height;
     }
-    auto observers = MakeRunObservers(render);
-    for (const auto& o : observers) run.observers.push_back(o.get());
+    const RunObservers observers = MakeRunObservers(render);
+    run.observers = observers.List();
 #endif
     const RunSummary s = RunCase(c, run);
     progress.Finish();
 #ifdef UPANEL_HAVE_RENDER
     bool render_ok = true;
-    for (const std::string& line : FinishRunObservers(observers, render, &render_ok)) {
+    for (const std::string& line : FinishRunObservers(observers, &render_ok)) {
       std::printf("upanel: %s\n", line.c_str());
     }
 #endif
