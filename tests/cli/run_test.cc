@@ -257,6 +257,25 @@ TEST(Run2D, WritesTheTwoDimensionalHistory) {
   EXPECT_EQ(ReadFile(again / "history.csv"), ReadFile(out / "history.csv"));
 }
 
+TEST(Run2D, RefusesTheThreeDimensionalOutputsBeforeWritingAnything) {
+  ScratchDir scratch;
+  if (RunUpanel({"run", "--help"}, scratch).out.find("--images") == std::string::npos) {
+    GTEST_SKIP() << "upanel built without render/";
+  }
+  const fs::path out = scratch / "out";
+  for (const char* flag : {"--vtk", "--images"}) {
+    const CommandResult r =
+        RunUpanel({"run", CaseData("coarse_2d.yaml"), "--out", out.string(), flag}, scratch);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.err.find("--vtk/--images are 3-D outputs; a 2-D run writes chordwise.csv and "
+                         "wake_vortices.csv, which `upanel render` plots"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out, "") << flag;
+    EXPECT_FALSE(fs::exists(out)) << flag;
+  }
+}
+
 TEST(RunCase, ReportsProgressAfterEveryStep) {
   ScratchDir scratch;
   const Case c = LoadCase(CaseData("coarse_2d.yaml"));

@@ -37,6 +37,17 @@ int RunCommand(const RunCommandOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   try {
     const Case c = LoadCase(options.case_path, options.overrides);
+#ifdef UPANEL_HAVE_RENDER
+    // Refused before anything is written: the observers are 3-D (a 2-D run would finish with
+    // "0 steps, 0 frames" and exit 0, as if it had been asked for nothing).
+    if (c.mode == CaseMode::k2D && (options.render.vtk || options.render.images)) {
+      std::fprintf(stderr,
+                   "upanel: %s: --vtk/--images are 3-D outputs; a 2-D run writes chordwise.csv and "
+                   "wake_vortices.csv, which `upanel render` plots\n",
+                   options.case_path.c_str());
+      return 2;
+    }
+#endif
     cli::ProgressLine progress(stderr, !options.quiet);
     RunOptions run;
     run.out_dir = options.out_dir;

@@ -2,7 +2,8 @@
 // (solver/case_io), runs it with a progress line on stderr and reports on stdout.
 // Exit status: 0 completed; 1 a case that cannot run (the CaseError message alone on stderr) or
 // an I/O failure; 3 the run stopped on a non-physical state (history.csv and summary.json are
-// still written, the reason goes to stderr). Usage errors (2) are main()'s.
+// still written, the reason goes to stderr); 2 usage errors (main()'s), and --vtk/--images on a
+// 2-D case (refused before anything is written).
 #pragma once
 
 #include <functional>
