@@ -32,8 +32,9 @@
 //           table: PATH (replaces speed, angles and every law)
 //   reference: area, chord, span, speed (derived), point ([0, 0, 0])
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
-//               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: the newest row's
-//               length as a fraction of one step's travel)}, far_field_factor (5),
+//               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
+//               shed vorticity is lumped once solved, as a fraction of the step's travel)},
+//               far_field_factor (5),
 //               max_node_step_chords (1)
 //   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
 //            front|side), camera ([] or 6/9/10 numbers: position, focal point, up, angle_deg),
