@@ -33,7 +33,9 @@
 //   reference: area, chord, span, speed (derived), point ([0, 0, 0])
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
 //               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
-//               shed vorticity is lumped once solved, as a fraction of the step's travel)},
+//               shed vorticity is lumped once solved, as a fraction of the step's travel),
+//               solver (direct: pairwise sums | tree: Barnes-Hut, solver/influence),
+//               accuracy (0.2, in (0, 1): the tree's opening angle)},
 //               far_field_factor (5),
 //               max_node_step_chords (1)
 //   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
@@ -537,7 +539,8 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     const CaseNode w = n["wake"];
     w.RequireMap("a map of wake settings");
     if (three_d) {
-      w.CheckKeys({"rollup", "max_rows", "core_radius", "newest_row_fraction"});
+      w.CheckKeys({"rollup", "max_rows", "core_radius", "newest_row_fraction", "solver",
+                   "accuracy"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -552,8 +555,17 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
       // The fallback is the solver's own default (CaseSimulation takes it from WakeOptions).
       s->newest_row_fraction = w.NumberOr(
           "newest_row_fraction", s->newest_row_fraction,
-          "a number in (0, 1] (the newest row's length in steps of travel)",
+          "a number in (0, 1] (where a step's shed vorticity is lumped, in steps of travel)",
           [](double v) { return v > 0.0 && v <= 1.0; });
+      if (w.Has("solver")) {
+        const CaseNode m = w["solver"];
+        s->wake_solver = m.String("one of direct, tree");
+        if (s->wake_solver != "direct" && s->wake_solver != "tree") m.Fail("one of direct, tree");
+      }
+      s->wake_accuracy = w.NumberOr(
+          "accuracy", s->wake_accuracy,
+          "a number in (0, 1) (the tree's opening angle: smaller is more accurate)",
+          [](double v) { return v > 0.0 && v < 1.0; });
     }
   }
   if (three_d) {
@@ -742,6 +754,9 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.wake.max_rows = c->simulation.max_rows;
   so.wake.core_radius = c->simulation.core_radius;
   so.wake.newest_row_fraction = c->simulation.newest_row_fraction;
+  so.influence.method = c->simulation.wake_solver == "tree" ? InfluenceOptions::Method::kTree
+                                                            : InfluenceOptions::Method::kDirect;
+  so.influence.tree_theta = c->simulation.wake_accuracy;
   so.far_field_factor = c->simulation.far_field_factor;
   so.max_node_step_chords = c->simulation.max_node_step_chords;
   std::string error;

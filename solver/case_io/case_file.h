@@ -130,6 +130,8 @@ struct CaseSimulation {
   int max_rows = 0;                  // 3-D
   double core_radius = 0.0;          // [m], 0 -> derived
   double newest_row_fraction = WakeOptions().newest_row_fraction;  // 3-D, in (0, 1]
+  std::string wake_solver = "direct";  // 3-D: direct | tree (InfluenceEvaluator's method)
+  double wake_accuracy = InfluenceOptions().tree_theta;  // 3-D, tree: opening angle in (0, 1)
   double far_field_factor = 5.0;     // 3-D
   double max_node_step_chords = 1.0; // 3-D
 };

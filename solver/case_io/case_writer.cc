@@ -152,7 +152,11 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
   e.Bool("rollup", s.rollup);
   if (three_d) e.Integer("max_rows", s.max_rows);
   e.Number("core_radius", s.core_radius);
-  if (three_d) e.Number("newest_row_fraction", s.newest_row_fraction);
+  if (three_d) {
+    e.Number("newest_row_fraction", s.newest_row_fraction);
+    e.Text("solver", s.wake_solver);
+    e.Number("accuracy", s.wake_accuracy);
+  }
   e.EndMap();
   if (three_d) {
     e.Number("far_field_factor", s.far_field_factor);

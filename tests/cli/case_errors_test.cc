@@ -144,16 +144,24 @@ std::vector<Malformed> MalformedCases() {
       // simulation.wake.newest_row_fraction lies in (0, 1]: zero, beyond one and text are refused.
       {"NewestRowFractionZeroIsRejected",
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    newest_row_fraction: 0\n"),
-       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
-       "length in steps of travel), got 0"},
+       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (where a step's shed "
+       "vorticity is lumped, in steps of travel), got 0"},
       {"NewestRowFractionAboveOneIsRejected",
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake: {rollup: true, newest_row_fraction: 1.5}\n"),
-       ":14:45: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
-       "length in steps of travel), got 1.5"},
+       ":14:45: simulation.wake.newest_row_fraction: expected a number in (0, 1] (where a step's shed "
+       "vorticity is lumped, in steps of travel), got 1.5"},
       {"NewestRowFractionMustBeANumber",
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    newest_row_fraction: half\n"),
-       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (the newest row's "
-       "length in steps of travel), got 'half'"},
+       ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (where a step's shed "
+       "vorticity is lumped, in steps of travel), got 'half'"},
+      // simulation.wake.solver is direct or tree; accuracy (the tree's opening angle) in (0, 1).
+      {"WakeSolverMustBeDirectOrTree",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    solver: fmm\n"),
+       ":15:13: simulation.wake.solver: expected one of direct, tree, got 'fmm'"},
+      {"WakeAccuracyOfOneIsRejected",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake: {solver: tree, accuracy: 1}\n"),
+       ":14:34: simulation.wake.accuracy: expected a number in (0, 1) (the tree's opening "
+       "angle: smaller is more accurate), got 1"},
       {"TwoDimensionalPanelsMustBeEven", Edit(kValid2D, "panels: 40", "panels: 41"),
        ":5:11: geometry.panels: expected an even integer >= 4, got 41"},
       {"TwoDimensionalMotionHasNoPivotVector",

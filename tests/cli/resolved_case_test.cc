@@ -107,3 +107,32 @@ TEST(ResolvedCase, CarriesTheNewestRowFractionAndRunsWithIt) {
 
 }  // namespace
 }  // namespace upanel
+
+namespace upanel {
+namespace {
+
+using namespace cli_test;
+
+// simulation.wake.solver: tree reaches the solver (the resolved case says so) and, at the default
+// accuracy, gives the direct run's lift to 1e-5 (the tree's own tests bound it per evaluation).
+TEST(ResolvedCase, WakeSolverTreeRunsAndMatchesTheDirectSums) {
+  ScratchDir scratch;
+  auto run = [&](const std::string& solver) {
+    const fs::path out = scratch / solver;
+    const CommandResult r =
+        RunUpanel({"run", CaseData("coarse_wing.yaml"), "--out", out.string(), "--quiet", "--set",
+                   "simulation.steps=12", "--set", "simulation.wake.solver=" + solver},
+                  scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(ReadFile(out / "case.yaml").find("    solver: " + solver + "\n    accuracy: 0.2\n"),
+              std::string::npos);
+    return std::stod(JsonValue(ReadFile(out / "summary.json"), "CL_wind"));
+  };
+  const double direct = run("direct"), tree = run("tree");
+  EXPECT_NEAR(tree, direct, 1e-5 * std::abs(direct));
+  EXPECT_EQ(LoadCase(CaseData("coarse_wing.yaml")).simulation_options.influence.method,
+            InfluenceOptions::Method::kDirect);
+}
+
+}  // namespace
+}  // namespace upanel
