@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/loads/unsteady_bernoulli.h"
+
 namespace upanel {
 
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
@@ -18,7 +20,6 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
   velocity->resize(n);
   cp->resize(n);
   if (dmu_dt) dmu_dt->resize(n);
-  const double inv_v2 = 1.0 / (v_ref * v_ref);
   for (int i = 0; i < n; ++i) {
     const Panel& p = panels_[i];
     const Vec3 onset = state.OnsetVelocity(p.centroid);
@@ -27,20 +28,14 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
                    v_normal * p.normal;
     double dmu = 0.0;
     if (dt > 0.0) {
-      // mu before the first step is zero (the body starts from rest).
-      const double m1 = hist.size() >= 1 ? hist.back()(i) : 0.0;
-      if (hist.size() >= 3) {
-        const double m2 = hist[hist.size() - 2](i), m3 = hist[hist.size() - 3](i);
-        dmu = (11.0 * mu(i) - 18.0 * m1 + 9.0 * m2 - 2.0 * m3) / (6.0 * dt);
-      } else if (hist.size() >= 2) {
-        const double m2 = hist[hist.size() - 2](i);
-        dmu = (3.0 * mu(i) - 4.0 * m1 + m2) / (2.0 * dt);
-      } else {
-        dmu = (mu(i) - m1) / dt;
-      }
+      // Newest first; mu before the first step is zero (the body starts from rest).
+      double samples[4] = {mu(i), 0.0, 0.0, 0.0};
+      const int earlier = static_cast<int>(std::min<size_t>(hist.size(), 3));
+      for (int k = 0; k < earlier; ++k) samples[k + 1] = hist[hist.size() - 1 - k](i);
+      dmu = BackwardDerivative(samples, std::max(earlier, 1), 3, dt);
     }
     (*velocity)[i] = v;
-    (*cp)[i] = (onset.squaredNorm() - v.squaredNorm()) * inv_v2 - 2.0 * dmu * inv_v2;
+    (*cp)[i] = UnsteadyBernoulliCp(onset.squaredNorm(), v.squaredNorm(), dmu, v_ref);
     if (dmu_dt) (*dmu_dt)[i] = dmu;
   }
 }

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/loads/unsteady_bernoulli.h"
+
 namespace upanel::two_d {
 
 bool Simulation2DOptions::IsValid(std::string* error) const {
@@ -76,12 +78,11 @@ void FillLoads(const Body2D& body, const BodyState2D& state, double speed, doubl
                const Eigen::VectorXd& dmu_dt, Step2DResult* r) {
   const int n = body.size();
   const Eigen::VectorXd dmu_ds = body.SurfaceDerivative(mu);
-  const double v2 = speed * speed;
   Eigen::VectorXd cp(n);
   for (int i = 0; i < n; ++i) {
     const Vec2 onset = state.OnsetVelocity(body.centres()[i]);
     const double vt = onset.dot(body.panels()[i].tangent) + dmu_ds[i];
-    cp[i] = (onset.squaredNorm() - vt * vt) / v2 - 2.0 * dmu_dt[i] / v2;
+    cp[i] = UnsteadyBernoulliCp(onset.squaredNorm(), vt * vt, dmu_dt[i], speed);
   }
   const BodyLoads2D loads = body.Integrate(cp, Vec2(moment_ref_x * body.chord(), 0.0));
   const Vec2 f = state.BodyToInertialDirection(loads.force_body);
@@ -256,11 +257,13 @@ Step2DResult Simulation2D::Step() {
   const Eigen::MatrixXd& system = starting_step ? starting_system : system_;
   mu_wake_ = mu_[0] - mu_[n - 1];
 
-  Eigen::VectorXd dmu_dt;
-  if (smooth_history_ >= 2) {
-    dmu_dt = (3.0 * mu_ - 4.0 * mu_prev_ + mu_prev2_) / (2.0 * dt_);
-  } else {
-    dmu_dt = (mu_ - mu_prev_) / dt_;  // mu_prev_ = 0 on an impulsive start's first step
+  // Second order at most (the 3-D solver goes to third; the 2-D mode's validated numbers are
+  // for this one). mu_prev_ = 0 on an impulsive start's first step.
+  const int earlier = smooth_history_ >= 2 ? 2 : 1;
+  Eigen::VectorXd dmu_dt(n);
+  for (int i = 0; i < n; ++i) {
+    const double samples[3] = {mu_[i], mu_prev_[i], earlier >= 2 ? mu_prev2_[i] : 0.0};
+    dmu_dt[i] = BackwardDerivative(samples, earlier, 2, dt_);
   }
   mu_prev2_ = mu_prev_;
   mu_prev_ = mu_;
