@@ -236,6 +236,18 @@ std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const 
   return influence_->Velocity(sources, x);
 }
 
+std::vector<std::vector<double>> Simulation::KuttaDoublets(const Eigen::VectorXd& mu) const {
+  std::vector<std::vector<double>> out;
+  size_t offset = 0;
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    std::vector<double> w(line.upper_panels.size());
+    for (size_t k = 0; k < w.size(); ++k, ++offset)
+      w[k] = mu(kutta_[offset].upper) - mu(kutta_[offset].lower);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 int Simulation::NewestRowPieces() const {
   // The sub-rows must be short beside the trailing-edge panels, whose collocation points see
   // the shed vorticity closest: as many as the newest row is long in their chordwise lengths.
@@ -332,16 +344,10 @@ StepResult Simulation::Step() {
   Eigen::VectorXd mu = system_.Solve(b, u, kutta_);
   r.linear_residual = system_.last_relative_residual();
   {
-    int offset = 0;
-    for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
-      const SheddingLine& line = mesh_.shedding_lines[l];
-      std::vector<double> w(line.upper_panels.size());
-      for (size_t k = 0; k < w.size(); ++k) {
-        w[k] = mu(kutta_[offset + k].upper) - mu(kutta_[offset + k].lower);
-        r.max_bound_circulation = std::max(r.max_bound_circulation, std::abs(w[k]));
-      }
-      offset += static_cast<int>(w.size());
-      wake_.SetNewestStrengths(l, w);
+    const std::vector<std::vector<double>> shed = KuttaDoublets(mu);
+    for (int l = 0; l < static_cast<int>(shed.size()); ++l) {
+      for (double w : shed[l]) r.max_bound_circulation = std::max(r.max_bound_circulation, std::abs(w));
+      wake_.SetNewestStrengths(l, shed[l]);
     }
     wake_.PlaceNewestRowEnd(options_.wake.newest_row_fraction);
   }
@@ -436,8 +442,9 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   PlaceBody(state);
   {
     std::vector<WakeSheet> sheets;
-    int offset = 0;
-    for (const SheddingLine& line : mesh_.shedding_lines) {
+    const std::vector<std::vector<double>> shed = KuttaDoublets(mu_);
+    for (size_t l = 0; l < mesh_.shedding_lines.size(); ++l) {
+      const SheddingLine& line = mesh_.shedding_lines[l];
       WakeSheet sheet;
       sheet.node_rows.resize(2);
       for (size_t k = 0; k < line.nodes.size(); ++k) {
@@ -446,9 +453,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
         sheet.node_rows[1].push_back(
             state.ToInertial(x + wake_length * state.OnsetVelocity(x).normalized()));
       }
-      sheet.mu.emplace_back();
-      for (size_t k = 0; k < line.upper_panels.size(); ++k, ++offset)
-        sheet.mu[0].push_back(mu_(kutta_[offset].upper) - mu_(kutta_[offset].lower));
+      sheet.mu.push_back(shed[l]);
       sheet.age.push_back(0.0);
       sheets.push_back(std::move(sheet));
     }
@@ -479,15 +484,7 @@ void Simulation::IntegrateLoads(StepResult* r) {
     r->components.push_back(
         loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
   }
-  std::vector<std::vector<double>> edge_mu;
-  size_t offset = 0;
-  for (const SheddingLine& line : mesh_.shedding_lines) {
-    std::vector<double> m(line.upper_panels.size());
-    for (size_t k = 0; k < m.size(); ++k, ++offset)
-      m[k] = mu_(kutta_[offset].upper) - mu_(kutta_[offset].lower);
-    edge_mu.push_back(std::move(m));
-  }
-  r->trefftz = TrefftzPlaneLoads(mesh_, panels_body_, edge_mu,
+  r->trefftz = TrefftzPlaneLoads(mesh_, panels_body_, KuttaDoublets(mu_),
                                  state_.OnsetVelocity(options_.reference.point_body),
                                  options_.reference);
 }

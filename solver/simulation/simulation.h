@@ -167,6 +167,9 @@ class Simulation {
   void ResolveDefaults();
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
   int NewestRowPieces() const;  // sub-rows of the linear newest row this step (see Step 3)
+  // mu_upper - mu_lower of every shedding edge, line by line: the Kutta doublet of the newest
+  // wake row, the steady trailing wake and the Trefftz trace.
+  std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
   Eigen::VectorXd Sources(const MotionState& state) const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
   void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_
