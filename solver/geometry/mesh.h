@@ -11,6 +11,12 @@
 //   runs from nodes[k] to nodes[k+1] and separates upper_panels[k] (the side the wake normal points
 //   to) from lower_panels[k]. The Kutta condition sets the newest wake row's doublet to
 //   mu[upper] - mu[lower].
+// - A thin component (Component::thin) is an open doublet sheet, the mean surface of a
+//   zero-thickness wing: its panels carry a flow-tangency (Neumann) condition and no source, and
+//   its normal points to the side called upper. On a sheet's shedding line lower_panels[k] is -1
+//   and the Kutta condition is mu_wake = mu[upper]: the sheet edge panel traverses edge k as
+//   nodes[k] -> nodes[k+1], as an upper panel does, so that sheet and wake are one oriented sheet.
+//   Its other open edges (leading edge, tips) are free edges, where the doublet falls to zero.
 // - A strip is a chordwise ring of panels of a wing (one spanwise station), used for section loads
 //   and chordwise Cp; builders that know their grid fill it, hand-made meshes may leave it empty.
 #pragma once
@@ -31,7 +37,7 @@ struct SheddingLine {
 };
 
 struct Strip {
-  std::vector<int> panels;         // chordwise order, lower TE -> LE -> upper TE
+  std::vector<int> panels;         // chordwise order, lower TE -> LE -> upper TE; LE -> TE on a sheet
   double span_station = 0.0;       // spanwise coordinate of the strip centre [m] (body y, or r for blades)
   double chord = 0.0;              // local chord [m]
   double width = 0.0;              // spanwise width of the strip [m]
@@ -44,6 +50,7 @@ struct Component {
   int first_panel = 0;             // panels [first_panel, first_panel + panel_count) belong to it
   int panel_count = 0;
   bool lifting = false;            // has shedding lines
+  bool thin = false;               // an open doublet sheet with a Neumann condition (see above)
   std::vector<Strip> strips;
 };
 
