@@ -31,7 +31,9 @@ void Mesh::Append(const Mesh& other) {
   for (SheddingLine line : other.shedding_lines) {
     for (int& n : line.nodes) n += node_offset;
     for (int& p : line.upper_panels) p += panel_offset;
-    for (int& p : line.lower_panels) p += panel_offset;
+    for (int& p : line.lower_panels) {
+      if (p >= 0) p += panel_offset;  // -1: a sheet edge has no lower panel
+    }
     shedding_lines.push_back(std::move(line));
   }
 }
