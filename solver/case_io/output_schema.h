@@ -112,7 +112,9 @@ inline constexpr OutputColumn kSectionClRef{"cl_ref", "-", "section lift on V_re
 inline constexpr OutputColumn kStation{"station_m", "m", "the span station asked for"};
 inline constexpr OutputColumn kStripStation{"strip_station_m", "m",
                                             "centre of the strip nearest to the station"};
-inline constexpr OutputColumn kSurface{"surface", "", "upper or lower"};
+inline constexpr OutputColumn kSurface{"surface", "",
+                                      "upper or lower; sheet on a thin surface, whose cp is the "
+                                      "jump Cp_lower - Cp_upper"};
 inline constexpr OutputColumn kXOverC{"x_over_c", "-", "panel centre along the local chord from the LE"};
 inline constexpr OutputColumn kCp{"cp", "-", "pressure coefficient on the reference speed"};
 // wake_vortices.csv (2-D).

@@ -243,14 +243,14 @@ std::vector<std::pair<std::string, double>> Final3D(const StepResult& r,
 // One row of chordwise.csv; 2-D runs write their airfoil's surface Cp with the same columns.
 void WriteChordwiseRow(std::ostream& out, CsvRow& row, int step, double time,
                        const std::string& component, double station, double strip_station,
-                       bool upper, double x_over_c, double cp) {
+                       const char* surface, double x_over_c, double cp) {
   using namespace columns;
   row.Set(kStep, step);
   row.Set(kTime, time);
   row.SetText(kComponent, component);
   row.Set(kStation, station);
   row.Set(kStripStation, strip_station);
-  row.SetText(kSurface, upper ? "upper" : "lower");
+  row.SetText(kSurface, surface);
   row.Set(kXOverC, x_over_c);
   row.Set(kCp, cp);
   row.Write(out);
@@ -342,7 +342,8 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
         for (const ChordwiseCut& cut : sim->Chordwise({station})) {
           for (const ChordwisePoint& p : cut.points) {
             WriteChordwiseRow(out, row, last.step, last.time, names[cut.component], station,
-                              cut.span_station, p.upper, p.x_over_c, p.cp);
+                              cut.span_station, p.sheet ? "sheet" : p.upper ? "upper" : "lower",
+                              p.x_over_c, p.cp);
           }
         }
       }
@@ -461,7 +462,7 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
     const size_t n = centres.size();
     for (size_t i = 0; i < n; ++i) {
       // Panels run in Selig order, upper TE -> LE -> lower TE.
-      WriteChordwiseRow(cp, cp_row, last.step, last.time, "airfoil", 0.0, 0.0, i < n / 2,
+      WriteChordwiseRow(cp, cp_row, last.step, last.time, "airfoil", 0.0, 0.0, i < n / 2 ? "upper" : "lower",
                         centres[i].x() / chord, last.cp[i]);
     }
     folder.Commit(f.get());

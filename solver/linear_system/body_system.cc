@@ -1,16 +1,40 @@
 #include "solver/linear_system/body_system.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "solver/kernels/panel_kernels.h"
 
 namespace upanel {
 
-BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor) {
+BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor)
+    : BodySystem(panels, far_factor,
+                 std::vector<BoundaryCondition>(panels.size(), BoundaryCondition::kDirichlet)) {}
+
+BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor,
+                       const std::vector<BoundaryCondition>& conditions)
+    : conditions_(conditions) {
   const int n = static_cast<int>(panels.size());
+  if (static_cast<int>(conditions_.size()) != n) {
+    throw std::invalid_argument("BodySystem: " + std::to_string(conditions_.size()) +
+                                " boundary conditions for " + std::to_string(n) + " panels");
+  }
   doublet_.resize(n, n);
   source_.resize(n, n);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
     const Vec3& x = panels[i].centroid;
+    if (conditions_[i] == BoundaryCondition::kNeumann) {
+      // The vortex ring is exact at any distance (no far-field switch needed) and finite at its
+      // own centroid, where it induces a normal velocity only. A sheet has no source of its own,
+      // so a source column j == i is never used with a nonzero strength; it is left zero.
+      const Vec3& normal = panels[i].normal;
+      for (int j = 0; j < n; ++j) {
+        doublet_(i, j) = normal.dot(DoubletVelocity(panels[j], x));
+        source_(i, j) = j == i ? 0.0 : normal.dot(SourceVelocity(panels[j], x, 0.0, far_factor));
+      }
+      continue;
+    }
     for (int j = 0; j < n; ++j) {
       const PanelPotentials p = PanelPotentialsAt(panels[j], x, i == j, far_factor);
       doublet_(i, j) = p.doublet;
@@ -29,14 +53,19 @@ Eigen::VectorXd BodySystem::Solve(const Eigen::VectorXd& b, const Eigen::MatrixX
     Eigen::MatrixXd small = Eigen::MatrixXd::Identity(m, m);
     Eigen::VectorXd ty(m);
     for (int k = 0; k < m; ++k) {
-      small.row(k) += z.row(kutta[k].upper) - z.row(kutta[k].lower);
-      ty(k) = y(kutta[k].upper) - y(kutta[k].lower);
+      small.row(k) += z.row(kutta[k].upper);
+      ty(k) = y(kutta[k].upper);
+      if (kutta[k].lower >= 0) {
+        small.row(k) -= z.row(kutta[k].lower);
+        ty(k) -= y(kutta[k].lower);
+      }
     }
     y -= z * small.partialPivLu().solve(ty);
   }
   // Residual of the full system, as a check on the update.
   Eigen::VectorXd r = doublet_ * y - b;
-  for (int k = 0; k < m; ++k) r += u.col(k) * (y(kutta[k].upper) - y(kutta[k].lower));
+  for (int k = 0; k < m; ++k)
+    r += u.col(k) * (y(kutta[k].upper) - (kutta[k].lower >= 0 ? y(kutta[k].lower) : 0.0));
   const double bn = b.norm();
   last_residual_ = bn > 0.0 ? r.norm() / bn : r.norm();
   return y;

@@ -1,9 +1,17 @@
 // BodySystem: the influence matrices of Eq. 16 for the body panels and the solve of each step.
 // Owned by Simulation; built once per geometry (body frame, so it never changes with the motion).
 //
-// The Dirichlet condition at each collocation point (just inside panel i) is
-//   sum_j D_ij mu_j + sum_j S_ij sigma_j + sum_w D_iw mu_w = 0,
-// D the doublet and S the source potential influence (kernels' signs), mu_w the wake doublets.
+// Each panel's row is one of two boundary conditions (BoundaryCondition), in one linear system:
+// - Dirichlet (a thick body, Katz & Maskew Eq. 16): the perturbation potential at the collocation
+//   point just inside panel i is zero,
+//     sum_j D_ij mu_j + sum_j S_ij sigma_j + sum_w D_iw mu_w = 0,
+//   D the doublet and S the source potential influence (kernels' signs), mu_w the wake doublets.
+// - Neumann (a thin doublet sheet, the mixed formulation of VSAERO and PMARC for zero-thickness
+//   surfaces): the normal velocity at the centroid of panel i equals the transpiration v_N,
+//     sum_j D_ij mu_j + sum_j S_ij sigma_j + sum_w D_iw mu_w = v_N - n_i . v_onset(x_i),
+//   with D_ij = n_i . (velocity of a unit doublet on panel j: its vortex ring, no core) and S_ij
+//   = n_i . (velocity of a unit source on panel j); a sheet carries no source (sigma = 0).
+// The right-hand side b is the caller's; its rows follow the same kinds.
 // The newest wake row is not frozen: its doublets equal mu_upper - mu_lower (Kutta), which adds
 // U T to the matrix, U (N x m) the newest row's influence and T (m x N) the +1/-1 Kutta pattern.
 //
@@ -24,27 +32,37 @@
 namespace upanel {
 
 struct KuttaPair {
-  int upper = 0, lower = 0;
+  int upper = 0, lower = 0;  // lower -1: a sheet edge, whose newest wake doublet is mu[upper]
 };
+
+enum class BoundaryCondition { kDirichlet, kNeumann };
 
 class BodySystem {
  public:
+  // Every panel Dirichlet.
   BodySystem(const std::vector<Panel>& panels_body, double far_factor);
+  // One condition per panel (conditions.size() == panels_body.size()).
+  BodySystem(const std::vector<Panel>& panels_body, double far_factor,
+             const std::vector<BoundaryCondition>& conditions);
 
   // Solves for the body doublets given the right-hand side b = -(S sigma + D_w mu_w) and the
-  // newest row's influence U (column k: the potential at every collocation point of a unit doublet
-  // on newest panel k, whose strength is mu[upper_k] - mu[lower_k]).
+  // newest row's influence U (column k: the potential -- or, in a Neumann row, the normal velocity
+  // -- at every collocation point of a unit doublet on newest panel k, whose strength is
+  // mu[upper_k] - mu[lower_k], or mu[upper_k] on a sheet edge).
   Eigen::VectorXd Solve(const Eigen::VectorXd& b, const Eigen::MatrixXd& newest_row_influence,
                         const std::vector<KuttaPair>& kutta) const;
 
   const Eigen::MatrixXd& doublet_matrix() const { return doublet_; }
   const Eigen::MatrixXd& source_matrix() const { return source_; }
+  const std::vector<BoundaryCondition>& conditions() const { return conditions_; }
+  bool Neumann(int panel) const { return conditions_[panel] == BoundaryCondition::kNeumann; }
   int size() const { return static_cast<int>(doublet_.rows()); }
   // Residual |(D + U T) mu - b| / |b| of the last Solve.
   double last_relative_residual() const { return last_residual_; }
 
  private:
   Eigen::MatrixXd doublet_, source_;
+  std::vector<BoundaryCondition> conditions_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   mutable double last_residual_ = 0.0;
 };

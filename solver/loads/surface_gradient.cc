@@ -63,7 +63,22 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
   offsets_.resize(n);
   weights_.resize(n);
   quadratic_.assign(n, false);
+  self_.assign(n, Vec2::Zero());
   const std::vector<MeshEdge>& edges = topology.edges();
+  std::vector<bool> sheet(n, false);
+  for (const Component& c : mesh.components) {
+    if (!c.thin) continue;
+    for (int q = c.first_panel; q < c.first_panel + c.panel_count; ++q) sheet[q] = true;
+  }
+  // Node pairs of the shedding edges, either order.
+  std::vector<std::pair<int, int>> shed_pairs;
+  for (const SheddingLine& line : mesh.shedding_lines) {
+    for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
+      shed_pairs.emplace_back(std::min(line.nodes[k], line.nodes[k + 1]),
+                              std::max(line.nodes[k], line.nodes[k + 1]));
+    }
+  }
+  std::sort(shed_pairs.begin(), shed_pairs.end());
   auto frame = [&](int panel, int edge) {
     const MeshEdge& e = edges[edge];
     return FrameOf(panels[panel], mesh.nodes_body[e.a], mesh.nodes_body[e.b]);
@@ -126,6 +141,42 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
       return std::make_pair(a, w);
     };
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows(2, 0);
+    if (sheet[i]) {
+      // A sheet: Green-Gauss over every edge. Shared edges as below; a shedding edge has
+      // mu_e = mu_i (the wake continues the edge panel's doublet); a free edge has mu_e = 0.
+      ids.resize(first_ring);
+      off.resize(first_ring);
+      rows.resize(2, static_cast<Eigen::Index>(ring1.size()));
+      for (size_t k = 0; k < ring1.size(); ++k) {
+        const EdgeFrame fi = frame(i, ring1_edges[k]), fj = frame(ring1[k], ring1_edges[k]);
+        const MeshEdge& e = edges[ring1_edges[k]];
+        Vec3 edge = mesh.nodes_body[e.b] - mesh.nodes_body[e.a];
+        edge -= edge.dot(p.normal) * p.normal;
+        const double di = (p.centroid - fi.origin).dot(fi.inward);
+        const double dj = (panels[ring1[k]].centroid - fj.origin).dot(fj.inward);
+        const Vec3 c = -fi.inward * (edge.norm() * di / (di + dj) / p.area);
+        rows.col(static_cast<Eigen::Index>(k)) = Vec2(c.dot(p.l), c.dot(p.m));
+      }
+      for (int c = 0; c < 4; ++c) {
+        const int a = corners[c], b = corners[(c + 1) % 4];
+        if (a == b) continue;
+        bool shared = false;
+        for (int e : ring1_edges) {
+          shared |= (edges[e].a == a && edges[e].b == b) || (edges[e].a == b && edges[e].b == a);
+        }
+        if (shared || std::binary_search(shed_pairs.begin(), shed_pairs.end(),
+                                          std::make_pair(std::min(a, b), std::max(a, b))))
+          continue;
+        const EdgeFrame f = FrameOf(p, mesh.nodes_body[a], mesh.nodes_body[b]);
+        Vec3 edge = mesh.nodes_body[b] - mesh.nodes_body[a];
+        edge -= edge.dot(p.normal) * p.normal;
+        // (1/A) L n_out (0 - mu_i), n_out = -inward.
+        const Vec3 w = f.inward * (edge.norm() / p.area);
+        self_[i] += Vec2(w.dot(p.l), w.dot(p.m));
+      }
+      weights_[i] = rows;
+      continue;
+    }
     if (!boundary && !ring1.empty()) {
       // Green-Gauss: grad mu = (1/A) sum_e L_e n_e mu_e over the panel's edges, mu_e linear
       // between the two centroids along the unfolded line, measured relative to mu_i (the
@@ -167,6 +218,7 @@ Vec3 SurfaceGradient::At(int i, const Eigen::VectorXd& values) const {
   Vec2 g = Vec2::Zero();
   const std::vector<int>& ids = ids_[i];
   for (size_t k = 0; k < ids.size(); ++k) g += weights_[i].col(k) * (values(ids[k]) - values(i));
+  g += self_[i] * values(i);
   return g.x() * panels_[i].l + g.y() * panels_[i].m;
 }
 

@@ -23,6 +23,10 @@
 //   (unfolded through both hinges): at a trailing edge, a one-sided second-order difference as
 //   in the 2-D mode. Too few or collinear points: the linear fit of the edge neighbours, and with
 //   fewer than two independent directions its minimum-norm solution.
+// - Panels of a thin sheet (Component::thin): Green-Gauss over every edge, with the value on a
+//   shedding edge equal to the panel's own (the wake continues it) and zero on a free edge (a
+//   sheet's leading edge or tip, round which the potential is continuous). The chordwise sum
+//   over a strip then telescopes to the trailing-edge value.
 #pragma once
 
 #include <vector>
@@ -57,6 +61,7 @@ class SurfaceGradient {
   // Per panel: the 2 x n matrix mapping (value_j - value_i) to the gradient along (l, m).
   std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> weights_;
   std::vector<bool> quadratic_;
+  std::vector<Vec2> self_;  // per panel: weight of value_i itself (a sheet's free edges)
 };
 
 }  // namespace upanel

@@ -10,11 +10,42 @@ namespace upanel {
 
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
                            const std::vector<Panel>& panels)
-    : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels) {}
+    : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels),
+      sheet_(panels.size(), false) {
+  for (const Component& c : mesh.components) {
+    if (!c.thin) continue;
+    for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p) sheet_[p] = true;
+  }
+  // Where a sheet panel's doublet sits: a quarter of its chordwise length aft of the centroid
+  // (see the header), along its strip's chord.
+  shift_.assign(panels.size(), Vec3::Zero());
+  for (const Component& c : mesh.components) {
+    if (!c.thin) continue;
+    for (const Strip& st : c.strips) {
+      const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
+      if (!(chord.norm() > 0.0)) continue;
+      const Vec3 along = chord.normalized();
+      for (int id : st.panels) {
+        double lo = 1e300, hi = -1e300;
+        for (const Vec3& x : panels[id].corners) {
+          lo = std::min(lo, x.dot(along));
+          hi = std::max(hi, x.dot(along));
+        }
+        shift_[id] = 0.25 * (hi - lo) * along;
+      }
+    }
+  }
+}
+
+Vec3 SurfaceLoads::PanelForce(int i, const std::vector<double>& cp) const {
+  const Panel& p = panels_[i];
+  return (sheet_[i] ? cp[i] : -cp[i]) * p.area * p.normal;
+}
 
 void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
                            const std::vector<Eigen::VectorXd>& hist, double dt, double v_ref,
-                           const std::vector<double>& vn, std::vector<Vec3>* velocity,
+                           const std::vector<double>& vn,
+                           const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
                            std::vector<double>* cp, std::vector<double>* dmu_dt) const {
   const int n = static_cast<int>(panels_.size());
   velocity->resize(n);
@@ -24,18 +55,25 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
     const Panel& p = panels_[i];
     const Vec3 onset = state.OnsetVelocity(p.centroid);
     const double v_normal = vn.empty() ? 0.0 : vn[i];
-    const Vec3 v = onset - onset.dot(p.normal) * p.normal + gradient_.At(i, mu) +
+    const Vec3 grad = gradient_.At(i, mu);
+    const Vec3 outside = sheet_[i] ? sheet_velocity.at(i) : onset;
+    const Vec3 v = outside - outside.dot(p.normal) * p.normal + (sheet_[i] ? Vec3::Zero() : grad) +
                    v_normal * p.normal;
     double dmu = 0.0;
     if (dt > 0.0) {
-      // Newest first; mu before the first step is zero (the body starts from rest).
-      double samples[4] = {mu(i), 0.0, 0.0, 0.0};
+      // Newest first; mu before the first step is zero (the body starts from rest). On a sheet,
+      // the doublet moved back to the centroid.
+      auto at_centroid = [&](const Eigen::VectorXd& m) {
+        return sheet_[i] ? m(i) - shift_[i].dot(gradient_.At(i, m)) : m(i);
+      };
+      double samples[4] = {at_centroid(mu), 0.0, 0.0, 0.0};
       const int earlier = static_cast<int>(std::min<size_t>(hist.size(), 3));
-      for (int k = 0; k < earlier; ++k) samples[k + 1] = hist[hist.size() - 1 - k](i);
+      for (int k = 0; k < earlier; ++k) samples[k + 1] = at_centroid(hist[hist.size() - 1 - k]);
       dmu = BackwardDerivative(samples, std::max(earlier, 1), 3, dt);
     }
     (*velocity)[i] = v;
-    (*cp)[i] = UnsteadyBernoulliCp(onset.squaredNorm(), v.squaredNorm(), dmu, v_ref);
+    (*cp)[i] = sheet_[i] ? 2.0 * (v.dot(grad) + dmu) / (v_ref * v_ref)
+                         : UnsteadyBernoulliCp(onset.squaredNorm(), v.squaredNorm(), dmu, v_ref);
     if (dmu_dt) (*dmu_dt)[i] = dmu;
   }
 }
@@ -45,10 +83,9 @@ Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector
   if (count < 0) count = static_cast<int>(panels_.size()) - first;
   Vec3 f = Vec3::Zero(), m = Vec3::Zero();
   for (int i = first; i < first + count; ++i) {
-    const Panel& p = panels_[i];
-    const Vec3 df = -cp[i] * p.area * p.normal;
+    const Vec3 df = PanelForce(i, cp);
     f += df;
-    m += (p.centroid - ref.point_body).cross(df);
+    m += (panels_[i].centroid - ref.point_body).cross(df);
   }
   Coefficients c;
   c.force_body = f / ref.area;
@@ -90,7 +127,7 @@ std::vector<SectionLoad> SurfaceLoads::Sections(const MotionState& state,
       if (u.norm() < 1e-12) u = chord_dir * 1e-12;
       const Vec3 u_dir = u.normalized();
       Vec3 n_up = Vec3::Zero();
-      const size_t half = st.panels.size() / 2;
+      const size_t half = mesh_.components[ci].thin ? 0 : st.panels.size() / 2;
       for (size_t k = half; k < st.panels.size(); ++k) n_up += panels_[st.panels[k]].normal;
       Vec3 lift_dir = u_dir.cross(e_span).normalized();
       if (lift_dir.dot(n_up) < 0.0) {
@@ -99,10 +136,9 @@ std::vector<SectionLoad> SurfaceLoads::Sections(const MotionState& state,
       }
       Vec3 f = Vec3::Zero(), m = Vec3::Zero();
       for (int id : st.panels) {
-        const Panel& p = panels_[id];
-        const Vec3 df = -cp[id] * p.area * p.normal;
+        const Vec3 df = PanelForce(id, cp);
         f += df;
-        m += (p.centroid - quarter).cross(df);
+        m += (panels_[id].centroid - quarter).cross(df);
       }
       const double q_ratio = (ref.speed * ref.speed) / u.squaredNorm();
       const double per_span = 1.0 / (st.width * st.chord);
@@ -149,7 +185,8 @@ std::vector<ChordwiseCut> SurfaceLoads::Chordwise(const std::vector<double>& cp,
       const int id = st.panels[k];
       ChordwisePoint pt;
       pt.x_over_c = (panels_[id].centroid - st.leading_edge_body).dot(chord) / chord.squaredNorm();
-      pt.upper = k >= half;
+      pt.sheet = sheet_[id];
+      pt.upper = pt.sheet || k >= half;
       pt.cp = cp[id];
       cut.points.push_back(pt);
     }

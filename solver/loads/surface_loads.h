@@ -10,7 +10,18 @@
 //   Cp = (|v_onset|^2 - |v|^2) / V_ref^2 - (2 / V_ref^2) dmu/dt,
 // dmu/dt at the fixed panel by the third-order backward difference once three earlier steps
 // exist (second order with two, first order before, mu = 0 at rest before t = 0). Forces and
-// moments integrate -Cp n dS. Third order because the added-mass part of the lift is dmu/dt itself: with the
+// moments integrate -Cp n dS.
+//
+// On a thin sheet (Component::thin) the two sides have the velocities v_mean +- grad_s mu / 2
+// (the doublet is the jump of the potential, upper minus lower), v_mean the mean of the sides,
+// which the caller evaluates from the whole field (Simulation::SheetVelocities). Bernoulli on
+// each side and the difference give the pressure jump, carried in the panel's cp slot:
+//   dCp = Cp_lower - Cp_upper = (2 / V_ref^2) (v_mean . grad_s mu + dmu/dt),
+// the force dCp q n dS (toward the upper side). grad_s mu on a sheet takes mu = 0 on its free
+// edges (a leading edge or tip, round which the potential is continuous) and mu continuing into
+// the wake across its shedding edges (SurfaceGradient), so the chordwise sum of a strip's
+// gradients is the trailing-edge doublet: the steady lift of a strip is rho V Gamma exactly.
+// Third order because the added-mass part of the lift is dmu/dt itself: with the
 // second-order form an AR 20 wing heaving at k 1 on 40 steps per cycle had a midspan lift
 // amplitude 1.2 % above its dt -> 0 value, with this one 0.5 %.
 #pragma once
@@ -37,6 +48,7 @@ struct SectionLoad {
 struct ChordwisePoint {
   double x_over_c = 0.0;
   bool upper = false;
+  bool sheet = false;  // a thin sheet's panel: cp is the jump Cp_lower - Cp_upper
   double cp = 0.0;
 };
 
@@ -51,11 +63,17 @@ class SurfaceLoads {
   SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body);
 
   // Surface velocities [body axes, m/s] and Cp for the given solution. mu_history holds the
-  // previous one to three steps' doublets (newest last), for dmu/dt.
+  // previous one to three steps' doublets (newest last), for dmu/dt. sheet_velocity: per panel,
+  // the mean velocity of a sheet's two sides [body axes, m/s], read on thin panels only (may be
+  // empty without sheets). On a sheet, velocity is that mean and cp the jump dCp.
   void Compute(const MotionState& state, const Eigen::VectorXd& mu,
                const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
-               const std::vector<double>& transpiration, std::vector<Vec3>* velocity,
+               const std::vector<double>& transpiration,
+               const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
                std::vector<double>* cp, std::vector<double>* dmu_dt = nullptr) const;
+  // The force of panel i per unit dynamic pressure [m^2]: -Cp n A, or dCp n A on a sheet.
+  Vec3 PanelForce(int panel, const std::vector<double>& cp) const;
+  bool Sheet(int panel) const { return sheet_[panel]; }
 
   // Coefficients of the panels in [first, first + count) (all when count < 0).
   Coefficients Integrate(const MotionState& state, const std::vector<double>& cp,
@@ -70,6 +88,8 @@ class SurfaceLoads {
   const Mesh& mesh_;
   const std::vector<Panel>& panels_;
   SurfaceGradient gradient_;
+  std::vector<bool> sheet_;  // per panel: on a thin component
+  std::vector<Vec3> shift_;  // per sheet panel: from its centroid to where its doublet sits [m]
 };
 
 }  // namespace upanel

@@ -54,8 +54,10 @@ TrefftzLoads TrefftzPlaneLoads(const Mesh& mesh, const std::vector<Panel>& panel
       s.b = project(mesh.nodes_body[line.nodes[k + 1]]);
       s.length = (s.b - s.a).norm();
       s.mu = edge_mu[l][k];
-      const Vec2 up = project(panels_body[line.upper_panels[k]].normal -
-                              panels_body[line.lower_panels[k]].normal);
+      // The upper side: the upper panel's normal, less the lower panel's (a sheet has none).
+      Vec3 up_body = panels_body[line.upper_panels[k]].normal;
+      if (line.lower_panels[k] >= 0) up_body -= panels_body[line.lower_panels[k]].normal;
+      const Vec2 up = project(up_body);
       const Vec2 d = s.b - s.a;
       s.normal = s.length > 0.0 ? Vec2(Vec2(-d.y(), d.x()) / s.length) : Vec2(Vec2::Zero());
       if (s.normal.dot(up) < 0.0) s.normal = -s.normal;

@@ -28,6 +28,24 @@ Mesh Validated(Mesh mesh) {
   return mesh;
 }
 
+// Dirichlet rows for thick components, Neumann rows for thin sheets (mesh.h, body_system.h).
+std::vector<BoundaryCondition> Conditions(const Mesh& mesh) {
+  std::vector<BoundaryCondition> out(mesh.panels.size(), BoundaryCondition::kDirichlet);
+  for (const Component& c : mesh.components) {
+    if (!c.thin) continue;
+    for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p)
+      out[p] = BoundaryCondition::kNeumann;
+  }
+  return out;
+}
+
+// The chordwise length of the panels on either side of shedding edge k [m]: the mean of the
+// upper and lower panels' area over the edge length, the upper one alone on a sheet edge.
+double EdgePanelLength(const std::vector<Panel>& panels, const KuttaPair& pair, double edge) {
+  if (pair.lower < 0) return panels[pair.upper].area / edge;
+  return 0.5 * (panels[pair.upper].area + panels[pair.lower].area) / edge;
+}
+
 // Options are checked before anything is built from them (the body system uses
 // far_field_factor).
 SimulationOptions Validated(SimulationOptions options) {
@@ -73,7 +91,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       options_(Validated(std::move(options))),
       topology_(mesh_),
       panels_body_(BuildPanels(mesh_, mesh_.nodes_body)),
-      system_(panels_body_, options_.far_field_factor),
+      system_(panels_body_, options_.far_field_factor, Conditions(mesh_)),
       loads_(mesh_, topology_, panels_body_),
       wake_(static_cast<int>(mesh_.shedding_lines.size())),
       steady_wake_(static_cast<int>(mesh_.shedding_lines.size())),
@@ -92,6 +110,8 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       kutta_.push_back({line.upper_panels[k], line.lower_panels[k]});
     }
   }
+  for (int i = 0; i < mesh_.PanelCount(); ++i)
+    if (system_.Neumann(i)) neumann_.push_back(i);
   ResolveDefaults();
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
@@ -172,13 +192,13 @@ void Simulation::ResolveDefaults() {
         if (edge <= 0.0) continue;
         // Chordwise length of the strip's mean panel if the builder recorded strips, else of the
         // edge panels themselves (area / edge length).
-        double len = 0.5 * (panels_body_[line.upper_panels[k]].area +
-                            panels_body_[line.lower_panels[k]].area) / edge;
+        double len = EdgePanelLength(panels_body_, {line.upper_panels[k], line.lower_panels[k]}, edge);
         for (const Component& c : mesh_.components) {
           for (const Strip& st : c.strips) {
             for (int id : st.panels) {
               if (id == line.upper_panels[k] && st.panels.size() >= 2) {
-                len = st.chord / (0.5 * st.panels.size());
+                // A thick strip runs round both surfaces, a sheet's once.
+                len = st.chord / (c.thin ? st.panels.size() : 0.5 * st.panels.size());
               }
             }
           }
@@ -241,8 +261,10 @@ std::vector<std::vector<double>> Simulation::KuttaDoublets(const Eigen::VectorXd
   size_t offset = 0;
   for (const SheddingLine& line : mesh_.shedding_lines) {
     std::vector<double> w(line.upper_panels.size());
-    for (size_t k = 0; k < w.size(); ++k, ++offset)
-      w[k] = mu(kutta_[offset].upper) - mu(kutta_[offset].lower);
+    for (size_t k = 0; k < w.size(); ++k, ++offset) {
+      const KuttaPair& pair = kutta_[offset];
+      w[k] = mu(pair.upper) - (pair.lower >= 0 ? mu(pair.lower) : 0.0);
+    }
     out.push_back(std::move(w));
   }
   return out;
@@ -262,8 +284,7 @@ int Simulation::NewestRowPieces() const {
                               sheet.node_rows[0][k] - sheet.node_rows[0][k + 1]);
       const double edge = (mesh_.nodes_body[line.nodes[k + 1]] - mesh_.nodes_body[line.nodes[k]]).norm();
       if (edge <= 0.0) continue;
-      const double te = 0.5 * (panels_body_[kutta_[offset + k].upper].area +
-                               panels_body_[kutta_[offset + k].lower].area) / edge;
+      const double te = EdgePanelLength(panels_body_, kutta_[offset + k], edge);
       if (te > 0.0) ratio = std::max(ratio, row.norm() / te);
     }
     offset += static_cast<int>(line.upper_panels.size());
@@ -293,15 +314,10 @@ StepResult Simulation::Step() {
   const int n = mesh_.PanelCount();
   sigma_ = Sources(state_);
   Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
-  std::vector<Panel> frozen;
-  std::vector<double> frozen_mu;
-  wake_.FrozenPanels(&frozen, &frozen_mu);
+  AddSheetOnset(state_, &b);
   std::vector<Vec3> collocation(n);
   for (int i = 0; i < n; ++i) collocation[i] = panels_inertial_[i].centroid;
-  PotentialSources frozen_wake;
-  frozen_wake.doublet_panels = {frozen, frozen_mu};
-  const std::vector<double> phi_wake = influence_->Potential(frozen_wake, collocation);
-  for (int i = 0; i < n; ++i) b(i) -= phi_wake[i];
+  AddFrozenWake(collocation, &b);
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
   const std::vector<Panel> newest = wake_.NewestPanels();
   const int m = static_cast<int>(newest.size());
@@ -317,18 +333,16 @@ StepResult Simulation::Step() {
   std::vector<bool> has_prev;
   const std::vector<double> prev = wake_.PreviousRowStrengths(&has_prev);
   Eigen::MatrixXd u(n, m);
-  const double far = options_.far_field_factor;
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    const Vec3& x = collocation[i];
     for (int k = 0; k < m; ++k) {
       if (!has_prev[k]) {
-        u(i, k) = DoubletPotential(newest[k], x, far);
+        u(i, k) = RowInfluence(newest[k], i, panels_inertial_[i]);
         continue;
       }
       double unit = 0.0, known = 0.0;
       for (int q = 0; q <= pieces; ++q) {
-        const double d = DoubletPotential(sub[k * (pieces + 1) + q], x, far);
+        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, panels_inertial_[i]);
         const double f = static_cast<double>(q) / pieces;
         unit += (1.0 - f) * d;
         known += f * prev[k] * d;
@@ -362,9 +376,10 @@ StepResult Simulation::Step() {
   }
 
   // 5. Loads.
+  mu_ = mu;
   loads_.Compute(state_, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
-                 &velocity_, &cp_);
-  mu_history_.push_back(mu_ = mu);
+                 SheetVelocities(), &velocity_, &cp_);
+  mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
   IntegrateLoads(&r);
   r.wake_panels = wake_.PanelCount();
@@ -430,11 +445,10 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   Eigen::MatrixXd u(n, m);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < m; ++k) {
-      u(i, k) = DoubletPotential(trailing[k], panels_body_[i].centroid, options_.far_field_factor);
-    }
+    for (int k = 0; k < m; ++k) u(i, k) = RowInfluence(trailing[k], i, panels_body_[i]);
   }
-  const Eigen::VectorXd b = -(system_.source_matrix() * sigma);
+  Eigen::VectorXd b = -(system_.source_matrix() * sigma);
+  AddSheetOnset(state, &b);
   mu_ = system_.Solve(b, u, kutta_);
   sigma_ = sigma;
   r.linear_residual = system_.last_relative_residual();
@@ -460,21 +474,93 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
     steady_wake_.SetSheets(std::move(sheets), EdgesPerLine());
     steady_ = true;
   }
-  loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration, &velocity_,
-                 &cp_);
+  loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
+                 SheetVelocities(), &velocity_, &cp_);
   IntegrateLoads(&r);
   return r;
 }
 
 Eigen::VectorXd Simulation::Sources(const MotionState& state) const {
-  // Eq. 14 with transpiration (Eq. 11b): sigma = n.v_onset - v_N, v_N outward.
+  // Eq. 14 with transpiration (Eq. 11b): sigma = n.v_onset - v_N, v_N outward. A sheet carries
+  // none: its tangency (and transpiration) is its Neumann row (AddSheetOnset).
   Eigen::VectorXd sigma(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    sigma(i) = p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
+    sigma(i) = system_.Neumann(i) ? 0.0 : p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
   }
   return sigma;
+}
+
+void Simulation::AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) const {
+  for (int i : neumann_) {
+    const Panel& p = panels_body_[i];
+    const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
+    (*b)(i) += vn - p.normal.dot(state.OnsetVelocity(p.centroid));
+  }
+}
+
+void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const {
+  // Dirichlet rows: the frozen rows' doublet potential.
+  std::vector<Vec3> inside;
+  std::vector<int> rows;
+  if (neumann_.empty()) {
+    inside = collocation;
+  } else {
+    for (int i = 0; i < mesh_.PanelCount(); ++i) {
+      if (system_.Neumann(i)) continue;
+      rows.push_back(i);
+      inside.push_back(collocation[i]);
+    }
+  }
+  if (!inside.empty()) {
+    std::vector<Panel> frozen;
+    std::vector<double> frozen_mu;
+    wake_.FrozenPanels(&frozen, &frozen_mu);
+    PotentialSources frozen_wake;
+    frozen_wake.doublet_panels = {frozen, frozen_mu};
+    const std::vector<double> phi = influence_->Potential(frozen_wake, inside);
+    for (size_t r = 0; r < phi.size(); ++r) (*b)(rows.empty() ? r : rows[r]) -= phi[r];
+  }
+  // Neumann rows: the frozen rows' normal velocity. The frozen rows start a row behind the edge,
+  // so the cores (which the body rings do not have) only regularise wake passing close by.
+  if (neumann_.empty()) return;
+  const std::vector<VortexSegment> segments = wake_.Segments(1);
+  if (segments.empty()) return;
+  std::vector<Vec3> on_sheet;
+  for (int i : neumann_) on_sheet.push_back(collocation[i]);
+  VelocitySources frozen_wake;
+  frozen_wake.vortices = {segments, options_.wake.core_radius};
+  const std::vector<Vec3> v = influence_->Velocity(frozen_wake, on_sheet);
+  for (size_t r = 0; r < neumann_.size(); ++r)
+    (*b)(neumann_[r]) -= panels_inertial_[neumann_[r]].normal.dot(v[r]);
+}
+
+double Simulation::RowInfluence(const Panel& wake_panel, int row, const Panel& collocation) const {
+  // A Neumann row sees the normal velocity of the wake panel's vortex ring without a core, as it
+  // sees the body's rings: the newest row's first segment lies on the sheet's trailing edge and
+  // must cancel the edge panel's own segment there exactly.
+  if (system_.Neumann(row)) return collocation.normal.dot(DoubletVelocity(wake_panel, collocation.centroid));
+  return DoubletPotential(wake_panel, collocation.centroid, options_.far_field_factor);
+}
+
+std::vector<Vec3> Simulation::SheetVelocities() const {
+  // The mean of the two sides' velocities at a sheet centroid: what the whole field (freestream,
+  // body, wake) induces there, relative to the body. A flat panel's own ring adds a normal
+  // velocity only, so the tangential part is that of everything else.
+  std::vector<Vec3> out;
+  if (neumann_.empty()) return out;
+  out.assign(mesh_.PanelCount(), Vec3::Zero());
+  std::vector<Vec3> x;
+  for (int i : neumann_) x.push_back(panels_inertial_[i].centroid);
+  const std::vector<Vec3> v = InducedVelocity(x);
+  const Mat3 to_body = state_.body_to_inertial.transpose();
+  const Vec3& freestream = motion_.options().freestream_inertial;
+  for (size_t r = 0; r < neumann_.size(); ++r) {
+    const int i = neumann_[r];
+    out[i] = to_body * (v[r] - freestream) + state_.OnsetVelocity(panels_body_[i].centroid);
+  }
+  return out;
 }
 
 void Simulation::IntegrateLoads(StepResult* r) {

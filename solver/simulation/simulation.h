@@ -171,6 +171,16 @@ class Simulation {
   // wake row, the steady trailing wake and the Trefftz trace.
   std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
   Eigen::VectorXd Sources(const MotionState& state) const;
+  // b_i += v_N - n_i . v_onset on the Neumann rows (thin sheets).
+  void AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) const;
+  // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
+  // Neumann rows (collocation points inertial).
+  void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
+  // Row `row`'s influence of a unit doublet on a wake panel (potential or normal velocity).
+  double RowInfluence(const Panel& wake_panel, int row, const Panel& collocation) const;
+  // Per panel (filled on sheets only, empty without sheets): the mean velocity of the two sides
+  // at the centroid, relative to the body [m/s, body axes], for the sheet's pressure jump.
+  std::vector<Vec3> SheetVelocities() const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
   void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_
   std::vector<int> EdgesPerLine() const;
@@ -187,6 +197,7 @@ class Simulation {
   Wake steady_wake_;
   bool steady_ = false;
   std::vector<KuttaPair> kutta_;
+  std::vector<int> neumann_;  // the panels of thin sheets, in order
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities
 

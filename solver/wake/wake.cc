@@ -130,15 +130,15 @@ void Wake::FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) con
   }
 }
 
-std::vector<VortexSegment> Wake::Segments() const {
+std::vector<VortexSegment> Wake::Segments(int first_row) const {
   // A panel's ring carries -mu along its corner order (kernels' convention). Streamwise segment
   // N[r][k] -> N[r+1][k]: -mu(r,k) + mu(r,k-1). Spanwise segment N[r][k] -> N[r][k+1]:
   // +mu(r,k) - mu(r-1,k).
   std::vector<VortexSegment> out;
   for (const WakeSheet& s : sheets_) {
     const int rows = s.PanelRows(), m = s.Edges();
-    if (rows == 0) continue;
-    for (int r = 0; r < rows; ++r) {
+    if (rows <= first_row) continue;
+    for (int r = first_row; r < rows; ++r) {
       for (int k = 0; k <= m; ++k) {
         double g = 0.0;
         if (k < m) g -= s.mu[r][k];
@@ -146,11 +146,11 @@ std::vector<VortexSegment> Wake::Segments() const {
         out.push_back({s.node_rows[r][k], s.node_rows[r + 1][k], g});
       }
     }
-    for (int r = 0; r <= rows; ++r) {
+    for (int r = first_row; r <= rows; ++r) {
       for (int k = 0; k < m; ++k) {
         double g = 0.0;
         if (r < rows) g += s.mu[r][k];
-        if (r > 0) g -= s.mu[r - 1][k];
+        if (r > first_row) g -= s.mu[r - 1][k];
         out.push_back({s.node_rows[r][k], s.node_rows[r][k + 1], g});
       }
     }

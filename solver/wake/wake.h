@@ -66,8 +66,9 @@ class Wake {
   void FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const;
   // Vortex segments of the whole wake with net circulations (the newest row included), for
   // velocities. The segments along the shedding edges themselves (row 0) are included too; they
-  // cancel the body's trailing-edge segments.
-  std::vector<VortexSegment> Segments() const;
+  // cancel the body's trailing-edge segments. With first_row = 1: the frozen rows only (the
+  // velocity the known part of the wake induces before the newest row is solved).
+  std::vector<VortexSegment> Segments(int first_row = 0) const;
 
   // All node positions, flattened line by line, row by row; and the inverse.
   std::vector<Vec3> Nodes() const;
