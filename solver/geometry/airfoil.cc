@@ -21,22 +21,30 @@ std::vector<double> SpacingParameters(int intervals, Spacing spacing) {
 
 namespace {
 
-// NACA 4-digit mean line and thickness at x in [0, 1]; closed-TE thickness polynomial.
+// NACA 4-digit mean line z_c and its slope at x in [0, 1]: two parabolas meeting at the
+// maximum camber m at x = p.
+void Naca4Camber(double m, double p, double x, double* yc, double* dyc) {
+  *yc = 0.0;
+  *dyc = 0.0;
+  if (!(m > 0.0)) return;
+  if (x < p) {
+    *yc = m / (p * p) * (2.0 * p * x - x * x);
+    *dyc = 2.0 * m / (p * p) * (p - x);
+  } else {
+    *yc = m / ((1 - p) * (1 - p)) * ((1 - 2 * p) + 2 * p * x - x * x);
+    *dyc = 2.0 * m / ((1 - p) * (1 - p)) * (p - x);
+  }
+}
+
+// NACA 4-digit surface points at x in [0, 1]: the closed-TE thickness laid off normal to the mean
+// line.
 void Naca4Point(double m, double p, double t, double x, double* x_upper, double* z_upper,
                 double* x_lower, double* z_lower) {
   const double yt = 5.0 * t *
                     (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
                      0.1036 * x * x * x * x);
-  double yc = 0.0, dyc = 0.0;
-  if (m > 0.0) {
-    if (x < p) {
-      yc = m / (p * p) * (2.0 * p * x - x * x);
-      dyc = 2.0 * m / (p * p) * (p - x);
-    } else {
-      yc = m / ((1 - p) * (1 - p)) * ((1 - 2 * p) + 2 * p * x - x * x);
-      dyc = 2.0 * m / ((1 - p) * (1 - p)) * (p - x);
-    }
-  }
+  double yc, dyc;
+  Naca4Camber(m, p, x, &yc, &dyc);
   const double th = std::atan(dyc);
   *x_upper = x - yt * std::sin(th);
   *z_upper = yc + yt * std::cos(th);
@@ -61,6 +69,7 @@ Airfoil Airfoil::Naca4(const std::string& digits, int points_per_side, Spacing s
   }
   Airfoil a;
   a.name = "NACA " + digits;
+  a.naca4_mean_line = Naca4MeanLine{m, p};
   const std::vector<double> s = SpacingParameters(points_per_side, spacing);
   std::vector<Vec2> upper(points_per_side + 1), lower(points_per_side + 1);
   for (int i = 0; i <= points_per_side; ++i) {
@@ -76,6 +85,17 @@ Airfoil Airfoil::Naca4(const std::string& digits, int points_per_side, Spacing s
   lower.front() = upper.front() = Vec2(0.0, 0.0);
   for (int i = points_per_side; i >= 0; --i) a.points.push_back(upper[i]);
   for (int i = 1; i <= points_per_side; ++i) a.points.push_back(lower[i]);
+  return a;
+}
+
+Airfoil Airfoil::FlatPlate(int points_per_side) {
+  if (points_per_side < 2) throw std::invalid_argument("flat plate points_per_side must be >= 2");
+  Airfoil a;
+  a.name = "flat";
+  a.naca4_mean_line = Naca4MeanLine{};
+  const std::vector<double> s = SpacingParameters(points_per_side, Spacing::kUniform);
+  for (int i = points_per_side; i >= 0; --i) a.points.emplace_back(s[i], 0.0);
+  for (int i = 1; i <= points_per_side; ++i) a.points.emplace_back(s[i], 0.0);
   return a;
 }
 
@@ -151,6 +171,23 @@ std::vector<Vec2> SampleByArcLength(const std::vector<Vec2>& poly, const std::ve
   return out;
 }
 
+// z of a surface polyline (LE first) at x: linear in x on the first segment, from the LE, whose
+// x range holds x; the nearer end point's z when x lies outside the surface's range (an open TE
+// whose two ends sit at slightly different x).
+double SurfaceZAt(const std::vector<Vec2>& surface, double x) {
+  for (size_t i = 1; i < surface.size(); ++i) {
+    const Vec2& a = surface[i - 1];
+    const Vec2& b = surface[i];
+    if ((x - a.x()) * (x - b.x()) > 0.0) continue;
+    const double d = b.x() - a.x();
+    const double w = d != 0.0 ? (x - a.x()) / d : 0.0;
+    return (1.0 - w) * a.y() + w * b.y();
+  }
+  const Vec2& le = surface.front();
+  const Vec2& te = surface.back();
+  return std::abs(x - le.x()) < std::abs(x - te.x()) ? le.y() : te.y();
+}
+
 }  // namespace
 
 Airfoil Airfoil::Resampled(int points_per_side, Spacing spacing) const {
@@ -164,9 +201,45 @@ Airfoil Airfoil::Resampled(int points_per_side, Spacing spacing) const {
   const std::vector<Vec2> l = SampleByArcLength(lower, s);
   Airfoil a;
   a.name = name;
+  a.naca4_mean_line = naca4_mean_line;
   for (int i = points_per_side; i >= 0; --i) a.points.push_back(u[i]);
   for (int i = 1; i <= points_per_side; ++i) a.points.push_back(l[i]);
   return a;
+}
+
+std::vector<Vec2> Airfoil::MeanLine(int intervals, Spacing spacing) const {
+  if (intervals < 1) throw std::invalid_argument("mean line intervals must be >= 1");
+  const std::vector<double> s = SpacingParameters(intervals, spacing);
+  std::vector<Vec2> out;
+  out.reserve(s.size());
+  if (naca4_mean_line) {
+    const double m = naca4_mean_line->max_camber, p = naca4_mean_line->camber_position;
+    for (double x : s) {
+      double yc, dyc;
+      Naca4Camber(m, p, x, &yc, &dyc);
+      out.emplace_back(x, yc);
+    }
+    // As in Naca4: the closed form leaves about 1e-17 at x = 1; the TE is exactly on the chord.
+    out.back() = Vec2(1.0, 0.0);
+    return out;
+  }
+  if (points.size() < 3) {
+    throw std::invalid_argument("airfoil '" + name + "': a mean line needs at least 3 points, got " +
+                                std::to_string(points.size()));
+  }
+  const int le = LeadingEdgeIndex();
+  std::vector<Vec2> upper(points.begin(), points.begin() + le + 1);
+  std::reverse(upper.begin(), upper.end());
+  std::vector<Vec2> lower(points.begin() + le, points.end());
+  const Vec2 leading_edge = points[le];
+  const Vec2 trailing_edge = 0.5 * (points.front() + points.back());
+  for (double u : s) {
+    const double x = (1.0 - u) * leading_edge.x() + u * trailing_edge.x();
+    out.emplace_back(x, 0.5 * (SurfaceZAt(upper, x) + SurfaceZAt(lower, x)));
+  }
+  out.front() = leading_edge;
+  out.back() = trailing_edge;
+  return out;
 }
 
 }  // namespace upanel

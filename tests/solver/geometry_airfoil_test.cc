@@ -1,5 +1,5 @@
-// Airfoil: the NACA 4-digit generator against its defining formula, resampling, and the Selig
-// reader's handling of good and malformed files.
+// Airfoil: the NACA 4-digit generator against its defining formula, resampling, the flat plate and
+// the mean line, and the Selig reader's handling of good and malformed files.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -90,6 +90,73 @@ TEST(Airfoil, ResampledKeepsLeadingAndTrailingEdges) {
   EXPECT_EQ(r.points.back(), fine.points.back());
   // Resampled points lie on the fine contour: the thickness at 30 % chord is still 0.12.
   EXPECT_NEAR(ThicknessAt(fine.Resampled(80, Spacing::kCosine), 0.3), 0.12, 2e-4);
+}
+
+// NACA 4-digit mean line z_c(x), written out from its definition.
+double NacaMeanLine(double m, double p, double x) {
+  return x < p ? m / (p * p) * (2.0 * p * x - x * x)
+               : m / ((1.0 - p) * (1.0 - p)) * ((1.0 - 2.0 * p) + 2.0 * p * x - x * x);
+}
+
+TEST(Airfoil, FlatPlateIsTheChordLineTraversedTwice) {
+  const Airfoil a = Airfoil::FlatPlate(4);
+  EXPECT_EQ(a.name, "flat");
+  ASSERT_EQ(a.points.size(), 9u);
+  EXPECT_EQ(a.LeadingEdgeIndex(), 4);
+  EXPECT_EQ(a.points.front(), Vec2(1.0, 0.0));
+  EXPECT_EQ(a.points.back(), Vec2(1.0, 0.0));
+  for (int i = 0; i <= 4; ++i) {
+    EXPECT_EQ(a.points[i], a.points[8 - i]);
+    EXPECT_EQ(a.points[i].y(), 0.0);
+  }
+  EXPECT_EQ(Airfoil::FlatPlate().points.size(), 5u);
+  EXPECT_THROW(Airfoil::FlatPlate(1), std::invalid_argument);
+  for (const Vec2& q : a.MeanLine(6, Spacing::kCosine)) EXPECT_EQ(q.y(), 0.0);
+}
+
+TEST(Airfoil, NacaMeanLineIsTheAnalyticCamberLine) {
+  const Airfoil a = Airfoil::Naca4("2412", 12);
+  const std::vector<double> s = SpacingParameters(30, Spacing::kCosine);
+  for (const Airfoil& b : {a, a.Resampled(7, Spacing::kUniform)}) {  // kept by Resampled
+    const std::vector<Vec2> mean = b.MeanLine(30, Spacing::kCosine);
+    ASSERT_EQ(mean.size(), 31u);
+    for (int i = 0; i <= 30; ++i) {
+      EXPECT_EQ(mean[i].x(), s[i]);
+      EXPECT_NEAR(mean[i].y(), NacaMeanLine(0.02, 0.4, s[i]), 1e-15);
+    }
+    EXPECT_EQ(mean.front(), Vec2(0.0, 0.0));
+    EXPECT_EQ(mean.back(), Vec2(1.0, 0.0));
+  }
+  // The maximum camber is m at x = p.
+  const std::vector<Vec2> uniform = a.MeanLine(10, Spacing::kUniform);
+  EXPECT_NEAR(uniform[4].y(), 0.02, 1e-15);
+}
+
+TEST(Airfoil, MeanLineOfAContourIsTheMeanOfItsSurfaces) {
+  // Upper (0, 0) (0.5, 0.08) (1, 0.01), lower (0, 0) (0.5, -0.02) (1, -0.004), LE -> TE; both
+  // linear between points, so the mean at x is exact: 0.03 at x = 0.5, 0.015 at x = 0.25.
+  Airfoil a;
+  a.name = "kite";
+  a.points = {{1.0, 0.01}, {0.5, 0.08}, {0.0, 0.0}, {0.5, -0.02}, {1.0, -0.004}};
+  const std::vector<Vec2> mean = a.MeanLine(4, Spacing::kUniform);
+  ASSERT_EQ(mean.size(), 5u);
+  const double expected[] = {0.0, 0.015, 0.03, 0.5 * (0.045 - 0.012), 0.003};
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(mean[i].x(), 0.25 * i, 1e-15);
+    EXPECT_NEAR(mean[i].y(), expected[i], 1e-15) << "point " << i;
+  }
+  // A fine NACA 2412 contour without its analytic line: the mean of the surfaces at one x differs
+  // from the camber line because the thickness is laid off normal to that line (second order in
+  // its slope): measured 3.5e-4 chord beyond 10 % chord, and 1.4e-3 near the nose, where the
+  // contour's LE (its minimum-x point) lies off the camber line's origin.
+  Airfoil naca = Airfoil::Naca4("2412", 400);
+  naca.naca4_mean_line.reset();
+  const std::vector<Vec2> from_contour = naca.MeanLine(20, Spacing::kCosine);
+  for (const Vec2& q : from_contour) {
+    EXPECT_NEAR(q.y(), NacaMeanLine(0.02, 0.4, q.x()), q.x() < 0.1 ? 2e-3 : 5e-4) << "x = " << q.x();
+  }
+  EXPECT_EQ(from_contour.back(), Vec2(1.0, 0.0));
+  EXPECT_THROW(a.MeanLine(0, Spacing::kUniform), std::invalid_argument);
 }
 
 // A fresh temporary directory per test, removed afterwards.
