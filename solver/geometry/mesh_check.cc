@@ -141,8 +141,8 @@ void CheckAreas(const Mesh& mesh, int c) {
   }
 }
 
-// Items 3-5 of the list in the header: the component must be a closed, consistently oriented
-// two-manifold.
+// Items 3-5 of the list in the header: the component must be a closed (a thin one: an open),
+// consistently oriented two-manifold.
 void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
   const Component& comp = mesh.components[c];
   const int end = comp.first_panel + comp.panel_count;
@@ -165,11 +165,12 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
     return "edge " + std::to_string(e.from) + " -> " + std::to_string(e.to);
   };
 
-  // Open and non-manifold edges.
+  // Open and non-manifold edges. A sheet's boundary (leading edge, tips, trailing edge) is open
+  // by design; an edge shared by three panels is wrong on a sheet too.
   for (int p = comp.first_panel; p < end; ++p) {
     for (const Edge& e : PanelEdges(mesh.panels[p])) {
       const std::vector<Use>& u = uses[EdgeKey(e.from, e.to)];
-      if (u.size() == 1 && !on_symmetry_plane(e)) {
+      if (u.size() == 1 && !comp.thin && !on_symmetry_plane(e)) {
         throw MeshError(ComponentLabel(mesh, c) + ": " + edge_label(e) + " of " +
                         PanelLabel(mesh, p) +
                         " is used by no other panel; expected a closed surface, every edge "
@@ -223,6 +224,8 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
 }
 
 void CheckVolume(const Mesh& mesh, int c, const MeshCheckOptions& options) {
+  // An open sheet encloses nothing; its orientation is checked against its shedding line.
+  if (mesh.components[c].thin) return;
   const double v = ComponentVolume(mesh, c, options.symmetry_plane_y0);
   // A zero-thickness closed sheet encloses no volume; allow its round-off, not a real inversion.
   const double size = ComponentSize(mesh, mesh.components[c]);
@@ -263,11 +266,37 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
     const std::vector<int>& panels = side == 0 ? line.upper_panels : line.lower_panels;
     const std::string field = side == 0 ? "upper_panels" : "lower_panels";
     for (size_t k = 0; k < panels.size(); ++k) {
+      if (side == 1 && panels[k] == -1) continue;  // a sheet edge; checked below
       if (panels[k] < 0 || panels[k] >= mesh.PanelCount()) {
         throw MeshError(where + field + "[" + std::to_string(k) +
                         "] = " + std::to_string(panels[k]) + " is out of range; the mesh has " +
                         std::to_string(mesh.PanelCount()) + " panels");
       }
+    }
+  }
+  // A thin component is a sheet with one side: its edges have no lower panel, and only its
+  // edges may lack one (a closed body's Kutta condition needs both sides).
+  for (size_t k = 0; k < line.upper_panels.size(); ++k) {
+    const std::string at = std::string("[") + std::to_string(k) + "]";
+    const int upper = line.upper_panels[k], lower = line.lower_panels[k];
+    const int c = mesh.ComponentOf(upper);
+    const bool sheet = mesh.components[c].thin;
+    if (sheet && lower != -1) {
+      throw MeshError(where + "upper_panels" + at + " = " + std::to_string(upper) +
+                      " belongs to the thin " + ComponentLabel(mesh, c) + ", but lower_panels" +
+                      at + " = " + std::to_string(lower) +
+                      "; expected -1 (a sheet edge has no lower panel)");
+    }
+    if (!sheet && lower == -1) {
+      throw MeshError(where + "lower_panels" + at + " = -1 (a sheet edge), but upper_panels" + at +
+                      " = " + std::to_string(upper) + " belongs to " + ComponentLabel(mesh, c) +
+                      ", which is not thin; expected the panel below the edge");
+    }
+    if (lower != -1 && mesh.components[mesh.ComponentOf(lower)].thin) {
+      throw MeshError(where + "lower_panels" + at + " = " + std::to_string(lower) +
+                      " belongs to the thin " + ComponentLabel(mesh, mesh.ComponentOf(lower)) +
+                      "; a sheet panel can only be an upper panel (its normal points to the "
+                      "upper side)");
     }
   }
   for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
@@ -276,6 +305,7 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
                              std::to_string(b) + "): ";
     for (int side = 0; side < 2; ++side) {
       const int p = side == 0 ? line.upper_panels[k] : line.lower_panels[k];
+      if (p == -1) continue;  // the missing lower side of a sheet edge
       const std::string name = side == 0 ? "upper" : "lower";
       const auto& q = mesh.panels[p];
       // The upper panel runs a -> b (it and the wake form one sheet whose normal points up);

@@ -6,22 +6,26 @@
 // CheckMesh checks, in this order, and throws MeshError at the first failure:
 //  1. structure: node indices in range; every panel in exactly one component; a triangle repeats
 //     its last node (i3 == i2 or i3 == i0) and no other; transpiration empty or one per panel;
-//  2. zero-area panels: area < 1e-12 * (component size)^2, size = its bounding-box diagonal;
+//  2. zero-area panels: area < 1e-12 * (component size)^2, size = its bounding-box diagonal (a
+//     triangle has the area of its three corners, so the triangles of a pointed tip pass);
 //  3. open bodies: every edge of a component is shared by exactly two of its panels (edges of
-//     zero length, as a triangle's repeated node makes, are ignored);
+//     zero length, as a triangle's repeated node makes, are ignored); a thin component
+//     (Component::thin, an open sheet) may have edges of one panel, but none of three or more;
 //  4. inverted panels: a panel that traverses every one of its shared edges in the same direction
 //     as the neighbour across it (its normal disagrees with all its neighbours);
 //  5. inconsistent normals: two panels that traverse a shared edge in the same direction;
 //  6. inverted components: a closed component whose enclosed signed volume is negative (every
-//     normal points into the body);
+//     normal points into the body); not for a thin component, which encloses nothing;
 //  7. shedding lines: sizes, indices in range, upper_panels[k] and lower_panels[k] both contain
 //     edge k = (nodes[k], nodes[k+1]) and lie on the sides the convention says: the upper panel
 //     traverses nodes[k] -> nodes[k+1], the lower one nodes[k+1] -> nodes[k]. (The wake panel
 //     (nodes[k], nodes[k] + d, nodes[k+1] + d, nodes[k+1]) traverses the edge as
 //     nodes[k+1] -> nodes[k]; the upper surface and the wake must form one consistently oriented
-//     sheet for the wake normal to point to the upper side.)
-// Components are checked one at a time: a component is a closed body on its own, so edges shared
-// between components do not close each other.
+//     sheet for the wake normal to point to the upper side.) lower_panels[k] is -1 exactly when
+//     upper_panels[k] belongs to a thin component (a sheet edge has one side), and a thin
+//     component's panel is never a lower panel.
+// Components are checked one at a time: a component is a closed body (or a sheet) on its own, so
+// edges shared between components do not close each other.
 #pragma once
 
 #include <stdexcept>

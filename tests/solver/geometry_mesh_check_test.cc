@@ -166,9 +166,15 @@ TEST(CheckMesh, ReportsBrokenSheddingLines) {
             "mesh has " +
                 std::to_string(good.NodeCount()) + " nodes");
   m = good;
-  m.shedding_lines[0].lower_panels[1] = -1;
+  m.shedding_lines[0].lower_panels[1] = -2;
   EXPECT_EQ(CheckMessage(m),
-            "shedding line 'wing.te' (0): lower_panels[1] = -1 is out of range; "
+            "shedding line 'wing.te' (0): lower_panels[1] = -2 is out of range; "
+            "the mesh has " +
+                std::to_string(good.PanelCount()) + " panels");
+  m = good;
+  m.shedding_lines[0].upper_panels[0] = -1;
+  EXPECT_EQ(CheckMessage(m),
+            "shedding line 'wing.te' (0): upper_panels[0] = -1 is out of range; "
             "the mesh has " +
                 std::to_string(good.PanelCount()) + " panels");
   m = good;
