@@ -16,11 +16,27 @@ namespace {
 // Largest trailing-edge gap (chord-normalised) the builder closes by thinning the section; a
 // larger gap is a blunt trailing edge that needs a base panel, which this builder does not make.
 constexpr double kMaxTrailingEdgeGap = 0.02;
+// Smallest section area (chord-normalised) a closed wing accepts: far below any real section
+// (NACA 0001 encloses 7e-4) and far above the round-off of a flat line's shoelace sum.
+constexpr double kMinSectionArea = 1e-10;
 
 using option_messages::Num;
 using option_messages::Fail;
 
-bool AirfoilIsValid(const Airfoil& a, const std::string& field, std::string* error) {
+// Shoelace area of a contour, closed from its last point back to its first [chord^2].
+double EnclosedArea(const std::vector<Vec2>& c) {
+  double a = 0.0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const Vec2& p = c[i];
+    const Vec2& q = c[(i + 1) % c.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * std::abs(a);
+}
+
+// A thin wing uses only the mean line, so the trailing-edge gap and the thickness, which only
+// the closed surface needs, are not checked for it.
+bool AirfoilIsValid(const Airfoil& a, const std::string& field, bool thin, std::string* error) {
   const std::string label = field + " ('" + a.name + "')";
   if (a.points.size() < 5) {
     return Fail(error,
@@ -35,11 +51,19 @@ bool AirfoilIsValid(const Airfoil& a, const std::string& field, std::string* err
                            ": the leading edge (minimum x) must lie between the first and the "
                            "last point (Selig order, upper TE -> LE -> lower TE)");
   }
+  if (thin) return true;
   const double gap = (a.points.front() - a.points.back()).norm();
   if (gap > kMaxTrailingEdgeGap) {
     return Fail(error, label + " has a trailing-edge gap of " + Num(gap) +
                            " chord; the builder closes gaps up to " + Num(kMaxTrailingEdgeGap) +
                            " chord");
+  }
+  // A zero-thickness contour (Airfoil::FlatPlate) would loft a closed surface of zero volume,
+  // whose upper and lower panels coincide: a singular body, not a wing.
+  if (!(EnclosedArea(a.points) > kMinSectionArea)) {
+    return Fail(error, label +
+                           " encloses no area (a zero-thickness section); only a thin wing "
+                           "(thin = true) can be built on it");
   }
   return true;
 }
@@ -67,12 +91,14 @@ struct StationSpec {
   Vec3 leading_edge = Vec3::Zero();
   double chord = 0.0;
   double twist = 0.0;
-  std::vector<Vec2> contour;  // 2n points, upper TE -> LE -> lower surface (the TE not repeated)
+  // A thick wing's 2n contour points, upper TE -> LE -> lower surface (the TE not repeated), or
+  // a thin wing's n + 1 mean-line points, LE -> TE.
+  std::vector<Vec2> contour;
 };
 
 // One spanwise station in the body frame.
 struct Station {
-  std::vector<Vec3> nodes;  // 2n, in contour order
+  std::vector<Vec3> nodes;  // one per contour point, in contour order
   Vec3 leading_edge = Vec3::Zero(), trailing_edge = Vec3::Zero(), quarter_chord = Vec3::Zero();
   double chord = 0.0;
 
@@ -121,6 +147,181 @@ std::array<int, 4> TriangleLast(const std::array<int, 4>& q) {
   return q;
 }
 
+// The stations of the whole wing in increasing y, each section profile (contour or mean line)
+// blended linearly between its two sections and placed.
+std::vector<Station> PlaceStations(const WingOptions& o,
+                                   const std::vector<std::vector<Vec2>>& profiles) {
+  const size_t points = profiles.front().size();
+  // Stations of the half (or whole, without mirror) wing in section order.
+  std::vector<Station> half;
+  for (size_t s = 0; s + 1 < o.sections.size(); ++s) {
+    const int intervals =
+        o.spanwise_intervals.size() == 1 ? o.spanwise_intervals[0] : o.spanwise_intervals[s];
+    const std::vector<double> t = SpacingParameters(intervals, o.spanwise_spacing);
+    const WingSection& a = o.sections[s];
+    const WingSection& b = o.sections[s + 1];
+    for (int m = (s == 0 ? 0 : 1); m <= intervals; ++m) {
+      const double w = t[m];
+      StationSpec spec;
+      spec.leading_edge = (1.0 - w) * a.leading_edge_body + w * b.leading_edge_body;
+      // At w = 0 and w = 1 these are the section's own values exactly, so a pointed tip's
+      // chord is exactly 0.
+      spec.chord = (1.0 - w) * a.chord + w * b.chord;
+      spec.twist = (1.0 - w) * a.twist + w * b.twist;
+      spec.contour.resize(points);
+      for (size_t i = 0; i < points; ++i) {
+        spec.contour[i] = (1.0 - w) * profiles[s][i] + w * profiles[s + 1][i];
+      }
+      if (o.mirror && s == 0 && m == 0) spec.leading_edge.y() = 0.0;  // exactly on the plane
+      half.push_back(Place(spec));
+    }
+  }
+
+  // All stations in increasing y: the orientation of the panels (normals out, or up on a sheet)
+  // and of the TE line (an upward wake normal) is written for that order.
+  std::vector<Station> stations;
+  if (o.mirror) {
+    for (int k = static_cast<int>(half.size()) - 1; k >= 1; --k) {
+      stations.push_back(half[k].Mirrored());
+    }
+    stations.insert(stations.end(), half.begin(), half.end());
+  } else {
+    stations = half;
+    if (stations.back().leading_edge.y() < stations.front().leading_edge.y()) {
+      std::reverse(stations.begin(), stations.end());
+    }
+  }
+  return stations;
+}
+
+// The strip between two neighbouring stations, its panels left to the caller.
+Strip StripBetween(const Station& a, const Station& b) {
+  Strip strip;
+  strip.span_station = 0.5 * (a.leading_edge.y() + b.leading_edge.y());
+  strip.chord = 0.5 * (a.chord + b.chord);
+  const Vec3 dq = b.quarter_chord - a.quarter_chord;
+  strip.width = std::hypot(dq.y(), dq.z());
+  strip.leading_edge_body = 0.5 * (a.leading_edge + b.leading_edge);
+  strip.trailing_edge_body = 0.5 * (a.trailing_edge + b.trailing_edge);
+  return strip;
+}
+
+// The closed wing: a ring of 2n contour points per station, surface panels and tip caps.
+Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
+  const int n = o.chordwise_intervals;
+  const int ring = 2 * n;  // nodes per station: the TE once, then both surfaces
+  const int n_stations = static_cast<int>(stations.size());
+  const int n_strips = n_stations - 1;
+
+  Mesh mesh;
+  mesh.nodes_body.reserve(static_cast<size_t>(n_stations) * ring);
+  for (const Station& st : stations) {
+    mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
+  }
+  auto id = [ring](int k, int i) { return k * ring + (i % ring); };
+
+  Component comp;
+  comp.name = o.name;
+  comp.first_panel = 0;
+  comp.lifting = true;
+
+  // Surface panels. Contour interval i runs from point i to i + 1 (upper TE -> LE -> lower TE);
+  // the order (k,i), (k+1,i), (k+1,i+1), (k,i+1) is counter-clockwise seen from outside when y
+  // increases with k. Stored lower TE first so each strip is contiguous in chordwise order.
+  for (int k = 0; k < n_strips; ++k) {
+    Strip strip = StripBetween(stations[k], stations[k + 1]);
+    for (int i = ring - 1; i >= 0; --i) {
+      strip.panels.push_back(mesh.PanelCount());
+      mesh.panels.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1), id(k, i + 1)});
+    }
+    comp.strips.push_back(std::move(strip));
+  }
+
+  // Tip caps: upper point i joined to lower point 2n - i. At the low-y tip the order
+  // (i, i+1, 2n-i-1, 2n-i) faces -y; the high-y tip takes the reverse. i = 0 and i = n - 1 are
+  // the TE and LE triangles.
+  for (int tip = 0; tip < 2; ++tip) {
+    const int k = tip == 0 ? 0 : n_stations - 1;
+    for (int i = 0; i < n; ++i) {
+      std::array<int, 4> q = {id(k, i), id(k, i + 1), id(k, ring - i - 1), id(k, ring - i)};
+      if (tip == 1) q = {q[3], q[2], q[1], q[0]};
+      mesh.panels.push_back(TriangleLast(q));
+    }
+  }
+  comp.panel_count = mesh.PanelCount();
+  mesh.components.push_back(std::move(comp));
+
+  // Trailing edge: the TE node of every station; the upper TE panel of strip k is its last
+  // (contour interval 0), the lower TE panel its first (interval 2n - 1).
+  SheddingLine te;
+  te.name = o.name + ".te";
+  for (int k = 0; k < n_stations; ++k) te.nodes.push_back(id(k, 0));
+  for (int k = 0; k < n_strips; ++k) {
+    const std::vector<int>& panels = mesh.components[0].strips[k].panels;
+    te.upper_panels.push_back(panels.back());
+    te.lower_panels.push_back(panels.front());
+  }
+  mesh.shedding_lines.push_back(std::move(te));
+  return mesh;
+}
+
+// The thin wing: the n + 1 mean-line points of each station, one sheet of panels LE -> TE. A
+// station of zero chord (a pointed tip) is a single node, and its strip's panels are triangles.
+Mesh SheetMesh(const WingOptions& o, const std::vector<Station>& stations) {
+  const int n = o.chordwise_intervals;
+  const int n_stations = static_cast<int>(stations.size());
+  const int n_strips = n_stations - 1;
+
+  Mesh mesh;
+  std::vector<int> first_node(n_stations);
+  std::vector<bool> pointed(n_stations);
+  for (int k = 0; k < n_stations; ++k) {
+    const Station& st = stations[k];
+    first_node[k] = mesh.NodeCount();
+    // Place puts every point of a zero chord on its LE, bit for bit.
+    pointed[k] = st.chord == 0.0;
+    if (pointed[k]) {
+      mesh.nodes_body.push_back(st.leading_edge);
+    } else {
+      mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
+    }
+  }
+  auto id = [&](int k, int i) { return first_node[k] + (pointed[k] ? 0 : i); };
+
+  Component comp;
+  comp.name = o.name;
+  comp.first_panel = 0;
+  comp.lifting = true;
+  comp.thin = true;
+
+  // Interval i of the mean line runs from point i to i + 1 (LE -> TE, along +x untwisted); the
+  // order (k,i), (k,i+1), (k+1,i+1), (k+1,i) has n = (p3 - p1) x (p4 - p2) along +z when y
+  // increases with k, and traverses the TE edge as (k,n) -> (k+1,n), the direction the
+  // shedding-line convention asks of a sheet. Next to a pointed station two corners are one
+  // node: TriangleLast moves the pair into slots 2 and 3.
+  for (int k = 0; k < n_strips; ++k) {
+    Strip strip = StripBetween(stations[k], stations[k + 1]);
+    for (int i = 0; i < n; ++i) {
+      strip.panels.push_back(mesh.PanelCount());
+      mesh.panels.push_back(TriangleLast({id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k + 1, i)}));
+    }
+    comp.strips.push_back(std::move(strip));
+  }
+  comp.panel_count = mesh.PanelCount();
+  mesh.components.push_back(std::move(comp));
+
+  // Trailing edge: the last mean-line point of every station; the sheet has no lower side.
+  SheddingLine te;
+  te.name = o.name + ".te";
+  for (int k = 0; k < n_stations; ++k) te.nodes.push_back(id(k, n));
+  for (int k = 0; k < n_strips; ++k) {
+    te.upper_panels.push_back(mesh.components[0].strips[k].panels.back());
+    te.lower_panels.push_back(-1);
+  }
+  mesh.shedding_lines.push_back(std::move(te));
+  return mesh;
+}
+
 }  // namespace
 
 bool WingOptions::IsValid(std::string* error) const {
@@ -129,19 +330,39 @@ bool WingOptions::IsValid(std::string* error) const {
     return Fail(error, "sections: need at least 2, got " + std::to_string(sections.size()));
   }
   double max_chord = 0.0;
+  const size_t last = sections.size() - 1;
   for (size_t s = 0; s < sections.size(); ++s) {
     const WingSection& sec = sections[s];
     const std::string field = "sections[" + std::to_string(s) + "]";
     if (!sec.leading_edge_body.allFinite()) {
       return Fail(error, field + ".leading_edge_body must be finite");
     }
-    if (!(sec.chord > 0.0) || !std::isfinite(sec.chord)) {
-      return Fail(error, field + ".chord must be positive and finite, got " + Num(sec.chord));
+    if (!thin) {
+      if (!(sec.chord > 0.0) || !std::isfinite(sec.chord)) {
+        return Fail(error, field + ".chord must be positive and finite, got " + Num(sec.chord));
+      }
+    } else {
+      if (!(sec.chord >= 0.0) || !std::isfinite(sec.chord)) {
+        return Fail(error, field + ".chord must be >= 0 and finite on a thin wing, got " +
+                               Num(sec.chord));
+      }
+      // A chord of 0 elsewhere than at a tip would pinch the sheet to a point across the span
+      // (and on a mirrored root, join the two halves at one node).
+      const bool tip = s == last || (s == 0 && !mirror);
+      if (sec.chord == 0.0 && !tip) {
+        return Fail(error, field + ".chord is 0, but a thin wing may come to a point only at a "
+                                   "tip (the first or the last section; the last when mirror is "
+                                   "set)");
+      }
+      if (s > 0 && sec.chord == 0.0 && sections[s - 1].chord == 0.0) {
+        return Fail(error, field + ".chord and sections[" + std::to_string(s - 1) +
+                               "].chord are both 0: the segment between them has no area");
+      }
     }
     if (!(std::abs(sec.twist) < 0.5 * kPi)) {
       return Fail(error, field + ".twist must be within (-pi/2, pi/2) rad, got " + Num(sec.twist));
     }
-    if (!AirfoilIsValid(sec.airfoil, field + ".airfoil", error)) return false;
+    if (!AirfoilIsValid(sec.airfoil, field + ".airfoil", thin, error)) return false;
     max_chord = std::max(max_chord, sec.chord);
   }
   if (chordwise_intervals < 2) {
@@ -195,10 +416,15 @@ bool WingPlanform::IsValid(std::string* error) const {
   if (!(root_chord > 0.0) || !std::isfinite(root_chord)) {
     return Fail(error, "root_chord must be positive and finite, got " + Num(root_chord));
   }
-  if (!(taper_ratio > 0.0) || !std::isfinite(taper_ratio)) {
+  if (thin) {
+    if (!(taper_ratio >= 0.0) || !std::isfinite(taper_ratio)) {
+      return Fail(error, "taper_ratio must be >= 0 and finite on a thin wing (0: a pointed tip), "
+                         "got " + Num(taper_ratio));
+    }
+  } else if (!(taper_ratio > 0.0) || !std::isfinite(taper_ratio)) {
     return Fail(error,
-                "taper_ratio must be positive and finite (a pointed tip has no panels), "
-                "got " +
+                "taper_ratio must be positive and finite (a pointed tip, taper_ratio 0, needs "
+                "thin), got " +
                     Num(taper_ratio));
   }
   if (!(std::abs(le_sweep) < 0.5 * kPi)) {
@@ -217,7 +443,7 @@ bool WingPlanform::IsValid(std::string* error) const {
     return Fail(error, "root_leading_edge_body.y must be 0 when mirror is set, got " +
                            Num(root_leading_edge_body.y()));
   }
-  return AirfoilIsValid(airfoil, "airfoil", error);
+  return AirfoilIsValid(airfoil, "airfoil", thin, error);
 }
 
 WingOptions WingPlanform::ToWingOptions() const {
@@ -225,6 +451,7 @@ WingOptions WingPlanform::ToWingOptions() const {
   WingOptions o;
   o.name = name;
   o.mirror = mirror;
+  o.thin = thin;
   WingSection root;
   root.leading_edge_body = root_leading_edge_body;
   root.chord = root_chord;
@@ -247,115 +474,21 @@ WingBuilder::WingBuilder(WingOptions options) : options_(std::move(options)) {
 Mesh WingBuilder::Build() const {
   const WingOptions& o = options_;
   const int n = o.chordwise_intervals;
-  const int ring = 2 * n;  // nodes per station: the TE once, then both surfaces
-
-  // Every section resampled to the same contour parametrisation, so contours blend by index.
-  std::vector<std::vector<Vec2>> contours;
+  // Every section sampled with the same parametrisation, so that the stations blend profiles by
+  // index: the closed contour of a thick wing, the mean line of a thin one.
+  std::vector<std::vector<Vec2>> profiles;
   for (const WingSection& sec : o.sections) {
-    std::vector<Vec2> c = sec.airfoil.Resampled(n, o.chordwise_spacing).points;
-    CloseTrailingEdge(n, &c);
-    c.pop_back();  // the lower TE is the upper TE
-    contours.push_back(std::move(c));
-  }
-
-  // Stations of the half (or whole, without mirror) wing in section order.
-  std::vector<Station> half;
-  for (size_t s = 0; s + 1 < o.sections.size(); ++s) {
-    const int intervals =
-        o.spanwise_intervals.size() == 1 ? o.spanwise_intervals[0] : o.spanwise_intervals[s];
-    const std::vector<double> t = SpacingParameters(intervals, o.spanwise_spacing);
-    const WingSection& a = o.sections[s];
-    const WingSection& b = o.sections[s + 1];
-    for (int m = (s == 0 ? 0 : 1); m <= intervals; ++m) {
-      const double w = t[m];
-      StationSpec spec;
-      spec.leading_edge = (1.0 - w) * a.leading_edge_body + w * b.leading_edge_body;
-      spec.chord = (1.0 - w) * a.chord + w * b.chord;
-      spec.twist = (1.0 - w) * a.twist + w * b.twist;
-      spec.contour.resize(ring);
-      for (int i = 0; i < ring; ++i) {
-        spec.contour[i] = (1.0 - w) * contours[s][i] + w * contours[s + 1][i];
-      }
-      if (o.mirror && s == 0 && m == 0) spec.leading_edge.y() = 0.0;  // exactly on the plane
-      half.push_back(Place(spec));
+    if (o.thin) {
+      profiles.push_back(sec.airfoil.MeanLine(n, o.chordwise_spacing));
+    } else {
+      std::vector<Vec2> c = sec.airfoil.Resampled(n, o.chordwise_spacing).points;
+      CloseTrailingEdge(n, &c);
+      c.pop_back();  // the lower TE is the upper TE
+      profiles.push_back(std::move(c));
     }
   }
-
-  // All stations in increasing y: the orientation below (normals out, TE line with an upward wake
-  // normal) is written for that order.
-  std::vector<Station> stations;
-  if (o.mirror) {
-    for (int k = static_cast<int>(half.size()) - 1; k >= 1; --k) {
-      stations.push_back(half[k].Mirrored());
-    }
-    stations.insert(stations.end(), half.begin(), half.end());
-  } else {
-    stations = half;
-    if (stations.back().leading_edge.y() < stations.front().leading_edge.y()) {
-      std::reverse(stations.begin(), stations.end());
-    }
-  }
-  const int n_stations = static_cast<int>(stations.size());
-  const int n_strips = n_stations - 1;
-
-  Mesh mesh;
-  mesh.nodes_body.reserve(static_cast<size_t>(n_stations) * ring);
-  for (const Station& st : stations) {
-    mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
-  }
-  auto id = [ring](int k, int i) { return k * ring + (i % ring); };
-
-  Component comp;
-  comp.name = o.name;
-  comp.first_panel = 0;
-  comp.lifting = true;
-
-  // Surface panels. Contour interval i runs from point i to i + 1 (upper TE -> LE -> lower TE);
-  // the order (k,i), (k+1,i), (k+1,i+1), (k,i+1) is counter-clockwise seen from outside when y
-  // increases with k. Stored lower TE first so each strip is contiguous in chordwise order.
-  for (int k = 0; k < n_strips; ++k) {
-    Strip strip;
-    for (int i = ring - 1; i >= 0; --i) {
-      strip.panels.push_back(mesh.PanelCount());
-      mesh.panels.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1), id(k, i + 1)});
-    }
-    const Station& a = stations[k];
-    const Station& b = stations[k + 1];
-    strip.span_station = 0.5 * (a.leading_edge.y() + b.leading_edge.y());
-    strip.chord = 0.5 * (a.chord + b.chord);
-    const Vec3 dq = b.quarter_chord - a.quarter_chord;
-    strip.width = std::hypot(dq.y(), dq.z());
-    strip.leading_edge_body = 0.5 * (a.leading_edge + b.leading_edge);
-    strip.trailing_edge_body = 0.5 * (a.trailing_edge + b.trailing_edge);
-    comp.strips.push_back(std::move(strip));
-  }
-
-  // Tip caps: upper point i joined to lower point 2n - i. At the low-y tip the order
-  // (i, i+1, 2n-i-1, 2n-i) faces -y; the high-y tip takes the reverse. i = 0 and i = n - 1 are
-  // the TE and LE triangles.
-  for (int tip = 0; tip < 2; ++tip) {
-    const int k = tip == 0 ? 0 : n_stations - 1;
-    for (int i = 0; i < n; ++i) {
-      std::array<int, 4> q = {id(k, i), id(k, i + 1), id(k, ring - i - 1), id(k, ring - i)};
-      if (tip == 1) q = {q[3], q[2], q[1], q[0]};
-      mesh.panels.push_back(TriangleLast(q));
-    }
-  }
-  comp.panel_count = mesh.PanelCount();
-  mesh.components.push_back(std::move(comp));
-
-  // Trailing edge: the TE node of every station; the upper TE panel of strip k is its last
-  // (contour interval 0), the lower TE panel its first (interval 2n - 1).
-  SheddingLine te;
-  te.name = o.name + ".te";
-  for (int k = 0; k < n_stations; ++k) te.nodes.push_back(id(k, 0));
-  for (int k = 0; k < n_strips; ++k) {
-    const std::vector<int>& panels = mesh.components[0].strips[k].panels;
-    te.upper_panels.push_back(panels.back());
-    te.lower_panels.push_back(panels.front());
-  }
-  mesh.shedding_lines.push_back(std::move(te));
-  return mesh;
+  const std::vector<Station> stations = PlaceStations(o, profiles);
+  return o.thin ? SheetMesh(o, stations) : ClosedMesh(o, stations);
 }
 
 }  // namespace upanel

@@ -1,6 +1,7 @@
 // WingBuilder: a closed, watertight lifting-surface component (one Component, its Strips and one
-// trailing-edge SheddingLine) lofted through spanwise sections. Used for wings, tails, and -- built
-// along y and then moved with Mesh::Transform -- fins and rotor blades.
+// trailing-edge SheddingLine) lofted through spanwise sections, or with `thin` the open sheet of
+// its mean surface (a zero-thickness wing, mesh.h's thin component). Used for wings, tails, and
+// -- built along y and then moved with Mesh::Transform -- fins and rotor blades.
 //
 // Geometry, in the builder's frame (the body frame of mesh.h):
 // - Every section lies in a plane y = const: its chord along +x from the leading edge, its
@@ -30,6 +31,17 @@
 // - mirror: the sections describe y >= 0 starting at the root on y = 0; the port half is the
 //   exact mirror image (nodes (x, -y, z) bit for bit, the root nodes shared), so the mesh is
 //   symmetric to round-off and its y forces cancel.
+//
+// Thin wing (WingOptions::thin): the same stations (twist, sweep, dihedral, taper, mirror and the
+// interpolation between sections all as above), each the section's mean line instead of its
+// contour (Airfoil::MeanLine: chordwise_intervals intervals LE -> TE, chordwise_spacing in x).
+// - One sheet, Component::thin set: chordwise_intervals panels per strip, stored strip by strip,
+//   each LE -> TE, normals up (+z on an untwisted wing: the side called upper). No tip caps.
+// - A section chord of 0 makes a pointed tip (a delta wing): allowed for the first or the last
+//   section (the last when mirror is set); that station is a single node and the panels of its
+//   strip are triangles (a repeated node in slots 2 and 3, i3 == i2).
+// - The SheddingLine "<name>.te" runs as on a closed wing (nodes in increasing y); upper_panels[k]
+//   is the TE panel, which traverses edge k as nodes[k] -> nodes[k+1], and lower_panels[k] = -1.
 #pragma once
 
 #include <string>
@@ -42,7 +54,7 @@ namespace upanel {
 
 struct WingSection {
   Vec3 leading_edge_body = Vec3::Zero();  // LE of the untwisted section [m]
-  double chord = 1.0;                     // [m]
+  double chord = 1.0;                     // [m], > 0; 0 allowed at a thin wing's tip
   double twist = 0.0;                     // about the quarter chord, nose-up positive [rad]
   Airfoil airfoil;                        // any point count; resampled by the builder
 };
@@ -60,6 +72,9 @@ struct WingOptions {
   // Sections give y >= 0 from the root (y = 0, within 1e-9 chord, snapped to 0); build the full
   // wing.
   bool mirror = false;
+  // Build the mean surface as an open sheet instead of the closed wing (see above); a section
+  // chord may then be 0 at a tip, and zero-thickness sections (Airfoil::FlatPlate) are accepted.
+  bool thin = false;
 
   // False with a message naming the field when the options cannot be built.
   bool IsValid(std::string* error) const;
@@ -70,18 +85,20 @@ struct WingPlanform {
   std::string name = "wing";
   double span = 1.0;         // b [m]: tip to tip when mirror, root to tip otherwise (along y)
   double root_chord = 1.0;   // [m]
-  double taper_ratio = 1.0;  // tip chord / root chord, > 0
+  double taper_ratio = 1.0;  // tip chord / root chord, > 0; >= 0 when thin (0: a pointed tip)
   double le_sweep = 0.0;     // leading-edge sweep [rad], positive aft
   double dihedral = 0.0;     // [rad], positive tip up
   double tip_twist = 0.0;    // [rad], nose-up positive; zero at the root, linear in y
   Airfoil airfoil;           // the same section at root and tip
   Vec3 root_leading_edge_body = Vec3::Zero();  // [m]; y must be 0 when mirror
   bool mirror = true;
+  bool thin = false;         // WingOptions::thin
 
   bool IsValid(std::string* error) const;
   // Projected (x-y) planform area [m^2]: b * c_root * (1 + taper) / 2.
   double PlanformArea() const { return span * root_chord * (1.0 + taper_ratio) / 2.0; }
-  // Root and tip sections, name and mirror filled in; resolution left at WingOptions' defaults.
+  // Root and tip sections, name, mirror and thin filled in; resolution left at WingOptions'
+  // defaults.
   WingOptions ToWingOptions() const;
 };
 

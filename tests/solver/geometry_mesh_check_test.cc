@@ -1,9 +1,11 @@
-// MeshCheck: a valid cube, wing and sphere pass; each defect, made on purpose, is reported with
-// the component, the panel and nodes, and what was expected.
+// MeshCheck: a valid cube, wing and sphere pass, and so do open thin sheets; each defect, made on
+// purpose, is reported with the component, the panel and nodes, and what was expected.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "solver/geometry/body_of_revolution.h"
 #include "solver/geometry/mesh_check.h"
@@ -229,6 +231,121 @@ TEST(CheckMesh, SymmetryPlaneOptionAcceptsOnlyEdgesOnThePlane) {
   half.panels.erase(half.panels.begin() + 8);
   half.components[0].panel_count -= 1;
   EXPECT_NE(CheckMessage(half, symmetric).find("is used by no other panel"), std::string::npos);
+}
+
+// A thin flat sheet: 3 intervals chordwise, 2 strips, 3 TE nodes.
+Mesh SmallSheet() {
+  WingPlanform p;
+  p.name = "sheet";
+  p.span = 2.0;
+  p.mirror = false;
+  p.thin = true;
+  p.airfoil = Airfoil::FlatPlate();
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 3;
+  o.spanwise_intervals = {2};
+  return WingBuilder(o).Build();
+}
+
+TEST(CheckMesh, AcceptsAnOpenThinSheetAndItsSheetEdges) {
+  const Mesh sheet = SmallSheet();
+  ASSERT_TRUE(sheet.components[0].thin);
+  EXPECT_EQ(CheckMessage(sheet), "");
+  // Beside closed bodies, renumbered by Append (the -1 kept).
+  Mesh aircraft = SmallWing();
+  aircraft.Append(sheet);
+  aircraft.Append(Cube());
+  EXPECT_EQ(aircraft.shedding_lines[1].lower_panels, std::vector<int>(2, -1));
+  EXPECT_EQ(CheckMessage(aircraft), "");
+  // The same sheet as a closed component would be open.
+  Mesh closed = sheet;
+  closed.components[0].thin = false;
+  EXPECT_NE(CheckMessage(closed).find("is used by no other panel"), std::string::npos);
+}
+
+TEST(CheckMesh, ThinSheetsStillFailOnZeroAreaNonManifoldAndFlippedPanels) {
+  Mesh m = SmallSheet();
+  m.panels[4] = {m.panels[4][0], m.panels[4][1], m.panels[4][1], m.panels[4][1]};
+  EXPECT_NE(CheckMessage(m).find("repeats node"), std::string::npos);
+  m = SmallSheet();
+  m.nodes_body[m.panels[4][2]] = m.nodes_body[m.panels[4][1]];  // a collapsed panel edge...
+  m.nodes_body[m.panels[4][3]] = m.nodes_body[m.panels[4][0]];  // ...and its opposite
+  EXPECT_NE(CheckMessage(m).find("has area 0 m^2"), std::string::npos) << CheckMessage(m);
+  m = SmallSheet();
+  Reverse(&m.panels[1]);  // the middle panel of the first strip
+  EXPECT_EQ(CheckMessage(m),
+            "component 'sheet' (0): panel 1 (nodes 5, 6, 2, 1) is inverted: it traverses each of "
+            "its 3 edges in the same direction as the neighbour across it (panels 4, 2, 0), so "
+            "its normal disagrees with all of them; expected its nodes counter-clockwise seen "
+            "from the fluid");
+  m = SmallSheet();
+  m.nodes_body.push_back({0.5, 0.5, 1.0});
+  // A fin on the edge panels 1 and 2 share (panel 1's edge 2 -> 6), not on the open tip edge.
+  m.panels.push_back({m.panels[1][1], m.panels[1][2], m.NodeCount() - 1, m.NodeCount() - 1});
+  m.components[0].panel_count += 1;
+  EXPECT_NE(CheckMessage(m).find("is used by 3 panels"), std::string::npos) << CheckMessage(m);
+}
+
+TEST(CheckMesh, ALowerPanelOfMinusOneBelongsOnlyToASheet) {
+  const Mesh wing = SmallWing();
+  Mesh m = wing;
+  m.shedding_lines[0].lower_panels[1] = -1;
+  EXPECT_EQ(CheckMessage(m),
+            "shedding line 'wing.te' (0): lower_panels[1] = -1 (a sheet edge), but "
+            "upper_panels[1] = " +
+                std::to_string(wing.shedding_lines[0].upper_panels[1]) +
+                " belongs to component 'wing' (0), which is not thin; expected the panel below "
+                "the edge");
+
+  // A thick wing's lower TE panel given as the lower side of a sheet edge.
+  Mesh aircraft = wing;
+  aircraft.Append(SmallSheet());
+  const SheddingLine& sheet_te = aircraft.shedding_lines[1];
+  aircraft.shedding_lines[1].lower_panels[0] = wing.shedding_lines[0].lower_panels[0];
+  EXPECT_EQ(CheckMessage(aircraft),
+            "shedding line 'sheet.te' (1): upper_panels[0] = " +
+                std::to_string(sheet_te.upper_panels[0]) +
+                " belongs to the thin component 'sheet' (1), but lower_panels[0] = " +
+                std::to_string(wing.shedding_lines[0].lower_panels[0]) +
+                "; expected -1 (a sheet edge has no lower panel)");
+
+  // A sheet panel as the lower side of a thick wing's edge.
+  aircraft = wing;
+  aircraft.Append(SmallSheet());
+  const int sheet_panel = aircraft.shedding_lines[1].upper_panels[0];
+  aircraft.shedding_lines[0].lower_panels[0] = sheet_panel;
+  EXPECT_EQ(CheckMessage(aircraft),
+            "shedding line 'wing.te' (0): lower_panels[0] = " + std::to_string(sheet_panel) +
+                " belongs to the thin component 'sheet' (1); a sheet panel can only be an upper "
+                "panel (its normal points to the upper side)");
+}
+
+TEST(CheckMesh, ASheetEdgeMustRunForwardAlongTheLine) {
+  Mesh m = SmallSheet();
+  SheddingLine& te = m.shedding_lines[0];
+  std::reverse(te.nodes.begin(), te.nodes.end());
+  std::reverse(te.upper_panels.begin(), te.upper_panels.end());
+  EXPECT_NE(CheckMessage(m).find("so that the wake normal points to the upper side"),
+            std::string::npos)
+      << CheckMessage(m);
+}
+
+TEST(CheckMesh, TrianglesOfAPointedTipPass) {
+  WingPlanform p;
+  p.name = "delta";
+  p.span = 1.0;
+  p.root_chord = 2.0;
+  p.taper_ratio = 0.0;
+  p.le_sweep = std::atan(4.0);
+  p.thin = true;
+  p.airfoil = Airfoil::FlatPlate();
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 12;  // thin cosine-spaced slivers at the apex side of the tip
+  o.spanwise_intervals = {10};
+  o.spanwise_spacing = Spacing::kCosine;
+  const Mesh m = WingBuilder(o).Build();
+  EXPECT_EQ(CheckMessage(m), "");
+  EXPECT_NEAR(ComponentArea(m, 0), 1.0, 1e-12);
 }
 
 }  // namespace

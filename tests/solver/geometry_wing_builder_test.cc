@@ -1,5 +1,6 @@
 // WingBuilder: counts, areas and volumes against analytic values, exact mirror symmetry, closure
-// (CheckMesh), the trailing-edge shedding line's orientation and the strips.
+// (CheckMesh), the trailing-edge shedding line's orientation and the strips; for thin wings the
+// sheet's normals, its mean line, pointed tips and the sheet shedding-line convention.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -524,8 +525,13 @@ TEST(WingPlanform, InvalidPlanformsNameTheField) {
   ASSERT_TRUE(p.IsValid(&error)) << error;
   p.taper_ratio = 0.0;
   EXPECT_EQ(message(p),
-            "taper_ratio must be positive and finite (a pointed tip has no panels), "
+            "taper_ratio must be positive and finite (a pointed tip, taper_ratio 0, needs thin), "
             "got 0");
+  p.thin = true;
+  EXPECT_TRUE(p.IsValid(&error)) << error;
+  p.taper_ratio = -0.1;
+  EXPECT_EQ(message(p),
+            "taper_ratio must be >= 0 and finite on a thin wing (0: a pointed tip), got -0.1");
   p = RectangularPlanform(-1.0, 1.0);
   EXPECT_EQ(message(p), "span must be positive and finite, got -1");
   p = RectangularPlanform(6.0, 1.0);
@@ -534,6 +540,303 @@ TEST(WingPlanform, InvalidPlanformsNameTheField) {
   p = RectangularPlanform(6.0, 1.0);
   p.root_leading_edge_body.y() = 0.5;
   EXPECT_EQ(message(p), "root_leading_edge_body.y must be 0 when mirror is set, got 0.5");
+}
+
+// --- thin wings ------------------------------------------------------------------------------
+
+WingPlanform ThinPlanform(double span, double chord, const Airfoil& airfoil) {
+  WingPlanform p = RectangularPlanform(span, chord);
+  p.airfoil = airfoil;
+  p.thin = true;
+  return p;
+}
+
+// The AR 1 delta of the lead's checks: b = c / 2, a pointed tip at the root's TE (LE sweep
+// atan(4 / AR)), so the TE is straight and the area b c / 2.
+WingPlanform ThinDelta(double chord) {
+  WingPlanform p = ThinPlanform(0.5 * chord, chord, Airfoil::FlatPlate());
+  p.name = "delta";
+  p.taper_ratio = 0.0;
+  p.le_sweep = std::atan(4.0);
+  return p;
+}
+
+TEST(ThinWing, FlatRectangularWingIsOneSheetOfUpwardPanels) {
+  WingOptions o = ThinPlanform(6.0, 1.5, Airfoil::FlatPlate()).ToWingOptions();
+  o.chordwise_intervals = 10;
+  o.spanwise_intervals = {7};
+  const Mesh m = WingBuilder(o).Build();
+  EXPECT_EQ(m.PanelCount(), 10 * 14);  // chordwise x spanwise, no tip caps
+  EXPECT_EQ(m.NodeCount(), 11 * 15);
+  ASSERT_EQ(m.components.size(), 1u);
+  EXPECT_TRUE(m.components[0].thin);
+  EXPECT_TRUE(m.components[0].lifting);
+  EXPECT_EQ(m.components[0].panel_count, m.PanelCount());
+  for (int p = 0; p < m.PanelCount(); ++p) {
+    const Vec3 n = VectorArea(m, p).normalized();
+    EXPECT_EQ(n, Vec3(0.0, 0.0, 1.0)) << "panel " << p;
+  }
+  for (const Vec3& x : m.nodes_body) EXPECT_EQ(x.z(), 0.0);
+  EXPECT_NO_THROW(CheckMesh(m));
+  const double area = 6.0 * 1.5;
+  EXPECT_NEAR(ComponentArea(m, 0), area, 1e-12 * area);
+}
+
+TEST(ThinWing, TheSheetAndItsWakeAreOneOrientedSheetAtTheTrailingEdge) {
+  WingOptions o = ThinPlanform(4.0, 1.0, Airfoil::Naca4("2412", 60)).ToWingOptions();
+  o.chordwise_intervals = 6;
+  o.spanwise_intervals = {3};
+  const Mesh m = WingBuilder(o).Build();
+  ASSERT_EQ(m.shedding_lines.size(), 1u);
+  const SheddingLine& te = m.shedding_lines[0];
+  EXPECT_EQ(te.name, "wing.te");
+  ASSERT_EQ(te.nodes.size(), 7u);
+  ASSERT_EQ(te.upper_panels.size(), 6u);
+  ASSERT_EQ(te.lower_panels.size(), 6u);
+  const Vec3 d(0.5, 0.0, 0.0);
+  for (size_t k = 0; k + 1 < te.nodes.size(); ++k) {
+    EXPECT_EQ(te.lower_panels[k], -1);
+    const Vec3& a = m.nodes_body[te.nodes[k]];
+    const Vec3& b = m.nodes_body[te.nodes[k + 1]];
+    EXPECT_EQ(a.x(), 1.0);
+    EXPECT_EQ(a.z(), 0.0);  // the mean line ends on the chord line
+    EXPECT_GT(b.y(), a.y());
+    // The TE panel runs nodes[k] -> nodes[k+1], the wake panel back: one oriented sheet.
+    const auto& q = m.panels[te.upper_panels[k]];
+    bool forward = false;
+    for (int j = 0; j < 4; ++j) forward |= q[j] == te.nodes[k] && q[(j + 1) % 4] == te.nodes[k + 1];
+    EXPECT_TRUE(forward) << "edge " << k;
+    EXPECT_EQ(te.upper_panels[k], m.components[0].strips[k].panels.back());
+    const Vec3 n = ((b + d) - a).cross(b - (a + d));
+    EXPECT_NEAR(n.normalized().z(), 1.0, 1e-12) << "edge " << k;
+    EXPECT_GT(VectorArea(m, te.upper_panels[k]).z(), 0.0);
+  }
+  EXPECT_NO_THROW(CheckMesh(m));
+}
+
+TEST(ThinWing, StripsRunFromTheLeadingEdgeToTheTrailingEdge) {
+  WingPlanform p = ThinPlanform(8.0, 1.2, Airfoil::Naca4("4412", 40));
+  p.taper_ratio = 0.5;
+  p.le_sweep = 0.3;
+  p.dihedral = 0.1;
+  p.tip_twist = -0.05;
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 8;
+  o.spanwise_intervals = {4};
+  const Mesh m = WingBuilder(o).Build();
+  EXPECT_NO_THROW(CheckMesh(m));
+  const std::vector<Strip>& strips = m.components[0].strips;
+  ASSERT_EQ(strips.size(), 8u);
+  std::vector<int> uses(m.PanelCount(), 0);
+  for (const Strip& s : strips) {
+    ASSERT_EQ(s.panels.size(), 8u);
+    for (int q : s.panels) ++uses[q];
+    // The first panel touches the LE, the last the TE: their centres' x order says so.
+    auto centre_x = [&](int q) {
+      double x = 0.0;
+      for (int i : m.panels[q]) x += 0.25 * m.nodes_body[i].x();
+      return x;
+    };
+    for (size_t i = 1; i < s.panels.size(); ++i) {
+      EXPECT_GT(centre_x(s.panels[i]), centre_x(s.panels[i - 1]));
+    }
+    EXPECT_GT(VectorArea(m, s.panels.front()).z(), 0.0);
+  }
+  for (int u : uses) EXPECT_EQ(u, 1);
+  // Strip geometry as on the closed wing of the same planform.
+  WingPlanform thick = p;
+  thick.thin = false;
+  WingOptions to = thick.ToWingOptions();
+  to.chordwise_intervals = 8;
+  to.spanwise_intervals = {4};
+  const Mesh closed = WingBuilder(to).Build();
+  for (size_t k = 0; k < strips.size(); ++k) {
+    const Strip& a = strips[k];
+    const Strip& b = closed.components[0].strips[k];
+    EXPECT_EQ(a.span_station, b.span_station);
+    EXPECT_EQ(a.chord, b.chord);
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.leading_edge_body, b.leading_edge_body);
+    EXPECT_EQ(a.trailing_edge_body, b.trailing_edge_body);
+  }
+}
+
+TEST(ThinWing, CamberedSheetLiesOnTheAnalyticMeanLine) {
+  WingOptions o = ThinPlanform(3.0, 1.0, Airfoil::Naca4("2412", 30)).ToWingOptions();
+  o.chordwise_intervals = 20;
+  o.spanwise_intervals = {2};
+  const Mesh m = WingBuilder(o).Build();
+  const double mc = 0.02, pc = 0.4;
+  for (const Vec3& x : m.nodes_body) {
+    const double s = x.x();
+    const double zc = s < pc ? mc / (pc * pc) * (2.0 * pc * s - s * s)
+                             : mc / ((1.0 - pc) * (1.0 - pc)) * ((1.0 - 2.0 * pc) + 2.0 * pc * s - s * s);
+    EXPECT_NEAR(x.z(), zc, 1e-12) << "node at x = " << s;
+  }
+  // Cosine chordwise spacing, as the closed wing's surfaces: fine at the LE and the TE.
+  const std::vector<double> t = SpacingParameters(20, Spacing::kCosine);
+  for (int i = 0; i <= 20; ++i) EXPECT_EQ(m.nodes_body[i].x(), t[i]);
+  EXPECT_NO_THROW(CheckMesh(m));
+  for (int p = 0; p < m.PanelCount(); ++p) EXPECT_GT(VectorArea(m, p).z(), 0.0);
+}
+
+TEST(ThinWing, AspectRatioOneDeltaComesToAPointAtTheTip) {
+  const double c = 2.0;
+  const WingPlanform p = ThinDelta(c);
+  std::string error;
+  ASSERT_TRUE(p.IsValid(&error)) << error;
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 8;
+  o.spanwise_intervals = {6};
+  const Mesh m = WingBuilder(o).Build();
+  ASSERT_NO_THROW(CheckMesh(m));
+  EXPECT_EQ(m.PanelCount(), 8 * 12);
+  EXPECT_EQ(m.NodeCount(), 9 * 11 + 2);  // the two tips are one node each
+  const double b = 0.5 * c;
+  EXPECT_NEAR(ComponentArea(m, 0), b * c / 2.0, 1e-12 * b * c / 2.0);
+  EXPECT_NEAR(p.PlanformArea(), b * c / 2.0, 1e-15);
+  // The outermost strips are triangles (i3 == i2), the rest quadrilaterals, all facing up.
+  const std::vector<Strip>& strips = m.components[0].strips;
+  ASSERT_EQ(strips.size(), 12u);
+  for (size_t k = 0; k < strips.size(); ++k) {
+    const bool tip = k == 0 || k + 1 == strips.size();
+    for (int q : strips[k].panels) {
+      const auto& n = m.panels[q];
+      EXPECT_EQ(n[2] == n[3], tip) << "strip " << k << " panel " << q;
+      EXPECT_NEAR(VectorArea(m, q).normalized().z(), 1.0, 1e-12);
+    }
+  }
+  // The tips are the TE corners: the shedding line ends there.
+  const SheddingLine& te = m.shedding_lines[0];
+  ASSERT_EQ(te.nodes.size(), 13u);
+  EXPECT_NEAR((m.nodes_body[te.nodes.front()] - Vec3(c, -0.5 * b, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((m.nodes_body[te.nodes.back()] - Vec3(c, 0.5 * b, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(strips.back().chord, 0.5 * c / 6.0, 1e-12);
+}
+
+TEST(ThinWing, PointedTipOfAnUnmirroredWingMayBeEitherEnd) {
+  // Sections described tip (chord 0, y = -2) first, root (y = 0) last: the first station is the
+  // point, so its strip's triangles come from TriangleLast's rotation.
+  WingOptions o;
+  o.name = "port";
+  o.thin = true;
+  WingSection tip, root;
+  tip.airfoil = root.airfoil = Airfoil::Naca4("2412", 40);
+  tip.leading_edge_body = Vec3(1.0, -2.0, 0.0);
+  tip.chord = 0.0;
+  root.chord = 1.0;
+  o.sections = {tip, root};
+  o.chordwise_intervals = 6;
+  o.spanwise_intervals = {4};
+  const Mesh m = WingBuilder(o).Build();
+  EXPECT_NO_THROW(CheckMesh(m));
+  // The projected area is the triangle's, b c / 2 = 1 (each panel's d1 x d2 projects exactly).
+  double projected = 0.0;
+  for (int p = 0; p < m.PanelCount(); ++p) projected += VectorArea(m, p).z();
+  EXPECT_NEAR(projected, 1.0, 1e-12);
+  for (int q : m.components[0].strips.front().panels) EXPECT_EQ(m.panels[q][2], m.panels[q][3]);
+  for (int p = 0; p < m.PanelCount(); ++p) EXPECT_GT(VectorArea(m, p).z(), 0.0);
+}
+
+TEST(ThinWing, MirroredSheetIsExactlySymmetric) {
+  WingPlanform p = ThinPlanform(5.0, 1.0, Airfoil::Naca4("4412", 50));
+  p.taper_ratio = 0.3;
+  p.le_sweep = 0.4;
+  p.dihedral = 0.08;
+  p.tip_twist = -0.06;
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 7;
+  o.spanwise_intervals = {5};
+  o.spanwise_spacing = Spacing::kCosine;
+  const Mesh m = WingBuilder(o).Build();
+  ASSERT_NO_THROW(CheckMesh(m));
+  std::map<std::array<double, 3>, int> index;
+  for (int i = 0; i < m.NodeCount(); ++i) {
+    const Vec3& x = m.nodes_body[i];
+    index[{x.x(), x.y(), x.z()}] = i;
+  }
+  EXPECT_EQ(index.size(), m.nodes_body.size());
+  std::map<std::set<int>, int> by_nodes;
+  for (int q = 0; q < m.PanelCount(); ++q) {
+    by_nodes[std::set<int>(m.panels[q].begin(), m.panels[q].end())] = q;
+  }
+  for (int q = 0; q < m.PanelCount(); ++q) {
+    std::set<int> mirrored;
+    for (int i : m.panels[q]) {
+      const Vec3& x = m.nodes_body[i];
+      ASSERT_EQ(index.count({x.x(), -x.y(), x.z()}), 1u) << "no mirror node for " << x.transpose();
+      mirrored.insert(index[{x.x(), -x.y(), x.z()}]);
+    }
+    ASSERT_EQ(by_nodes.count(mirrored), 1u) << "panel " << q << " has no mirror panel";
+    const Vec3 a = VectorArea(m, q), b = VectorArea(m, by_nodes[mirrored]);
+    EXPECT_EQ(a.x(), b.x());
+    EXPECT_EQ(a.y(), -b.y());
+    EXPECT_EQ(a.z(), b.z());
+  }
+  // A mirrored pointed tip: both tips single nodes, the root shared.
+  WingOptions delta = ThinDelta(1.0).ToWingOptions();
+  delta.spanwise_intervals = {3};
+  const Mesh d = WingBuilder(delta).Build();
+  int on_plane = 0;
+  for (const Vec3& x : d.nodes_body) on_plane += x.y() == 0.0;
+  EXPECT_EQ(on_plane, delta.chordwise_intervals + 1);
+}
+
+TEST(ThinWing, AFileSectionSitsOnTheMeanOfItsSurfaces) {
+  // A symmetric section's mean line is its chord line, whatever the contour's point count.
+  Airfoil a = Airfoil::Naca4("0012", 37);
+  a.naca4_mean_line.reset();  // as if read from a file
+  WingOptions o = ThinPlanform(2.0, 1.0, a).ToWingOptions();
+  o.chordwise_intervals = 9;
+  o.spanwise_intervals = {1};
+  const Mesh m = WingBuilder(o).Build();
+  for (const Vec3& x : m.nodes_body) EXPECT_NEAR(x.z(), 0.0, 1e-15);
+  EXPECT_NO_THROW(CheckMesh(m));
+}
+
+TEST(ThinWing, OptionsRejectChordZeroAwayFromATipAndThickFlatSections) {
+  auto message = [](const WingOptions& o) {
+    std::string e;
+    EXPECT_FALSE(o.IsValid(&e));
+    return e;
+  };
+  WingOptions o = ThinDelta(1.0).ToWingOptions();
+  std::string error;
+  ASSERT_TRUE(o.IsValid(&error)) << error;
+  // A zero-chord root of a mirrored wing would join the halves at one node.
+  std::swap(o.sections[0].chord, o.sections[1].chord);
+  EXPECT_EQ(message(o),
+            "sections[0].chord is 0, but a thin wing may come to a point only at a tip (the "
+            "first or the last section; the last when mirror is set)");
+  o = ThinDelta(1.0).ToWingOptions();
+  o.sections.push_back(o.sections[1]);
+  o.sections[2].leading_edge_body.y() = 1.0;
+  EXPECT_EQ(message(o),
+            "sections[1].chord is 0, but a thin wing may come to a point only at a tip (the "
+            "first or the last section; the last when mirror is set)");
+  o = ThinDelta(1.0).ToWingOptions();
+  o.mirror = false;
+  o.sections[0].chord = 0.0;
+  EXPECT_EQ(message(o), "sections[1].chord and sections[0].chord are both 0: the segment between "
+                        "them has no area");
+  o = ThinDelta(1.0).ToWingOptions();
+  o.sections[1].chord = -1.0;
+  EXPECT_EQ(message(o), "sections[1].chord must be >= 0 and finite on a thin wing, got -1");
+  // A thick wing keeps refusing a chord of 0, and a zero-thickness section.
+  o = ThinDelta(1.0).ToWingOptions();
+  o.thin = false;
+  o.sections[0].airfoil = o.sections[1].airfoil = Airfoil::Naca4("0012", 20);
+  EXPECT_EQ(message(o), "sections[1].chord must be positive and finite, got 0");
+  o = ThinDelta(1.0).ToWingOptions();
+  o.thin = false;
+  o.sections[1].chord = 0.5;
+  EXPECT_EQ(message(o),
+            "sections[0].airfoil ('flat') encloses no area (a zero-thickness section); only a "
+            "thin wing (thin = true) can be built on it");
+  // A thin wing does not close the trailing edge, so any gap is accepted.
+  o = ThinPlanform(2.0, 1.0, Airfoil::Naca4("0012", 20)).ToWingOptions();
+  o.sections[1].airfoil.points.front().y() += 0.05;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
 }
 
 }  // namespace
