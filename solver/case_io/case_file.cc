@@ -18,11 +18,16 @@
 // name: [A-Za-z0-9_-]+ (required)            mode: 3d (default) | 2d
 // 3-D
 //   geometry: a list; each entry one of
-//     - wing: name (wing), airfoil (nacaXXXX | {file: PATH}), and either the planform keys
-//             span, root_chord (required), taper (1), sweep_deg, dihedral_deg, twist_deg (0)
+//     - wing: name (wing), airfoil (nacaXXXX | {file: PATH} | flat), thin (false), and either
+//             the planform keys span, root_chord (required), taper (1), sweep_deg,
+//             dihedral_deg, twist_deg (0)
 //             or sections: [{le: [x, y, z], chord, twist_deg (0), airfoil (the wing's)}, ...];
 //             incidence_deg (0), position [0, 0, 0], mirror (true), chordwise_panels (12),
-//             spanwise_panels (10), chordwise_spacing (cosine), spanwise_spacing (uniform)
+//             spanwise_panels (10), chordwise_spacing (cosine), spanwise_spacing (uniform).
+//             thin: true builds the mean surface as a zero-thickness sheet (the NACA mean line,
+//             the mean of a file's two surfaces, or the flat plate `flat`, which only a thin wing
+//             accepts); a thin wing may come to a point at a tip: taper 0, or a chord of 0 for
+//             the first or last section (the last when mirror).
 //     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
 //             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
 //   motion: speed (0), alpha_deg, beta_deg (0), pivot, freestream ([0, 0, 0]),
@@ -62,6 +67,7 @@ const char kNumber[] = "a number";
 const char kPositive[] = "a number > 0";
 const char kNonNegative[] = "a number >= 0";
 const char kVector3[] = "a list of 3 numbers [x, y, z]";
+const char kAirfoil3D[] = "nacaXXXX (four digits), {file: PATH} or flat (thin wings)";
 
 bool Positive(double v) { return v > 0.0; }
 bool NonNegative(double v) { return v >= 0.0; }
@@ -107,8 +113,10 @@ struct Loader {
     return p.string();
   }
 
-  CaseAirfoil ReadAirfoil(const CaseNode& n) const {
-    const std::string expected = "nacaXXXX (four digits) or {file: PATH}";
+  // `flat_allowed`: a 3-D wing, which may be thin (whether it is, the wing checks); 2-D
+  // sections are closed bodies.
+  CaseAirfoil ReadAirfoil(const CaseNode& n, bool flat_allowed) const {
+    const std::string expected = flat_allowed ? kAirfoil3D : "nacaXXXX (four digits) or {file: PATH}";
     CaseAirfoil a;
     if (n.IsMap()) {
       n.CheckKeys({"file"});
@@ -119,6 +127,13 @@ struct Loader {
     }
     if (!n.IsScalar()) n.Fail(expected);
     const std::string s = n.yaml().Scalar();
+    std::string lower = s;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower == "flat") {
+      if (!flat_allowed) n.Fail(expected + " (a flat plate is a thin 3-D wing)");
+      a.flat = true;
+      return a;
+    }
     std::string prefix = s.substr(0, 4);
     for (char& ch : prefix) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     const std::string digits = s.size() > 4 ? s.substr(4) : "";
@@ -138,6 +153,7 @@ struct Loader {
   // The section contour; a file that cannot be read fails at `at`.
   Airfoil MakeAirfoil(const CaseAirfoil& a, int points_per_side, Spacing spacing,
                       const CaseNode& at) const {
+    if (a.flat) return Airfoil::FlatPlate(points_per_side);
     if (!a.naca.empty()) return Airfoil::Naca4(a.naca, points_per_side, spacing);
     try {
       return Airfoil::FromSeligFile(a.file);
@@ -216,12 +232,26 @@ void ApplyOverride(YAML::Node root, const std::string& text, CaseSource* source)
 CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   n.RequireMap("a map of wing settings");
   n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
-               "twist_deg", "incidence_deg", "position", "mirror", "chordwise_panels",
+               "twist_deg", "incidence_deg", "position", "mirror", "thin", "chordwise_panels",
                "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections"});
   CaseWing w;
   if (n.Has("name")) w.name = ReadName(n["name"]);
+  // Read first: whether a flat section and a pointed tip are allowed depends on it.
+  w.thin = n.BoolOr("thin", false);
+  auto read_airfoil = [&](const CaseNode& at) {
+    const CaseAirfoil a = L.ReadAirfoil(at, true);
+    if (a.flat && !w.thin) {
+      at.Fail("nacaXXXX (four digits) or {file: PATH} on a thick wing (airfoil: flat needs "
+              "thin: true)");
+    }
+    return a;
+  };
   const bool has_airfoil = n.Has("airfoil");
-  if (has_airfoil) w.airfoil = L.ReadAirfoil(n["airfoil"]);
+  if (has_airfoil) w.airfoil = read_airfoil(n["airfoil"]);
+  // A pointed tip: a chord or taper of 0, for thin wings only.
+  const std::string chord_expected =
+      w.thin ? "a number >= 0 (0: a pointed tip)" : "a number > 0 (0, a pointed tip, needs thin: true)";
+  const auto chord_ok = w.thin ? NonNegative : Positive;
   w.use_sections = n.Has("sections");
   if (w.use_sections) {
     for (const char* key : {"span", "root_chord", "taper", "sweep_deg", "dihedral_deg", "twist_deg"}) {
@@ -240,22 +270,23 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
       s.CheckKeys({"le", "chord", "twist_deg", "airfoil"});
       CaseWingSection sec;
       sec.leading_edge = s["le"].Vector3(kVector3);
-      sec.chord = s["chord"].Number(kPositive, Positive);
+      sec.chord = s["chord"].Number(chord_expected, chord_ok);
       sec.twist_deg = s.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
       if (s.Has("airfoil")) {
-        sec.airfoil = L.ReadAirfoil(s["airfoil"]);
+        sec.airfoil = read_airfoil(s["airfoil"]);
       } else if (has_airfoil) {
         sec.airfoil = w.airfoil;
       } else {
-        s["airfoil"].Fail("an airfoil (nacaXXXX or {file: PATH}) here or for the whole wing");
+        s["airfoil"].Fail("an airfoil (" + std::string(kAirfoil3D) +
+                          ") here or for the whole wing");
       }
       w.sections.push_back(sec);
     }
   } else {
-    if (!has_airfoil) n["airfoil"].Fail("nacaXXXX (four digits) or {file: PATH}");
+    if (!has_airfoil) n["airfoil"].Fail(kAirfoil3D);
     w.span = n["span"].Number(kPositive, Positive);
     w.root_chord = n["root_chord"].Number(kPositive, Positive);
-    w.taper = n.NumberOr("taper", 1.0, kPositive, Positive);
+    w.taper = n.NumberOr("taper", 1.0, chord_expected, chord_ok);
     w.sweep_deg = n.NumberOr("sweep_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
     w.dihedral_deg = n.NumberOr("dihedral_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
     w.twist_deg = n.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
@@ -324,6 +355,7 @@ Mesh BuildWing(const Loader& L, const CaseWing& w, const CaseNode& at) {
   if (w.use_sections) {
     o.name = w.name;
     o.mirror = w.mirror;
+    o.thin = w.thin;
     for (size_t i = 0; i < w.sections.size(); ++i) {
       const CaseWingSection& s = w.sections[i];
       WingSection sec;
@@ -346,6 +378,7 @@ Mesh BuildWing(const Loader& L, const CaseWing& w, const CaseNode& at) {
     p.airfoil = L.MakeAirfoil(w.airfoil, w.chordwise_panels, w.chordwise_spacing, at["airfoil"]);
     p.root_leading_edge_body = w.position;
     p.mirror = w.mirror;
+    p.thin = w.thin;
     std::string error;
     if (!p.IsValid(&error)) at.Fail("a wing planform the builder accepts", error);
     o = p.ToWingOptions();
@@ -713,7 +746,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   try {
     CheckMesh(c->mesh);
   } catch (const MeshError& e) {
-    geometry.Fail("a closed, consistently oriented panel mesh", e.what());
+    geometry.Fail("a consistently oriented panel mesh, closed but for thin sheets", e.what());
   }
 
   // Motion.
@@ -769,7 +802,7 @@ void Load2D(const Loader& L, const CaseNode& root, Case* c) {
   g.CheckKeys({"airfoil", "panels", "chord"});
   CaseGeometry2D& geo = c->geometry_2d;
   if (!g.Has("airfoil")) g["airfoil"].Fail("nacaXXXX (four digits) or {file: PATH}");
-  geo.airfoil = L.ReadAirfoil(g["airfoil"]);
+  geo.airfoil = L.ReadAirfoil(g["airfoil"], false);
   geo.panels = g.IntegerOr("panels", 100, "an even integer >= 4",
                            [](int v) { return v >= 4 && v % 2 == 0; });
   geo.chord = g.NumberOr("chord", 1.0, "a number > 0 [m]", Positive);

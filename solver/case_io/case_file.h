@@ -29,15 +29,17 @@ namespace upanel {
 
 enum class CaseMode { k3D, k2D };
 
-// A section shape: a NACA 4-digit designation or a Selig-format file.
+// A section shape: a NACA 4-digit designation, a Selig-format file or (thin wings only) a flat
+// plate.
 struct CaseAirfoil {
-  std::string naca;  // the four digits ("0012"), or empty when `file` is used
+  std::string naca;  // the four digits ("0012"), or empty when `file` or `flat` is used
   std::string file;  // absolute path of a Selig file
+  bool flat = false; // `airfoil: flat`, Airfoil::FlatPlate
 };
 
 struct CaseWingSection {
   Vec3 leading_edge = Vec3::Zero();  // [m], before `position` is added
-  double chord = 1.0;                // [m]
+  double chord = 1.0;                // [m]; 0 allowed at a thin wing's tip
   double twist_deg = 0.0;            // about the section quarter chord, nose up +
   CaseAirfoil airfoil;
 };
@@ -49,7 +51,7 @@ struct CaseWing {
   CaseAirfoil airfoil;
   double span = 0.0;        // [m], tip to tip when mirror
   double root_chord = 0.0;  // [m]
-  double taper = 1.0;
+  double taper = 1.0;       // 0 allowed when thin (a pointed tip)
   double sweep_deg = 0.0;   // leading edge
   double dihedral_deg = 0.0;
   double twist_deg = 0.0;   // tip twist, linear from zero at the root
@@ -58,7 +60,8 @@ struct CaseWing {
   double incidence_deg = 0.0;        // whole wing about its root quarter chord (y axis), nose up +
   Vec3 position = Vec3::Zero();      // root leading edge [m]
   bool mirror = true;
-  int chordwise_panels = 12;         // per surface
+  bool thin = false;                 // the mean surface as a zero-thickness sheet (WingOptions::thin)
+  int chordwise_panels = 12;         // per surface (per strip of a thin wing)
   int spanwise_panels = 10;          // per half (mirror) or per segment
   Spacing chordwise_spacing = Spacing::kCosine;
   Spacing spanwise_spacing = Spacing::kUniform;

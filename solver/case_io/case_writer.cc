@@ -47,7 +47,9 @@ class CaseEmitter {
   void EndMap() { out_ << YAML::EndMap; }
 
   void Airfoil(const char* key, const CaseAirfoil& a) {
-    if (a.naca.empty()) {
+    if (a.flat) {
+      Text(key, "flat");
+    } else if (a.naca.empty()) {
       BeginFlowMap(key);
       Text("file", a.file);
       EndMap();
@@ -107,6 +109,7 @@ void WriteWing(CaseEmitter& e, const CaseWing& w) {
   e.Number("incidence_deg", w.incidence_deg);
   e.Vector("position", w.position);
   e.Bool("mirror", w.mirror);
+  e.Bool("thin", w.thin);
   e.Integer("chordwise_panels", w.chordwise_panels);
   e.Integer("spanwise_panels", w.spanwise_panels);
   e.Text("chordwise_spacing", SpacingName(w.chordwise_spacing));

@@ -87,9 +87,9 @@ std::vector<Malformed> MalformedCases() {
        "max_node_step_chords, got unknown key 'stepz' (did you mean 'steps'?)"},
       {"UnknownWingKeySuggestsRootChord", Edit(v, "root_chord: 1", "chord: 1"),
        ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
-       "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, chordwise_panels, "
-       "spanwise_panels, chordwise_spacing, spanwise_spacing, sections, got unknown key 'chord' "
-       "(did you mean 'root_chord'?)"},
+       "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, thin, "
+       "chordwise_panels, spanwise_panels, chordwise_spacing, spanwise_spacing, sections, got "
+       "unknown key 'chord' (did you mean 'root_chord'?)"},
       {"MissingNameIsRequired", Edit(v, "name: bad_case\n", ""),
        ":1:1: name: expected a name of letters, digits, '_' and '-', got nothing"},
       {"NameWithSpacesIsRejected", Edit(v, "name: bad_case", "name: bad case!"),
@@ -107,10 +107,35 @@ std::vector<Malformed> MalformedCases() {
       {"OneChordwisePanelIsTooFew", Edit(v, "chordwise_panels: 4", "chordwise_panels: 1"),
        ":7:25: geometry.0.wing.chordwise_panels: expected an integer >= 2, got 1"},
       {"ZeroTaperIsRejected", Edit(v, "root_chord: 1\n", "root_chord: 1\n      taper: 0\n"),
-       ":7:14: geometry.0.wing.taper: expected a number > 0, got 0"},
+       ":7:14: geometry.0.wing.taper: expected a number > 0 (0, a pointed tip, needs thin: true), "
+       "got 0"},
+      // A flat plate and a pointed tip are for thin wings; a thin wing's taper is >= 0.
+      {"FlatAirfoilNeedsAThinWing", Edit(v, "naca0012", "flat"),
+       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits) or {file: PATH} on a thick "
+       "wing (airfoil: flat needs thin: true), got 'flat'"},
+      {"FlatSectionAirfoilNeedsAThinWing",
+       Edit(Edit(v, "      span: 6\n      root_chord: 1\n", ""), "  - wing:\n",
+            "  - wing:\n      sections: [{le: [0, 0, 0], chord: 1}, {le: [0, 3, 0], chord: 1, "
+            "airfoil: flat}]\n"),
+       ":4:80: geometry.0.wing.sections.1.airfoil: expected nacaXXXX (four digits) or {file: PATH} "
+       "on a thick wing (airfoil: flat needs thin: true), got 'flat'"},
+      {"ThinWingTaperMustNotBeNegative",
+       Edit(v, "root_chord: 1\n", "root_chord: 1\n      thin: true\n      taper: -0.5\n"),
+       ":8:14: geometry.0.wing.taper: expected a number >= 0 (0: a pointed tip), got -0.5"},
+      {"ThinMustBeTrueOrFalse", Edit(v, "root_chord: 1\n", "root_chord: 1\n      thin: yes please\n"),
+       ":7:13: geometry.0.wing.thin: expected true or false, got 'yes please'"},
+      {"ThinWingChordZeroOnlyAtATip",
+       Edit(Edit(v, "      span: 6\n      root_chord: 1\n", "      thin: true\n"), "  - wing:\n",
+            "  - wing:\n      sections: [{le: [0, 0, 0], chord: 0}, {le: [0, 3, 0], chord: 1}]\n"),
+       ":3:5: geometry.0.wing: expected a wing the builder accepts, got WingOptions: "
+       "sections[0].chord is 0, but a thin wing may come to a point only at a tip (the first or "
+       "the last section; the last when mirror is set)"},
+      {"TwoDimensionalAirfoilCannotBeFlat", Edit(kValid2D, "naca0012", "flat"),
+       ":4:12: geometry.airfoil: expected nacaXXXX (four digits) or {file: PATH} (a flat plate is "
+       "a thin 3-D wing), got 'flat'"},
       {"NacaNeedsFourDigits", Edit(v, "naca0012", "naca00123"),
-       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits) or {file: PATH}, got "
-       "'naca00123'"},
+       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits), {file: PATH} or flat "
+       "(thin wings), got 'naca00123'"},
       {"AirfoilFileMustExist", Edit(v, "naca0012", "{file: missing.dat}"),
        ":4:23: geometry.0.wing.airfoil.file: expected an existing Selig airfoil file, got "
        "'missing.dat' ({DIR}/missing.dat does not exist)"},

@@ -1,12 +1,14 @@
 // The resolved case.yaml (WriteResolvedCase, written with yaml-cpp's emitter) loads back to the
 // same case: strings YAML would misread unquoted (':', '#', quotes, a leading space, non-ASCII
 // letters) survive, writing the reloaded case gives the same text, and settings with defaults,
-// simulation.wake.newest_row_fraction among them, are written out.
+// simulation.wake.newest_row_fraction among them, are written out. Thin wings (thin, airfoil: flat,
+// a pointed tip) load to their sheet and round-trip.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "solver/case_io/case_file.h"
+#include "solver/geometry/mesh_check.h"
 #include "tests/cli/cli_test_util.h"
 
 namespace upanel {
@@ -83,6 +85,85 @@ TEST(ResolvedCase, EveryValueOfATwoDAndAThreeDCaseLoadsBackBitForBit) {
     // came from: a reduced frequency is written as its omega).
     EXPECT_EQ(Resolved(LoadCaseFromString(Resolved(back), CaseData(name))), Resolved(back)) << name;
   }
+}
+
+// A thin flat AR 1 delta (taper 0, LE sweep atan(4)) beside a thin cambered wing given by
+// sections, one of them a flat plate.
+const char kThinWings[] =
+    "name: thin_wings\n"
+    "geometry:\n"
+    "  - wing:\n"
+    "      name: delta\n"
+    "      thin: true\n"
+    "      airfoil: flat\n"
+    "      span: 1\n"
+    "      root_chord: 2\n"
+    "      taper: 0\n"
+    "      sweep_deg: 75.96375653207353\n"
+    "      chordwise_panels: 4\n"
+    "      spanwise_panels: 3\n"
+    "  - wing:\n"
+    "      name: tail\n"
+    "      thin: true\n"
+    "      airfoil: naca2412\n"
+    "      sections: [{le: [5, 0, 0], chord: 1}, {le: [5.2, 1, 0], chord: 0.5, airfoil: flat}]\n"
+    "      chordwise_panels: 5\n"
+    "      spanwise_panels: 2\n"
+    "motion:\n"
+    "  speed: 10\n"
+    "simulation:\n"
+    "  steps: 3\n";
+
+TEST(ResolvedCase, ThinWingsLoadAsSheetsAndLoadBackBitForBit) {
+  const Case c = LoadCaseFromString(kThinWings, "thin.yaml");
+  ASSERT_EQ(c.mesh.components.size(), 2u);
+  for (const Component& comp : c.mesh.components) EXPECT_TRUE(comp.thin) << comp.name;
+  const CaseWing& delta = std::get<CaseWing>(c.components[0]);
+  EXPECT_TRUE(delta.thin);
+  EXPECT_TRUE(delta.airfoil.flat);
+  EXPECT_EQ(delta.taper, 0.0);
+  // The delta: 4 x 6 panels, its two tips single nodes, area b c / 2.
+  EXPECT_EQ(c.mesh.components[0].panel_count, 24);
+  EXPECT_NEAR(ComponentArea(c.mesh, 0), 1.0, 1e-12);
+  // The tail: the NACA 2412 mean line at the root, flat at the tip.
+  const CaseWing& tail = std::get<CaseWing>(c.components[1]);
+  EXPECT_EQ(tail.sections[0].airfoil.naca, "2412");
+  EXPECT_TRUE(tail.sections[1].airfoil.flat);
+  EXPECT_EQ(c.mesh.components[1].panel_count, 5 * 4);
+  for (const SheddingLine& line : c.mesh.shedding_lines) {
+    for (int p : line.lower_panels) EXPECT_EQ(p, -1) << line.name;
+  }
+
+  const std::string written = Resolved(c);
+  EXPECT_NE(written.find("    thin: true\n"), std::string::npos) << written;
+  EXPECT_NE(written.find("    airfoil: flat\n"), std::string::npos) << written;
+  EXPECT_NE(written.find("airfoil: flat}"), std::string::npos) << written;
+  const Case back = LoadCaseFromString(written, "resolved.yaml");
+  EXPECT_EQ(back.mesh.nodes_body, c.mesh.nodes_body);
+  EXPECT_EQ(back.mesh.panels, c.mesh.panels);
+  EXPECT_TRUE(std::get<CaseWing>(back.components[0]).thin);
+  EXPECT_EQ(Resolved(back), written);
+  // A thick wing writes thin: false, and it reads back so.
+  const std::string thick = Resolved(LoadCase(CaseData("coarse_wing.yaml")));
+  EXPECT_NE(thick.find("    thin: false\n"), std::string::npos) << thick;
+}
+
+TEST(ResolvedCase, AThinWingOnAFileSectionSitsOnItsMeanLine) {
+  ScratchDir scratch;
+  WriteSelig(scratch / "n0012.dat");  // symmetric: the mean line is the chord line
+  std::string text = ReadFile(CaseData("coarse_wing.yaml"));
+  text.replace(text.find("airfoil: naca0012"), 17, "airfoil: {file: n0012.dat}\n      thin: true");
+  WriteFile(scratch / "case.yaml", text);
+  const Case c = LoadCase((scratch / "case.yaml").string());
+  ASSERT_TRUE(c.mesh.components[0].thin);
+  EXPECT_FALSE(c.mesh.components[1].thin);  // the pod
+  const Component& wing = c.mesh.components[0];
+  EXPECT_EQ(wing.panel_count, 4 * 6);
+  for (int p = wing.first_panel; p < wing.first_panel + wing.panel_count; ++p) {
+    for (int i : c.mesh.panels[p]) EXPECT_NEAR(c.mesh.nodes_body[i].z(), 0.0, 1e-6);
+  }
+  EXPECT_EQ(Resolved(LoadCaseFromString(Resolved(c), (scratch / "again.yaml").string())),
+            Resolved(c));
 }
 
 TEST(ResolvedCase, CarriesTheNewestRowFractionAndRunsWithIt) {
