@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
       Eigen::MatrixXd full = sim.system().doublet_matrix();
       for (int k = 0; k < m; ++k) {
         full.col(kutta[k].upper) += u.col(k);
-        full.col(kutta[k].lower) -= u.col(k);
+        if (kutta[k].lower >= 0) full.col(kutta[k].lower) -= u.col(k);  // -1: a sheet edge
       }
       x2 = full.partialPivLu().solve(b);
     }

@@ -1,0 +1,232 @@
+// Zero-thickness lifting surfaces (issue 7, part 3): a wing built with `thin` is one doublet sheet
+// with a Neumann condition, solved in the same system as thick (Dirichlet) bodies.
+// References:
+// - Tuck's lifting-surface lift slopes of flat rectangular plates (tests/data/rect_wing_lift_slope.csv).
+// - Polhamus' potential-flow constant of an AR 1 delta, Kp = 1.34 /rad (NASA TN D-3767, backed out
+//   of its Fig. 12; tests/data/polhamus_delta_AR1_CL_theory.csv).
+// - Thin-airfoil theory: the zero-lift angle of a NACA 4-digit mean line (Abbott & von Doenhoff,
+//   Eq. 4.xx: alpha_L0 = -(1/pi) Int z_c'(x) (1 - cos theta) d theta), computed here by quadrature.
+// - The same configuration with a 1 %-thick wing (NACA 0001) in place of the sheet.
+// - Theodorsen's heave response (tests/data/theodorsen_function_and_heave_lift.csv).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "solver/case_io/csv_table.h"
+#include "solver/geometry/body_of_revolution.h"
+#include "solver/geometry/wing_builder.h"
+#include "solver/simulation/simulation.h"
+
+namespace upanel {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+double TableValue(const std::string& file, const std::string& key_column, double key,
+                  const std::string& column) {
+  const CsvTable t = CsvTable::Read(std::string(UPANEL_TEST_DATA_DIR) + "/" + file);
+  const std::vector<double> keys = t.Numbers(key_column), values = t.Numbers(column);
+  for (size_t i = 0; i < keys.size(); ++i)
+    if (std::abs(keys[i] - key) < 1e-9) return values[i];
+  ADD_FAILURE() << "no row " << key_column << " = " << key << " in " << file;
+  return std::nan("");
+}
+
+WingOptions ThinRectangle(double aspect_ratio, const Airfoil& airfoil, int chordwise, int spanwise) {
+  WingPlanform p;
+  p.span = aspect_ratio;
+  p.root_chord = 1.0;
+  p.airfoil = airfoil;
+  p.thin = true;
+  p.mirror = true;
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = chordwise;
+  o.spanwise_intervals = {spanwise};
+  o.spanwise_spacing = Spacing::kCosine;
+  return o;
+}
+
+StepResult Steady(const Mesh& mesh, double alpha) {
+  MotionOptions mo;
+  mo.speed = 1.0;
+  mo.alpha = alpha;
+  SimulationOptions so;
+  so.steps = 1;
+  Simulation sim(mesh, Motion(mo), so);
+  return sim.SolveSteady();
+}
+
+// The normal-force slope: CN / sin(alpha). A flat sheet's pressure carries no leading-edge
+// suction, so its near-field CL is CN cos(alpha); CN is linear in sin(alpha) in potential flow.
+double NormalForceSlope(const Mesh& mesh, double alpha) {
+  return Steady(mesh, alpha).total.force_body.z() / std::sin(alpha);
+}
+
+// Flat rectangular plates: 8 cosine chordwise panels, 32 cosine spanwise per half. The spanwise
+// convergence is about 1/N (AR 6: 4.331, 4.272, 4.242 at 10, 20, 40 per half), from above.
+TEST(ThinSheet, FlatRectangularPlatesMatchTuckWithinOnePointFivePercent) {
+  for (double ar : {4.0, 6.0, 8.0}) {
+    const double tuck = TableValue("rect_wing_lift_slope.csv", "AR", ar, "CLa_Tuck_rect");
+    const double cla =
+        NormalForceSlope(WingBuilder(ThinRectangle(ar, Airfoil::FlatPlate(), 8, 32)).Build(), 2 * kDeg);
+    std::printf("AR %g: CL_alpha %.4f, Tuck %.4f (%+.2f %%)\n", ar, cla, tuck, 100 * (cla / tuck - 1));
+    EXPECT_NEAR(cla / tuck, 1.0, 0.015) << "AR " << ar;
+  }
+}
+
+// On a sheet the chordwise count hardly matters: the discrete vortices on the panel edges with
+// centroid collocation give the exact 2-D lift for any count, and the gradient's chordwise sum is
+// the trailing-edge doublet. 4, 8 and 16 panels agree within 0.5 %.
+TEST(ThinSheet, LiftSlopeIsConvergedInChordwiseCountFromFourPanels) {
+  const double fine =
+      NormalForceSlope(WingBuilder(ThinRectangle(6.0, Airfoil::FlatPlate(), 16, 16)).Build(), 2 * kDeg);
+  for (int nc : {4, 8}) {
+    const double cla =
+        NormalForceSlope(WingBuilder(ThinRectangle(6.0, Airfoil::FlatPlate(), nc, 16)).Build(), 2 * kDeg);
+    std::printf("AR 6, %d chordwise: %.4f (16: %.4f)\n", nc, cla, fine);
+    EXPECT_NEAR(cla / fine, 1.0, 0.005) << nc << " chordwise panels";
+  }
+}
+
+// An AR 1 flat delta in attached flow: its lift slope is Polhamus' potential constant Kp.
+TEST(ThinSheet, FlatDeltaOfAspectRatioOneMatchesPolhamusKpWithinFivePercent) {
+  const double kp = 1.34;  // tests/data/polhamus_delta_AR1_CL_theory.csv header: Kp = 1.34 +- 0.01
+  WingPlanform p;
+  p.name = "delta";
+  p.span = 1.0;
+  p.root_chord = 2.0;  // S = b c_root / 2, so AR = 2 b / c_root = 1
+  p.taper_ratio = 0.0;
+  p.le_sweep = std::atan(4.0 / 1.0);  // tan(LE sweep) = 4 / AR
+  p.airfoil = Airfoil::FlatPlate();
+  p.thin = true;
+  p.mirror = true;
+  ASSERT_NEAR(p.span * p.span / p.PlanformArea(), 1.0, 1e-12);
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 12;
+  o.spanwise_intervals = {16};
+  o.spanwise_spacing = Spacing::kCosine;
+  const double cla = NormalForceSlope(WingBuilder(o).Build(), 4 * kDeg);
+  std::printf("AR 1 delta: CL_alpha %.4f, Kp %.2f (%+.2f %%)\n", cla, kp, 100 * (cla / kp - 1));
+  EXPECT_NEAR(cla / kp, 1.0, 0.05);
+}
+
+// Thin-airfoil theory's zero-lift angle of a NACA 4-digit mean line, by quadrature in theta.
+double ThinAirfoilZeroLiftAngle(double m, double p) {
+  const int n = 20000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double theta = kPi * (i + 0.5) / n;
+    const double x = 0.5 * (1.0 - std::cos(theta));
+    const double slope = x < p ? 2.0 * m / (p * p) * (p - x) : 2.0 * m / ((1 - p) * (1 - p)) * (p - x);
+    sum -= slope * (std::cos(theta) - 1.0) * kPi / n;
+  }
+  return sum / kPi;
+}
+
+// A cambered sheet (the NACA 2412 mean line) on an untwisted wing has the 2-D zero-lift angle
+// (lifting-line theory). It converges about as 1/N in the chordwise count, from below: -1.951,
+// -2.039, -2.083 deg on 12, 24, 48 panels (AR 8, 16 per half), against -2.077.
+TEST(ThinSheet, CamberedSheetHasTheThinAirfoilZeroLiftAngle) {
+  const double expected = ThinAirfoilZeroLiftAngle(0.02, 0.4);  // -2.08 deg
+  const Mesh mesh = WingBuilder(ThinRectangle(8.0, Airfoil::Naca4("2412", 60), 24, 16)).Build();
+  const double cn0 = Steady(mesh, 0.0).total.force_body.z();
+  const double cn4 = Steady(mesh, 4 * kDeg).total.force_body.z();
+  // CN is linear in sin(alpha) and cos(alpha): CN = a sin(alpha) + b cos(alpha).
+  const double a = (cn4 - cn0 * std::cos(4 * kDeg)) / std::sin(4 * kDeg);
+  const double alpha0 = -std::atan2(cn0, a);
+  std::printf("NACA 2412 sheet: alpha_L0 %.3f deg, thin-airfoil theory %.3f deg\n", alpha0 / kDeg,
+              expected / kDeg);
+  EXPECT_NEAR(alpha0 / expected, 1.0, 0.03);
+}
+
+// The mixed system: a wing above a thick body of revolution (not touching). The thin wing and a
+// 1 %-thick wing (NACA 0001, Dirichlet) give the same total CL within 2 %.
+TEST(ThinSheet, ThinWingBesideAThickBodyMatchesAOnePercentThickWing) {
+  auto configuration = [](bool thin) {
+    WingOptions o = ThinRectangle(6.0, thin ? Airfoil::FlatPlate() : Airfoil::Naca4("0001", 120), 12, 12);
+    o.thin = thin;
+    Mesh mesh = WingBuilder(o).Build();
+    BodyOfRevolutionOptions b = BodyOfRevolution::EllipsoidOptions(1.5, 0.2, 24, 16);
+    b.origin_body = Vec3(0.5, 0.0, -0.35);  // centre below mid-chord, 0.15 c below the wing
+    mesh.Append(BodyOfRevolution(b).Build());
+    return mesh;
+  };
+  const StepResult thin = Steady(configuration(true), 4 * kDeg);
+  const StepResult thick = Steady(configuration(false), 4 * kDeg);
+  std::printf("wing + body: CL thin %.4f, NACA 0001 %.4f (%+.2f %%); body CL thin %.4f thick %.4f\n",
+              thin.total.CL, thick.total.CL, 100 * (thin.total.CL / thick.total.CL - 1),
+              thin.components[1].CL, thick.components[1].CL);
+  EXPECT_NEAR(thin.total.CL / thick.total.CL, 1.0, 0.02);
+  // The body feels the wing: its own lift is not zero and agrees in sign.
+  EXPECT_GT(thin.components[1].CL * thick.components[1].CL, 0.0);
+}
+
+// Heave of a thin AR 40 plate at k = 0.5, h0/c = 0.05, frozen wake, 40 steps per cycle; midspan
+// section lift against Theodorsen. On a sheet the unsteady (added-mass) lift converges about as
+// 1/N in the chordwise count: the plate's discrete noncirculatory potential is that of a plate a
+// fraction of a panel longer (measured |cl| / (h0/b): 2.134, 2.044, 1.991 at 10, 20, 40 panels;
+// Theodorsen 1.904). So the check is on the 1/N extrapolation from 20 and 40 panels, and the
+// error must fall with refinement.
+struct HeaveResponse {
+  double amplitude = 0.0, phase_deg = 0.0;  // |cl| / (h0 / b), phase against the downward h
+};
+
+HeaveResponse MidspanHeave(int chordwise) {
+  const double k = 0.5, h0 = 0.05;
+  const int per_cycle = 40;
+  MotionOptions mo;
+  mo.speed = 1.0;
+  mo.heave_amplitude = h0;
+  mo.heave_omega = 2.0 * k;
+  SimulationOptions so;
+  so.wake.rollup = false;
+  so.time_step = 2.0 * kPi / mo.heave_omega / per_cycle;
+  so.steps = 4 * per_cycle;
+  Simulation sim(WingBuilder(ThinRectangle(40.0, Airfoil::FlatPlate(), chordwise, 12)).Build(),
+                 Motion(mo), so);
+  const std::vector<Strip>& strips = sim.mesh().components[0].strips;
+  int mid = 0;
+  for (int s = 0; s < static_cast<int>(strips.size()); ++s)
+    if (std::abs(strips[s].span_station) < std::abs(strips[mid].span_station)) mid = s;
+  // Least-squares fit of the last two cycles: cl = a sin(wt) + b cos(wt) + c.
+  Eigen::MatrixXd design(2 * per_cycle, 3);
+  Eigen::VectorXd cl(2 * per_cycle);
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    EXPECT_TRUE(r.ok) << r.message;
+    if (i < 2 * per_cycle) continue;
+    const double wt = mo.heave_omega * r.time;
+    design.row(i - 2 * per_cycle) << std::sin(wt), std::cos(wt), 1.0;
+    cl(i - 2 * per_cycle) = sim.SectionLoads()[mid].cl;
+  }
+  const Eigen::Vector3d c = design.colPivHouseholderQr().solve(cl);
+  HeaveResponse out;
+  out.amplitude = std::hypot(c(0), c(1)) / (h0 / 0.5);
+  // The body's heave displacement is +h0 sin(wt) upward (MotionOptions); Theodorsen's h is down.
+  out.phase_deg = std::atan2(c(1), c(0)) / kDeg + 180.0;
+  while (out.phase_deg > 180.0) out.phase_deg -= 360.0;
+  return out;
+}
+
+TEST(ThinSheet, HeavingAspectRatioFortyPlateApproachesTheodorsen) {
+  const double amplitude =
+      TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CLamp_per_h0_over_b");
+  const double phase = TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CL_phase_vs_h_deg");
+  const HeaveResponse coarse = MidspanHeave(20), fine = MidspanHeave(40);
+  const double extrapolated = 2.0 * fine.amplitude - coarse.amplitude;
+  const double extrapolated_phase = 2.0 * fine.phase_deg - coarse.phase_deg;
+  std::printf("heave k 0.5: 20 panels %.4f %.2f deg, 40 panels %.4f %.2f deg, 1/N limit %.4f %.2f deg; "
+              "Theodorsen %.4f %.2f deg\n",
+              coarse.amplitude, coarse.phase_deg, fine.amplitude, fine.phase_deg, extrapolated,
+              extrapolated_phase, amplitude, phase);
+  EXPECT_LT(std::abs(fine.amplitude - amplitude), std::abs(coarse.amplitude - amplitude));
+  EXPECT_NEAR(extrapolated / amplitude, 1.0, 0.03);
+  EXPECT_NEAR(extrapolated_phase, phase, 3.0);
+}
+
+}  // namespace
+}  // namespace upanel
