@@ -3,6 +3,7 @@
 // and RunCase's progress and observer hooks.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "solver/case_io/case_file.h"
@@ -339,6 +340,33 @@ TEST(CaseFile, AirfoilFromASeligFileGivesTheSameWing) {
   EXPECT_EQ(from_file.mesh.PanelCount(), from_naca.mesh.PanelCount());
   EXPECT_EQ(std::get<CaseWing>(from_file.components[0]).airfoil.file,
             (scratch / "n0012.dat").string());
+}
+
+// A thin wing runs through the command as a sheet: its chordwise rows are `sheet` rows of the
+// pressure jump, largest at the leading edge, and its pressure has no leading-edge suction, so the
+// near-field drag is the normal force tilted by alpha, CD = CL tan(alpha) (README), while the
+// Trefftz-plane induced drag is positive and much smaller.
+TEST(Run3D, AThinWingWritesSheetRowsAndItsDragIsTheTiltedNormalForce) {
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const CommandResult r = RunUpanel(
+      {"run", CaseData("coarse_thin_wing.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> chordwise = CsvLines(out / "chordwise.csv");
+  ASSERT_GT(chordwise.size(), 4u);
+  const int surface = Column(chordwise[0], "surface"), cp = Column(chordwise[0], "cp");
+  for (size_t i = 1; i < chordwise.size(); ++i) EXPECT_EQ(Split(chordwise[i]).at(surface), "sheet");
+  EXPECT_GT(Cell(chordwise[1], cp), Cell(chordwise[2], cp));  // LE panel first
+  EXPECT_GT(Cell(chordwise[2], cp), 0.0);
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  const std::string& last = history.back();
+  const double cl = Cell(last, Column(history[0], "CL_wind"));
+  const double cd = Cell(last, Column(history[0], "CD_wind"));
+  const double cdi = Cell(last, Column(history[0], "CDi_trefftz"));
+  EXPECT_GT(cl, 0.2);
+  EXPECT_NEAR(cd / (cl * std::tan(5.0 * 3.14159265358979323846 / 180.0)), 1.0, 0.02);
+  EXPECT_GT(cdi, 0.0);
+  EXPECT_LT(cdi, 0.5 * cd);
 }
 
 }  // namespace
