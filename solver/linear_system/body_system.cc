@@ -12,21 +12,26 @@ BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor)
                  std::vector<BoundaryCondition>(panels.size(), BoundaryCondition::kDirichlet)) {}
 
 BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor,
-                       const std::vector<BoundaryCondition>& conditions)
+                       const std::vector<BoundaryCondition>& conditions,
+                       const std::vector<Vec3>& neumann_points)
     : conditions_(conditions) {
   const int n = static_cast<int>(panels.size());
   if (static_cast<int>(conditions_.size()) != n) {
     throw std::invalid_argument("BodySystem: " + std::to_string(conditions_.size()) +
                                 " boundary conditions for " + std::to_string(n) + " panels");
   }
+  if (!neumann_points.empty() && static_cast<int>(neumann_points.size()) != n) {
+    throw std::invalid_argument("BodySystem: " + std::to_string(neumann_points.size()) +
+                                " collocation points for " + std::to_string(n) + " panels");
+  }
   doublet_.resize(n, n);
   source_.resize(n, n);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    const Vec3& x = panels[i].centroid;
     if (conditions_[i] == BoundaryCondition::kNeumann) {
+      const Vec3& x = neumann_points.empty() ? panels[i].centroid : neumann_points[i];
       // The vortex ring is exact at any distance (no far-field switch needed) and finite at its
-      // own centroid, where it induces a normal velocity only. A sheet has no source of its own,
+      // own plane, where it induces a normal velocity only. A sheet has no source of its own,
       // so a source column j == i is never used with a nonzero strength; it is left zero.
       const Vec3& normal = panels[i].normal;
       for (int j = 0; j < n; ++j) {
@@ -35,6 +40,7 @@ BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor,
       }
       continue;
     }
+    const Vec3& x = panels[i].centroid;
     for (int j = 0; j < n; ++j) {
       const PanelPotentials p = PanelPotentialsAt(panels[j], x, i == j, far_factor);
       doublet_(i, j) = p.doublet;

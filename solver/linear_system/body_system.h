@@ -7,7 +7,8 @@
 //     sum_j D_ij mu_j + sum_j S_ij sigma_j + sum_w D_iw mu_w = 0,
 //   D the doublet and S the source potential influence (kernels' signs), mu_w the wake doublets.
 // - Neumann (a thin doublet sheet, the mixed formulation of VSAERO and PMARC for zero-thickness
-//   surfaces): the normal velocity at the centroid of panel i equals the transpiration v_N,
+//   surfaces): the normal velocity at panel i's collocation point (SheetLattice) equals the
+//   transpiration v_N,
 //     sum_j D_ij mu_j + sum_j S_ij sigma_j + sum_w D_iw mu_w = v_N - n_i . v_onset(x_i),
 //   with D_ij = n_i . (velocity of a unit doublet on panel j: its vortex ring, no core) and S_ij
 //   = n_i . (velocity of a unit source on panel j); a sheet carries no source (sigma = 0).
@@ -41,9 +42,11 @@ class BodySystem {
  public:
   // Every panel Dirichlet.
   BodySystem(const std::vector<Panel>& panels_body, double far_factor);
-  // One condition per panel (conditions.size() == panels_body.size()).
+  // One condition per panel (conditions.size() == panels_body.size()); Neumann rows at the
+  // centroids, or at `neumann_points_body` (one per panel, read on Neumann rows) when given.
   BodySystem(const std::vector<Panel>& panels_body, double far_factor,
-             const std::vector<BoundaryCondition>& conditions);
+             const std::vector<BoundaryCondition>& conditions,
+             const std::vector<Vec3>& neumann_points_body = {});
 
   // Solves for the body doublets given the right-hand side b = -(S sigma + D_w mu_w) and the
   // newest row's influence U (column k: the potential -- or, in a Neumann row, the normal velocity

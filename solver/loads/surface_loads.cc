@@ -9,31 +9,12 @@
 namespace upanel {
 
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
-                           const std::vector<Panel>& panels)
+                           const std::vector<Panel>& panels, const SheetLattice& lattice)
     : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels),
-      sheet_(panels.size(), false) {
+      sheet_(panels.size(), false), lattice_(lattice) {
   for (const Component& c : mesh.components) {
     if (!c.thin) continue;
     for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p) sheet_[p] = true;
-  }
-  // Where a sheet panel's doublet sits: a quarter of its chordwise length aft of the centroid
-  // (see the header), along its strip's chord.
-  shift_.assign(panels.size(), Vec3::Zero());
-  for (const Component& c : mesh.components) {
-    if (!c.thin) continue;
-    for (const Strip& st : c.strips) {
-      const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
-      if (!(chord.norm() > 0.0)) continue;
-      const Vec3 along = chord.normalized();
-      for (int id : st.panels) {
-        double lo = 1e300, hi = -1e300;
-        for (const Vec3& x : panels[id].corners) {
-          lo = std::min(lo, x.dot(along));
-          hi = std::max(hi, x.dot(along));
-        }
-        shift_[id] = 0.25 * (hi - lo) * along;
-      }
-    }
   }
 }
 
@@ -64,7 +45,7 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
       // Newest first; mu before the first step is zero (the body starts from rest). On a sheet,
       // the doublet moved back to the centroid.
       auto at_centroid = [&](const Eigen::VectorXd& m) {
-        return sheet_[i] ? m(i) - shift_[i].dot(gradient_.At(i, m)) : m(i);
+        return sheet_[i] ? m(i) - lattice_.doublet_offset_body(i).dot(gradient_.At(i, m)) : m(i);
       };
       double samples[4] = {at_centroid(mu), 0.0, 0.0, 0.0};
       const int earlier = static_cast<int>(std::min<size_t>(hist.size(), 3));

@@ -32,6 +32,7 @@
 #include "solver/geometry/panel.h"
 #include "solver/kinematics/motion.h"
 #include "solver/loads/coefficients.h"
+#include "solver/geometry/sheet_lattice.h"
 #include "solver/loads/surface_gradient.h"
 
 namespace upanel {
@@ -60,7 +61,8 @@ struct ChordwiseCut {
 
 class SurfaceLoads {
  public:
-  SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body);
+  SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body,
+               const SheetLattice& lattice);
 
   // Surface velocities [body axes, m/s] and Cp for the given solution. mu_history holds the
   // previous one to three steps' doublets (newest last), for dmu/dt. sheet_velocity: per panel,
@@ -89,7 +91,7 @@ class SurfaceLoads {
   const std::vector<Panel>& panels_;
   SurfaceGradient gradient_;
   std::vector<bool> sheet_;  // per panel: on a thin component
-  std::vector<Vec3> shift_;  // per sheet panel: from its centroid to where its doublet sits [m]
+  const SheetLattice& lattice_;  // where a sheet panel's doublet sits
 };
 
 }  // namespace upanel

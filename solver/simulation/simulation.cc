@@ -91,8 +91,13 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       options_(Validated(std::move(options))),
       topology_(mesh_),
       panels_body_(BuildPanels(mesh_, mesh_.nodes_body)),
-      system_(panels_body_, options_.far_field_factor, Conditions(mesh_)),
-      loads_(mesh_, topology_, panels_body_),
+      lattice_(mesh_, panels_body_),
+      system_(panels_body_, options_.far_field_factor, Conditions(mesh_), [this] {
+        std::vector<Vec3> x(panels_body_.size());
+        for (size_t i = 0; i < x.size(); ++i) x[i] = lattice_.collocation_body(static_cast<int>(i));
+        return x;
+      }()),
+      loads_(mesh_, topology_, panels_body_, lattice_),
       wake_(static_cast<int>(mesh_.shedding_lines.size())),
       steady_wake_(static_cast<int>(mesh_.shedding_lines.size())),
       influence_(InfluenceEvaluator::Create([this] {
@@ -315,8 +320,7 @@ StepResult Simulation::Step() {
   sigma_ = Sources(state_);
   Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
   AddSheetOnset(state_, &b);
-  std::vector<Vec3> collocation(n);
-  for (int i = 0; i < n; ++i) collocation[i] = panels_inertial_[i].centroid;
+  const std::vector<Vec3> collocation = CollocationPoints(true);
   AddFrozenWake(collocation, &b);
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
   const std::vector<Panel> newest = wake_.NewestPanels();
@@ -337,12 +341,13 @@ StepResult Simulation::Step() {
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < m; ++k) {
       if (!has_prev[k]) {
-        u(i, k) = RowInfluence(newest[k], i, panels_inertial_[i]);
+        u(i, k) = RowInfluence(newest[k], i, collocation[i], panels_inertial_[i].normal);
         continue;
       }
       double unit = 0.0, known = 0.0;
       for (int q = 0; q <= pieces; ++q) {
-        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, panels_inertial_[i]);
+        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, collocation[i],
+                                      panels_inertial_[i].normal);
         const double f = static_cast<double>(q) / pieces;
         unit += (1.0 - f) * d;
         known += f * prev[k] * d;
@@ -443,9 +448,11 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   }
   const int m = static_cast<int>(trailing.size());
   Eigen::MatrixXd u(n, m);
+  const std::vector<Vec3> collocation = CollocationPoints(false);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < m; ++k) u(i, k) = RowInfluence(trailing[k], i, panels_body_[i]);
+    for (int k = 0; k < m; ++k)
+      u(i, k) = RowInfluence(trailing[k], i, collocation[i], panels_body_[i].normal);
   }
   Eigen::VectorXd b = -(system_.source_matrix() * sigma);
   AddSheetOnset(state, &b);
@@ -496,7 +503,7 @@ void Simulation::AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) con
   for (int i : neumann_) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    (*b)(i) += vn - p.normal.dot(state.OnsetVelocity(p.centroid));
+    (*b)(i) += vn - p.normal.dot(state.OnsetVelocity(lattice_.collocation_body(i)));
   }
 }
 
@@ -536,12 +543,25 @@ void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::Vect
     (*b)(neumann_[r]) -= panels_inertial_[neumann_[r]].normal.dot(v[r]);
 }
 
-double Simulation::RowInfluence(const Panel& wake_panel, int row, const Panel& collocation) const {
+std::vector<Vec3> Simulation::CollocationPoints(bool inertial) const {
+  std::vector<Vec3> x(mesh_.PanelCount());
+  for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    if (!system_.Neumann(i)) {
+      x[i] = (inertial ? panels_inertial_ : panels_body_)[i].centroid;
+    } else {
+      x[i] = inertial ? state_.ToInertial(lattice_.collocation_body(i)) : lattice_.collocation_body(i);
+    }
+  }
+  return x;
+}
+
+double Simulation::RowInfluence(const Panel& wake_panel, int row, const Vec3& x,
+                                const Vec3& normal) const {
   // A Neumann row sees the normal velocity of the wake panel's vortex ring without a core, as it
   // sees the body's rings: the newest row's first segment lies on the sheet's trailing edge and
   // must cancel the edge panel's own segment there exactly.
-  if (system_.Neumann(row)) return collocation.normal.dot(DoubletVelocity(wake_panel, collocation.centroid));
-  return DoubletPotential(wake_panel, collocation.centroid, options_.far_field_factor);
+  if (system_.Neumann(row)) return normal.dot(DoubletVelocity(wake_panel, x));
+  return DoubletPotential(wake_panel, x, options_.far_field_factor);
 }
 
 std::vector<Vec3> Simulation::SheetVelocities() const {

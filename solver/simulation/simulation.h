@@ -39,6 +39,7 @@
 #include "solver/geometry/mesh.h"
 #include "solver/geometry/mesh_topology.h"
 #include "solver/geometry/panel.h"
+#include "solver/geometry/sheet_lattice.h"
 #include "solver/influence/influence_evaluator.h"
 #include "solver/kinematics/motion.h"
 #include "solver/linear_system/body_system.h"
@@ -176,8 +177,12 @@ class Simulation {
   // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
   // Neumann rows (collocation points inertial).
   void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
-  // Row `row`'s influence of a unit doublet on a wake panel (potential or normal velocity).
-  double RowInfluence(const Panel& wake_panel, int row, const Panel& collocation) const;
+  // Row `row`'s influence of a unit doublet on a wake panel (potential or normal velocity) with
+  // the body in the frame of `panels` (its collocation point placed by `to_frame`).
+  double RowInfluence(const Panel& wake_panel, int row, const Vec3& collocation,
+                      const Vec3& normal) const;
+  // Each row's collocation point in the frame of `panels` (panels_body_ or panels_inertial_).
+  std::vector<Vec3> CollocationPoints(bool inertial) const;
   // Per panel (filled on sheets only, empty without sheets): the mean velocity of the two sides
   // at the centroid, relative to the body [m/s, body axes], for the sheet's pressure jump.
   std::vector<Vec3> SheetVelocities() const;
@@ -190,6 +195,7 @@ class Simulation {
   SimulationOptions options_;
   MeshTopology topology_;
   std::vector<Panel> panels_body_;
+  SheetLattice lattice_;  // where the sheets' Neumann rows are applied
   BodySystem system_;
   SurfaceLoads loads_;
   Wake wake_;

@@ -66,28 +66,28 @@ double NormalForceSlope(const Mesh& mesh, double alpha) {
   return Steady(mesh, alpha).total.force_body.z() / std::sin(alpha);
 }
 
-// Flat rectangular plates: 8 cosine chordwise panels, 32 cosine spanwise per half. The spanwise
+// Flat rectangular plates: 12 cosine chordwise panels, 40 cosine spanwise per half. The spanwise
 // convergence is about 1/N (AR 6: 4.331, 4.272, 4.242 at 10, 20, 40 per half), from above.
 TEST(ThinSheet, FlatRectangularPlatesMatchTuckWithinOnePointFivePercent) {
   for (double ar : {4.0, 6.0, 8.0}) {
     const double tuck = TableValue("rect_wing_lift_slope.csv", "AR", ar, "CLa_Tuck_rect");
     const double cla =
-        NormalForceSlope(WingBuilder(ThinRectangle(ar, Airfoil::FlatPlate(), 8, 32)).Build(), 2 * kDeg);
+        NormalForceSlope(WingBuilder(ThinRectangle(ar, Airfoil::FlatPlate(), 12, 40)).Build(), 2 * kDeg);
     std::printf("AR %g: CL_alpha %.4f, Tuck %.4f (%+.2f %%)\n", ar, cla, tuck, 100 * (cla / tuck - 1));
     EXPECT_NEAR(cla / tuck, 1.0, 0.015) << "AR " << ar;
   }
 }
 
-// On a sheet the chordwise count hardly matters: the discrete vortices on the panel edges with
-// centroid collocation give the exact 2-D lift for any count, and the gradient's chordwise sum is
-// the trailing-edge doublet. 4, 8 and 16 panels agree within 0.5 %.
-TEST(ThinSheet, LiftSlopeIsConvergedInChordwiseCountFromFourPanels) {
+// On a sheet the steady lift hardly depends on the chordwise count: the gradient's chordwise sum
+// is the trailing-edge doublet, and the lattice's tangency points (SheetLattice) move the 2-D lift
+// of a cosine-spaced plate by +0.5 % at 8 panels. 8 and 12 panels are within 0.5 % of 24.
+TEST(ThinSheet, LiftSlopeIsConvergedInChordwiseCountFromEightPanels) {
   const double fine =
-      NormalForceSlope(WingBuilder(ThinRectangle(6.0, Airfoil::FlatPlate(), 16, 16)).Build(), 2 * kDeg);
-  for (int nc : {4, 8}) {
+      NormalForceSlope(WingBuilder(ThinRectangle(6.0, Airfoil::FlatPlate(), 24, 16)).Build(), 2 * kDeg);
+  for (int nc : {8, 12}) {
     const double cla =
         NormalForceSlope(WingBuilder(ThinRectangle(6.0, Airfoil::FlatPlate(), nc, 16)).Build(), 2 * kDeg);
-    std::printf("AR 6, %d chordwise: %.4f (16: %.4f)\n", nc, cla, fine);
+    std::printf("AR 6, %d chordwise: %.4f (24: %.4f)\n", nc, cla, fine);
     EXPECT_NEAR(cla / fine, 1.0, 0.005) << nc << " chordwise panels";
   }
 }
@@ -166,11 +166,10 @@ TEST(ThinSheet, ThinWingBesideAThickBodyMatchesAOnePercentThickWing) {
 }
 
 // Heave of a thin AR 40 plate at k = 0.5, h0/c = 0.05, frozen wake, 40 steps per cycle; midspan
-// section lift against Theodorsen. On a sheet the unsteady (added-mass) lift converges about as
-// 1/N in the chordwise count: the plate's discrete noncirculatory potential is that of a plate a
-// fraction of a panel longer (measured |cl| / (h0/b): 2.134, 2.044, 1.991 at 10, 20, 40 panels;
-// Theodorsen 1.904). So the check is on the 1/N extrapolation from 20 and 40 panels, and the
-// error must fall with refinement.
+// section lift against Theodorsen, on 20 chordwise panels (12 cosine spanwise per half), and
+// closer than on 10. With tangency at the panel midpoints the added mass was that of a longer
+// plate (|cl| / (h0/b) 2.134, 2.044, 1.991 on 10, 20, 40 panels); with SheetLattice's points
+// 1.985, 1.940, 1.930 (Theodorsen 1.904; at k 2 on 20 panels 13.60 against 13.54).
 struct HeaveResponse {
   double amplitude = 0.0, phase_deg = 0.0;  // |cl| / (h0 / b), phase against the downward h
 };
@@ -216,16 +215,12 @@ TEST(ThinSheet, HeavingAspectRatioFortyPlateApproachesTheodorsen) {
   const double amplitude =
       TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CLamp_per_h0_over_b");
   const double phase = TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CL_phase_vs_h_deg");
-  const HeaveResponse coarse = MidspanHeave(20), fine = MidspanHeave(40);
-  const double extrapolated = 2.0 * fine.amplitude - coarse.amplitude;
-  const double extrapolated_phase = 2.0 * fine.phase_deg - coarse.phase_deg;
-  std::printf("heave k 0.5: 20 panels %.4f %.2f deg, 40 panels %.4f %.2f deg, 1/N limit %.4f %.2f deg; "
-              "Theodorsen %.4f %.2f deg\n",
-              coarse.amplitude, coarse.phase_deg, fine.amplitude, fine.phase_deg, extrapolated,
-              extrapolated_phase, amplitude, phase);
+  const HeaveResponse coarse = MidspanHeave(10), fine = MidspanHeave(20);
+  std::printf("heave k 0.5: 10 panels %.4f %.2f deg, 20 panels %.4f %.2f deg; Theodorsen %.4f %.2f deg\n",
+              coarse.amplitude, coarse.phase_deg, fine.amplitude, fine.phase_deg, amplitude, phase);
+  EXPECT_NEAR(fine.amplitude / amplitude, 1.0, 0.03);
+  EXPECT_NEAR(fine.phase_deg, phase, 3.0);
   EXPECT_LT(std::abs(fine.amplitude - amplitude), std::abs(coarse.amplitude - amplitude));
-  EXPECT_NEAR(extrapolated / amplitude, 1.0, 0.03);
-  EXPECT_NEAR(extrapolated_phase, phase, 3.0);
 }
 
 }  // namespace
