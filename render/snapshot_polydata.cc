@@ -117,18 +117,22 @@ vtkSmartPointer<vtkPolyData> BodySurfacePolyData(const SimulationSnapshot& s, in
   scalar(array_names::kSigma, s.sigma);
   vector(array_names::kVelocity, s.velocity_inertial);
   vector(array_names::kNormal, s.normal_inertial);
-  vtkNew<vtkIntArray> comp, ids;
+  vtkNew<vtkIntArray> comp, ids, sheet;
   comp->SetName(array_names::kComponent);
   ids->SetName(array_names::kPanel);
+  sheet->SetName(array_names::kSheet);
   comp->SetNumberOfTuples(cells);
   ids->SetNumberOfTuples(cells);
+  sheet->SetNumberOfTuples(cells);
   for (vtkIdType c = 0; c < cells; ++c) {
     const int i = kept[c];
     comp->SetValue(c, i < static_cast<int>(s.panel_component.size()) ? s.panel_component[i] : 0);
     ids->SetValue(c, i);
+    sheet->SetValue(c, i < static_cast<int>(s.panel_sheet.size()) ? s.panel_sheet[i] : 0);
   }
   data->GetCellData()->AddArray(comp);
   data->GetCellData()->AddArray(ids);
+  data->GetCellData()->AddArray(sheet);
   if (data->GetCellData()->HasArray(array_names::kCp))
     data->GetCellData()->SetActiveScalars(array_names::kCp);
   AddTime(s, data);
@@ -269,6 +273,9 @@ bool SnapshotFromPolyData(vtkPolyData* surface, vtkPolyData* wake, SimulationSna
       for (double c : component) s->panel_component.push_back(static_cast<int>(c));
     else
       s->panel_component.assign(s->body_panels.size(), 0);
+    std::vector<double> sheet;
+    if (ReadScalars(surface, array_names::kSheet, &sheet))
+      for (double v : sheet) s->panel_sheet.push_back(static_cast<int>(v));
     vtkFieldData* field = surface->GetFieldData();
     if (vtkDataArray* t = field->GetArray(array_names::kTime); t && t->GetNumberOfTuples() > 0)
       s->time = t->GetTuple1(0);

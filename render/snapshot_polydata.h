@@ -32,6 +32,7 @@ inline constexpr const char* kVelocity = "velocity_m_s";
 inline constexpr const char* kNormal = "normal";
 inline constexpr const char* kComponent = "component";
 inline constexpr const char* kPanel = "panel";
+inline constexpr const char* kSheet = "sheet";  // 1 on a thin sheet: its Cp is the jump dCp
 inline constexpr const char* kAge = "age_s";
 inline constexpr const char* kCirculation = "circulation_m2_s";
 inline constexpr const char* kTime = "TimeValue";

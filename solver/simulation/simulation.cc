@@ -683,6 +683,8 @@ SimulationSnapshot Simulation::Snapshot() const {
   s.body_nodes_inertial = nodes_inertial_;
   s.body_panels = mesh_.panels;
   s.panel_component.assign(mesh_.PanelCount(), 0);
+  s.panel_sheet.assign(mesh_.PanelCount(), 0);
+  for (int i : neumann_) s.panel_sheet[i] = 1;
   for (int c = 0; c < static_cast<int>(mesh_.components.size()); ++c) {
     const Component& comp = mesh_.components[c];
     for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) s.panel_component[p] = c;

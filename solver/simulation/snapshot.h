@@ -23,6 +23,7 @@ struct SimulationSnapshot {
   std::vector<Vec3> body_nodes_inertial;
   std::vector<std::array<int, 4>> body_panels;
   std::vector<int> panel_component;
+  std::vector<int> panel_sheet;                      // 1 on a thin sheet, whose cp is dCp
   std::vector<double> mu, sigma, cp;                 // mu, sigma [m^2/s, m/s]
   std::vector<Vec3> velocity_inertial;               // surface velocity relative to the body,
                                                      // expressed in inertial axes [m/s]

@@ -194,6 +194,35 @@ TEST(VtkSeries, MeshTrianglesStayTrianglesAndQuadsStayQuads) {
   EXPECT_EQ(three + four, static_cast<int>(s.body_panels.size()));
 }
 
+// A thin sheet beside a thick wing: the `sheet` cell array marks the panels whose Cp is the jump
+// dCp (ParaView users threshold on it), and it survives the round trip through the file.
+TEST(VtkSeries, SheetPanelsAreMarked) {
+  WingPlanform p;
+  p.name = "sheet";
+  p.span = 1.6;
+  p.root_leading_edge_body = Vec3(3.0, 0.0, 0.0);
+  p.airfoil = Airfoil::FlatPlate();
+  p.thin = true;
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 4;
+  o.spanwise_intervals = {2};
+  Mesh mesh = testing::CoarseWing(4, 2);
+  const int thick_panels = mesh.PanelCount();
+  mesh.Append(WingBuilder(o).Build());
+  SnapshotRecorder recorder;
+  RunWing(mesh, 1, {&recorder});
+  const SimulationSnapshot& s = recorder.snapshots.back();
+  vtkSmartPointer<vtkPolyData> surface = BodySurfacePolyData(s);
+  const std::vector<double> sheet = CellScalars(surface, "sheet");
+  ASSERT_EQ(sheet.size(), s.body_panels.size());
+  for (size_t i = 0; i < sheet.size(); ++i)
+    EXPECT_EQ(sheet[i], static_cast<int>(i) >= thick_panels ? 1.0 : 0.0) << "panel " << i;
+  SimulationSnapshot back;
+  std::string error;
+  ASSERT_TRUE(SnapshotFromPolyData(surface, nullptr, &back, &error)) << error;
+  EXPECT_EQ(back.panel_sheet, s.panel_sheet);
+}
+
 TEST(VtkSeries, LeavesNoTemporaryFilesBehind) {
   const fs::path dir = FreshDirectory("vtk_atomic");
   VtkExportOptions o;
