@@ -72,6 +72,26 @@ if(TARGET upanel)
     FIT pitch-damping --cycles-skip 1 COARSE_FIT
     REFERENCES reference_experiment_CL.csv reference_experiment_Cm.csv)
 
+  # Not a case but a study: the chordwise convergence of thick and thin wings (issue 7), a
+  # program of its own until `upanel sweep` can run it (issue 13).
+  if(TARGET upanel::render)
+    set(dir chordwise_convergence)
+    add_executable(upanel-gallery-chordwise ${dir}/chordwise_convergence.cc)
+    target_link_libraries(upanel-gallery-chordwise PRIVATE upanel::solver upanel::render
+      upanel_build_options)
+    add_custom_target(gallery_${dir}
+      COMMAND upanel-gallery-chordwise ${UPANEL_GALLERY_OUT}/${dir}
+      DEPENDS upanel-gallery-chordwise
+      COMMENT "gallery: ${dir}"
+      VERBATIM)
+    list(APPEND UPANEL_GALLERY_DIRS ${dir})
+    if(UPANEL_BUILD_TESTS)
+      add_test(NAME gallery.${dir}.coarse
+        COMMAND upanel-gallery-chordwise ${PROJECT_BINARY_DIR}/gallery_coarse/${dir} --coarse)
+      set_tests_properties(gallery.${dir}.coarse PROPERTIES LABELS gallery TIMEOUT 300)
+    endif()
+  endif()
+
   # The main job's last step: one index page of every gallery figure with its caption.
   set(index_dirs)
   set(case_targets)
