@@ -7,7 +7,9 @@
 //   2. Shed: every shedding line gets a new wake node row at its current (inertial) position;
 //      the newest panel row spans from there to the row convected last step (one step's travel).
 //   3. Right-hand side: sigma = n.v_onset - v_N (Eq. 14 with transpiration, Eq. 11b) and the
-//      frozen wake's doublet potential at every collocation point (Eq. 16). The newest row's
+//      frozen wake's doublet potential at every collocation point (Eq. 16); on the Neumann rows
+//      of thin sheets (body_system.h) the onset's and the frozen wake's normal velocity at the
+//      sheet's tangency points (SheetLattice) instead. The newest row's
 //      doublet varies linearly from mu_upper - mu_lower at the edge (unknown) to last step's value
 //      at its far end (known), as in the 2-D mode: the vorticity shed during the step is spread
 //      over the stretch the edge travelled, not lumped. It is integrated as sub-rows of constant
@@ -20,7 +22,8 @@
 //      closed doublet rings, so Kelvin holds by construction (CheckCirculation checks the field).
 //      The newest row's far end then moves to `wake.newest_row_fraction` of its length (0.5:
 //      the shed vorticity of the step sits at the middle of the stretch it was shed over).
-//   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments.
+//   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments; on a sheet
+//      the pressure jump dCp from the mean velocity of its sides (SurfaceLoads).
 //   6. Observers get a snapshot.
 //   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
 //      body and the whole wake (rollup) or by the freestream only (frozen wake); truncation.
@@ -177,8 +180,9 @@ class Simulation {
   // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
   // Neumann rows (collocation points inertial).
   void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
-  // Row `row`'s influence of a unit doublet on a wake panel (potential or normal velocity) with
-  // the body in the frame of `panels` (its collocation point placed by `to_frame`).
+  // Row `row`'s influence of a unit doublet on a wake panel: its potential at the row's
+  // collocation point x (Dirichlet) or its velocity along the row's normal there (Neumann).
+  // x, normal and the wake panel in one frame.
   double RowInfluence(const Panel& wake_panel, int row, const Vec3& collocation,
                       const Vec3& normal) const;
   // Each row's collocation point in the frame of `panels` (panels_body_ or panels_inertial_).
