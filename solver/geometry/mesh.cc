@@ -38,6 +38,15 @@ void Mesh::Append(const Mesh& other) {
   }
 }
 
+std::vector<bool> Mesh::SheetPanels() const {
+  std::vector<bool> out(panels.size(), false);
+  for (const Component& c : components) {
+    if (!c.thin) continue;
+    for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p) out[p] = true;
+  }
+  return out;
+}
+
 int Mesh::ComponentOf(int panel) const {
   for (int c = 0; c < static_cast<int>(components.size()); ++c) {
     const Component& comp = components[c];

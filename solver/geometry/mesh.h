@@ -70,6 +70,8 @@ class Mesh {
   void Append(const Mesh& other);
   // Index of the component that owns `panel`.
   int ComponentOf(int panel) const;
+  // Per panel: whether it belongs to a thin component (a doublet sheet).
+  std::vector<bool> SheetPanels() const;
   // Rigidly moves all nodes: x' = rotation * (x - pivot) + pivot + translation.
   void Transform(const Mat3& rotation, const Vec3& pivot, const Vec3& translation);
 };

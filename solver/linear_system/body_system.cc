@@ -59,19 +59,18 @@ Eigen::VectorXd BodySystem::Solve(const Eigen::VectorXd& b, const Eigen::MatrixX
     Eigen::MatrixXd small = Eigen::MatrixXd::Identity(m, m);
     Eigen::VectorXd ty(m);
     for (int k = 0; k < m; ++k) {
-      small.row(k) += z.row(kutta[k].upper);
-      ty(k) = y(kutta[k].upper);
       if (kutta[k].lower >= 0) {
-        small.row(k) -= z.row(kutta[k].lower);
-        ty(k) -= y(kutta[k].lower);
+        small.row(k) += z.row(kutta[k].upper) - z.row(kutta[k].lower);
+      } else {
+        small.row(k) += z.row(kutta[k].upper);
       }
+      ty(k) = kutta[k].Doublet(y);
     }
     y -= z * small.partialPivLu().solve(ty);
   }
   // Residual of the full system, as a check on the update.
   Eigen::VectorXd r = doublet_ * y - b;
-  for (int k = 0; k < m; ++k)
-    r += u.col(k) * (y(kutta[k].upper) - (kutta[k].lower >= 0 ? y(kutta[k].lower) : 0.0));
+  for (int k = 0; k < m; ++k) r += u.col(k) * kutta[k].Doublet(y);
   const double bn = b.norm();
   last_residual_ = bn > 0.0 ? r.norm() / bn : r.norm();
   return y;

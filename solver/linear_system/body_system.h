@@ -34,6 +34,8 @@ namespace upanel {
 
 struct KuttaPair {
   int upper = 0, lower = 0;  // lower -1: a sheet edge, whose newest wake doublet is mu[upper]
+  // The edge's Kutta doublet: mu[upper] - mu[lower], or mu[upper] on a sheet edge.
+  double Doublet(const Eigen::VectorXd& mu) const { return mu(upper) - (lower >= 0 ? mu(lower) : 0.0); }
 };
 
 enum class BoundaryCondition { kDirichlet, kNeumann };

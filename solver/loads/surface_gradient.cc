@@ -65,11 +65,7 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
   quadratic_.assign(n, false);
   self_.assign(n, Vec2::Zero());
   const std::vector<MeshEdge>& edges = topology.edges();
-  std::vector<bool> sheet(n, false);
-  for (const Component& c : mesh.components) {
-    if (!c.thin) continue;
-    for (int q = c.first_panel; q < c.first_panel + c.panel_count; ++q) sheet[q] = true;
-  }
+  const std::vector<bool> sheet = mesh.SheetPanels();
   // Node pairs of the shedding edges, either order.
   std::vector<std::pair<int, int>> shed_pairs;
   for (const SheddingLine& line : mesh.shedding_lines) {
@@ -141,9 +137,10 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
       return std::make_pair(a, w);
     };
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows(2, 0);
-    if (sheet[i]) {
-      // A sheet: Green-Gauss over every edge. Shared edges as below; a shedding edge has
-      // mu_e = mu_i (the wake continues the edge panel's doublet); a free edge has mu_e = 0.
+    // Green-Gauss over the shared edges: grad mu = (1/A) sum_e L_e n_e mu_e, mu_e linear between
+    // the two centroids along the unfolded line, measured relative to mu_i (the outward edge
+    // normals of a closed polygon sum to zero).
+    auto green_gauss_shared_edges = [&] {
       ids.resize(first_ring);
       off.resize(first_ring);
       rows.resize(2, static_cast<Eigen::Index>(ring1.size()));
@@ -157,6 +154,11 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
         const Vec3 c = -fi.inward * (edge.norm() * di / (di + dj) / p.area);
         rows.col(static_cast<Eigen::Index>(k)) = Vec2(c.dot(p.l), c.dot(p.m));
       }
+    };
+    if (sheet[i]) {
+      // A sheet: Green-Gauss over every edge. Shared edges as above; a shedding edge has
+      // mu_e = mu_i (the wake continues the edge panel's doublet); a free edge has mu_e = 0.
+      green_gauss_shared_edges();
       for (int c = 0; c < 4; ++c) {
         const int a = corners[c], b = corners[(c + 1) % 4];
         if (a == b) continue;
@@ -178,22 +180,7 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
       continue;
     }
     if (!boundary && !ring1.empty()) {
-      // Green-Gauss: grad mu = (1/A) sum_e L_e n_e mu_e over the panel's edges, mu_e linear
-      // between the two centroids along the unfolded line, measured relative to mu_i (the
-      // outward edge normals of a closed polygon sum to zero).
-      ids.resize(first_ring);
-      off.resize(first_ring);
-      rows.resize(2, static_cast<Eigen::Index>(ring1.size()));
-      for (size_t k = 0; k < ring1.size(); ++k) {
-        const EdgeFrame fi = frame(i, ring1_edges[k]), fj = frame(ring1[k], ring1_edges[k]);
-        const MeshEdge& e = edges[ring1_edges[k]];
-        Vec3 edge = mesh.nodes_body[e.b] - mesh.nodes_body[e.a];
-        edge -= edge.dot(p.normal) * p.normal;
-        const double di = (p.centroid - fi.origin).dot(fi.inward);
-        const double dj = (panels[ring1[k]].centroid - fj.origin).dot(fj.inward);
-        const Vec3 c = -fi.inward * (edge.norm() * di / (di + dj) / p.area);
-        rows.col(static_cast<Eigen::Index>(k)) = Vec2(c.dot(p.l), c.dot(p.m));
-      }
+      green_gauss_shared_edges();
     } else if (off.size() >= 6) {
       const auto [a, w] = design_of(off.size(), 5);
       rows = GradientRows(a, w, true);

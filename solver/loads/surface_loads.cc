@@ -11,12 +11,7 @@ namespace upanel {
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
                            const std::vector<Panel>& panels, const SheetLattice& lattice)
     : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels),
-      sheet_(panels.size(), false), lattice_(lattice) {
-  for (const Component& c : mesh.components) {
-    if (!c.thin) continue;
-    for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p) sheet_[p] = true;
-  }
-}
+      sheet_(mesh.SheetPanels()), lattice_(lattice) {}
 
 Vec3 SurfaceLoads::PanelForce(int i, const std::vector<double>& cp) const {
   const Panel& p = panels_[i];
@@ -47,7 +42,8 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
       auto at_centroid = [&](const Eigen::VectorXd& m) {
         return sheet_[i] ? m(i) - lattice_.doublet_offset_body(i).dot(gradient_.At(i, m)) : m(i);
       };
-      double samples[4] = {at_centroid(mu), 0.0, 0.0, 0.0};
+      double samples[4] = {sheet_[i] ? mu(i) - lattice_.doublet_offset_body(i).dot(grad) : mu(i),
+                           0.0, 0.0, 0.0};
       const int earlier = static_cast<int>(std::min<size_t>(hist.size(), 3));
       for (int k = 0; k < earlier; ++k) samples[k + 1] = at_centroid(hist[hist.size() - 1 - k]);
       dmu = BackwardDerivative(samples, std::max(earlier, 1), 3, dt);

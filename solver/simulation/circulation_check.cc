@@ -115,8 +115,7 @@ CirculationCheck CheckCirculation(const Simulation& sim, const CirculationCheckO
       EdgeCirculation e;
       e.line = l;
       e.edge = k;
-      e.bound = mu(line.upper_panels[k]) -
-                (line.lower_panels[k] >= 0 ? mu(line.lower_panels[k]) : 0.0);
+      e.bound = KuttaPair{line.upper_panels[k], line.lower_panels[k]}.Doublet(mu);
       const Strip* strip = StripOf(mesh, line.upper_panels[k]);
       const Vec3 a = mesh.nodes_body[line.nodes[k]], b = mesh.nodes_body[line.nodes[k + 1]];
       const Vec3 along = (b - a).normalized();

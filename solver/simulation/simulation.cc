@@ -30,12 +30,9 @@ Mesh Validated(Mesh mesh) {
 
 // Dirichlet rows for thick components, Neumann rows for thin sheets (mesh.h, body_system.h).
 std::vector<BoundaryCondition> Conditions(const Mesh& mesh) {
-  std::vector<BoundaryCondition> out(mesh.panels.size(), BoundaryCondition::kDirichlet);
-  for (const Component& c : mesh.components) {
-    if (!c.thin) continue;
-    for (int p = c.first_panel; p < c.first_panel + c.panel_count; ++p)
-      out[p] = BoundaryCondition::kNeumann;
-  }
+  std::vector<BoundaryCondition> out;
+  for (bool sheet : mesh.SheetPanels())
+    out.push_back(sheet ? BoundaryCondition::kNeumann : BoundaryCondition::kDirichlet);
   return out;
 }
 
@@ -115,8 +112,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       kutta_.push_back({line.upper_panels[k], line.lower_panels[k]});
     }
   }
-  for (int i = 0; i < mesh_.PanelCount(); ++i)
-    if (system_.Neumann(i)) neumann_.push_back(i);
+  for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
   ResolveDefaults();
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
@@ -266,10 +262,7 @@ std::vector<std::vector<double>> Simulation::KuttaDoublets(const Eigen::VectorXd
   size_t offset = 0;
   for (const SheddingLine& line : mesh_.shedding_lines) {
     std::vector<double> w(line.upper_panels.size());
-    for (size_t k = 0; k < w.size(); ++k, ++offset) {
-      const KuttaPair& pair = kutta_[offset];
-      w[k] = mu(pair.upper) - (pair.lower >= 0 ? mu(pair.lower) : 0.0);
-    }
+    for (size_t k = 0; k < w.size(); ++k, ++offset) w[k] = kutta_[offset].Doublet(mu);
     out.push_back(std::move(w));
   }
   return out;
@@ -380,16 +373,24 @@ StepResult Simulation::Step() {
     return r;
   }
 
-  // 5. Loads.
+  // 5. Loads. The field of this solution is evaluated once, at the sheets' centroids (their
+  // pressure jump) and, with rollup, at the wake nodes (step 7): nothing moves in between.
   mu_ = mu;
+  std::vector<Vec3> nodes = wake_.Nodes();
+  std::vector<Vec3> targets = SheetPoints();
+  const size_t sheet_points = targets.size();
+  if (options_.wake.rollup) targets.insert(targets.end(), nodes.begin(), nodes.end());
+  const auto t_field = Clock::now();
+  const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
+  const double field_seconds = Seconds(t_field, Clock::now());
   loads_.Compute(state_, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
-                 SheetVelocities(), &velocity_, &cp_);
+                 SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_);
   mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
   IntegrateLoads(&r);
   r.wake_panels = wake_.PanelCount();
   auto t3 = Clock::now();
-  r.timings.loads = Seconds(t2, t3);
+  r.timings.loads = Seconds(t2, t3) - field_seconds;
 
   // 6. Observers.
   if (!observers_.empty()) {
@@ -398,10 +399,9 @@ StepResult Simulation::Step() {
   }
 
   // 7. Convect.
-  std::vector<Vec3> nodes = wake_.Nodes();
   std::vector<Vec3> vel;
   if (options_.wake.rollup) {
-    vel = InducedVelocity(nodes);
+    vel.assign(field.begin() + static_cast<std::ptrdiff_t>(sheet_points), field.end());
   } else {
     vel.assign(nodes.size(), motion_.options().freestream_inertial);
   }
@@ -422,7 +422,7 @@ StepResult Simulation::Step() {
   wake_.SetNodes(nodes);
   wake_.Age(dt);
   wake_.Truncate(options_.wake.max_rows);
-  r.timings.rollup = Seconds(t3, Clock::now());
+  r.timings.rollup = Seconds(t3, Clock::now()) + field_seconds;
   return r;
 }
 
@@ -481,8 +481,10 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
     steady_wake_.SetSheets(std::move(sheets), EdgesPerLine());
     steady_ = true;
   }
+  const std::vector<Vec3> at_sheets =
+      neumann_.empty() ? std::vector<Vec3>() : InducedVelocity(SheetPoints());
   loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
-                 SheetVelocities(), &velocity_, &cp_);
+                 SheetVelocities(at_sheets), &velocity_, &cp_);
   IntegrateLoads(&r);
   return r;
 }
@@ -510,16 +512,7 @@ void Simulation::AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) con
 void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const {
   // Dirichlet rows: the frozen rows' doublet potential.
   std::vector<Vec3> inside;
-  std::vector<int> rows;
-  if (neumann_.empty()) {
-    inside = collocation;
-  } else {
-    for (int i = 0; i < mesh_.PanelCount(); ++i) {
-      if (system_.Neumann(i)) continue;
-      rows.push_back(i);
-      inside.push_back(collocation[i]);
-    }
-  }
+  for (int i : dirichlet_) inside.push_back(collocation[i]);
   if (!inside.empty()) {
     std::vector<Panel> frozen;
     std::vector<double> frozen_mu;
@@ -527,7 +520,7 @@ void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::Vect
     PotentialSources frozen_wake;
     frozen_wake.doublet_panels = {frozen, frozen_mu};
     const std::vector<double> phi = influence_->Potential(frozen_wake, inside);
-    for (size_t r = 0; r < phi.size(); ++r) (*b)(rows.empty() ? r : rows[r]) -= phi[r];
+    for (size_t r = 0; r < phi.size(); ++r) (*b)(dirichlet_[r]) -= phi[r];
   }
   // Neumann rows: the frozen rows' normal velocity. The frozen rows start a row behind the edge,
   // so the cores (which the body rings do not have) only regularise wake passing close by.
@@ -564,16 +557,19 @@ double Simulation::RowInfluence(const Panel& wake_panel, int row, const Vec3& x,
   return DoubletPotential(wake_panel, x, options_.far_field_factor);
 }
 
-std::vector<Vec3> Simulation::SheetVelocities() const {
+std::vector<Vec3> Simulation::SheetPoints() const {
+  std::vector<Vec3> x;
+  for (int i : neumann_) x.push_back(panels_inertial_[i].centroid);
+  return x;
+}
+
+std::vector<Vec3> Simulation::SheetVelocities(std::span<const Vec3> v) const {
   // The mean of the two sides' velocities at a sheet centroid: what the whole field (freestream,
   // body, wake) induces there, relative to the body. A flat panel's own ring adds a normal
   // velocity only, so the tangential part is that of everything else.
   std::vector<Vec3> out;
   if (neumann_.empty()) return out;
   out.assign(mesh_.PanelCount(), Vec3::Zero());
-  std::vector<Vec3> x;
-  for (int i : neumann_) x.push_back(panels_inertial_[i].centroid);
-  const std::vector<Vec3> v = InducedVelocity(x);
   const Mat3 to_body = state_.body_to_inertial.transpose();
   const Vec3& freestream = motion_.options().freestream_inertial;
   for (size_t r = 0; r < neumann_.size(); ++r) {

@@ -36,6 +36,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -187,9 +188,12 @@ class Simulation {
                       const Vec3& normal) const;
   // Each row's collocation point in the frame of `panels` (panels_body_ or panels_inertial_).
   std::vector<Vec3> CollocationPoints(bool inertial) const;
+  // The sheets' centroids [inertial], in neumann_ order.
+  std::vector<Vec3> SheetPoints() const;
   // Per panel (filled on sheets only, empty without sheets): the mean velocity of the two sides
-  // at the centroid, relative to the body [m/s, body axes], for the sheet's pressure jump.
-  std::vector<Vec3> SheetVelocities() const;
+  // at the centroid, relative to the body [m/s, body axes], for the sheet's pressure jump, from
+  // the field's velocity at SheetPoints() (InducedVelocity: inertial, with the freestream).
+  std::vector<Vec3> SheetVelocities(std::span<const Vec3> field_at_sheet_points) const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
   void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_
   std::vector<int> EdgesPerLine() const;
@@ -207,7 +211,7 @@ class Simulation {
   Wake steady_wake_;
   bool steady_ = false;
   std::vector<KuttaPair> kutta_;
-  std::vector<int> neumann_;  // the panels of thin sheets, in order
+  std::vector<int> neumann_, dirichlet_;  // the rows of each kind, in order
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities
 
