@@ -1,6 +1,7 @@
 #include "render/gallery_index.h"
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <system_error>
 
@@ -47,6 +48,38 @@ std::string UrlPath(const fs::path& p) {
 }
 
 }  // namespace
+
+bool WriteFigureManifest(const std::string& dir, const std::vector<GalleryEntry>& entries,
+                         std::string* error) {
+  auto flat = [](std::string text) {
+    for (char& c : text)
+      if (c == '\t' || c == '\n' || c == '\r') c = ' ';
+    return text;
+  };
+  std::string text;
+  for (const GalleryEntry& e : entries)
+    text += flat(e.image) + "\t" + flat(e.title) + "\t" + flat(e.caption) + "\n";
+  return WriteTextFileAtomically((fs::path(dir) / kFigureManifest).string(), text, error);
+}
+
+bool ReadFigureManifest(const std::string& dir, const std::string& group,
+                        std::vector<GalleryEntry>* entries, std::string* error) {
+  const fs::path path = fs::path(dir) / kFigureManifest;
+  std::ifstream in(path);
+  if (!in) {
+    if (error) *error = path.string() + ": no figure manifest";
+    return false;
+  }
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t a = line.find('\t'), b = line.find('\t', a == std::string::npos ? a : a + 1);
+    if (a == std::string::npos || b == std::string::npos) continue;
+    entries->push_back({fs::absolute(fs::path(dir) / line.substr(0, a)).string(),
+                        line.substr(a + 1, b - a - 1), line.substr(b + 1), group});
+  }
+  return true;
+}
 
 bool WriteGalleryIndex(const std::string& dir, const std::vector<GalleryEntry>& entries,
                        std::string* error, const GalleryIndexOptions& options) {

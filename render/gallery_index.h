@@ -27,6 +27,19 @@ struct GalleryIndexOptions {
 bool WriteGalleryIndex(const std::string& dir, const std::vector<GalleryEntry>& entries,
                        std::string* error, const GalleryIndexOptions& options = {});
 
+// The figure manifest of a folder of figures (DIR/figures.tsv): one line per figure, image
+// (relative to DIR), title and caption separated by tabs. `upanel render` and the gallery's study
+// programs write it; `upanel index` gathers the manifests into one page.
+inline constexpr const char* kFigureManifest = "figures.tsv";
+// Writes DIR/figures.tsv (through a temporary name); tabs and newlines in the texts become
+// spaces. False with a message on I/O errors.
+bool WriteFigureManifest(const std::string& dir, const std::vector<GalleryEntry>& entries,
+                         std::string* error);
+// Appends DIR's figures to *entries, images made absolute and the group set to `group`. False
+// with a message when DIR has no readable manifest.
+bool ReadFigureManifest(const std::string& dir, const std::string& group,
+                        std::vector<GalleryEntry>* entries, std::string* error);
+
 // HTML text with &, <, >, " and ' escaped.
 std::string HtmlEscaped(const std::string& text);
 

@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "render/atomic_path.h"
 #include "render/charts.h"
-#include "solver/case_io/atomic_file.h"
+#include "render/gallery_index.h"
 #include "solver/geometry/wing_builder.h"
 #include "solver/simulation/simulation.h"
 
@@ -113,31 +113,25 @@ int main(int argc, char** argv) {
   tuck.y = {kTuckAr8, kTuckAr8};
   chart.series.push_back(tuck);
 
-  auto write = [](const std::filesystem::path& folder, const std::string& name,
-                  const std::string& text) {
-    try {
-      AtomicFile f(folder.string(), name);
-      f.stream() << text;
-      f.Commit();
-      return true;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "upanel-gallery-chordwise: %s\n", e.what());
-      return false;
-    }
-  };
   std::string error;
-  if (!write(out, "chordwise_convergence.csv", table)) return 1;
+  if (!render::WriteTextFileAtomically((out / "chordwise_convergence.csv").string(), table, &error)) {
+    std::fprintf(stderr, "upanel-gallery-chordwise: %s\n", error.c_str());
+    return 1;
+  }
   if (!render::WriteChartPng(chart, (out / "figures" / "chordwise_convergence.png").string(), nullptr,
                              &error)) {
     std::fprintf(stderr, "upanel-gallery-chordwise: %s\n", error.c_str());
     return 1;
   }
-  const std::string manifest =
-      "chordwise_convergence.png\tCL_alpha against chordwise panels, thick and thin AR 8 wings\t"
+  const render::GalleryEntry figure{
+      "chordwise_convergence.png", "CL_alpha against chordwise panels, thick and thin AR 8 wings",
       "Steady normal-force slope of AR 8 rectangular wings (16 cosine spanwise panels per half) "
       "against the chordwise count: NACA 0006 and 0012 thick wings (Dirichlet) and a flat "
-      "zero-thickness sheet (thin: true, Neumann); Tuck's flat-plate value for comparison.\n";
-  if (!write(out / "figures", "figures.tsv", manifest)) return 1;
+      "zero-thickness sheet (thin: true, Neumann); Tuck's flat-plate value for comparison.", ""};
+  if (!render::WriteFigureManifest((out / "figures").string(), {figure}, &error)) {
+    std::fprintf(stderr, "upanel-gallery-chordwise: %s\n", error.c_str());
+    return 1;
+  }
   std::printf("upanel-gallery-chordwise: wrote %s/chordwise_convergence.csv and figures/\n", out.c_str());
   return 0;
 }

@@ -52,5 +52,27 @@ TEST(GalleryIndex, ListsEveryFigureWithItsCaptionUnderItsGroup) {
   EXPECT_FALSE(fs::exists(dir / ".index.html.tmp"));
 }
 
+// The manifest that `upanel render` and the gallery's study programs write and `upanel index`
+// reads: the same entries come back, images made absolute, and a tab in a caption cannot split a
+// line into the wrong fields.
+TEST(FigureManifest, RoundTripsItsEntries) {
+  const fs::path dir = testing::FreshDirectory("figure_manifest");
+  const std::vector<GalleryEntry> written = {
+      {"a.png", "Fig. 1", "first\tcaption", ""}, {"sub/b.png", "Fig. 2", "", ""}};
+  std::string error;
+  ASSERT_TRUE(WriteFigureManifest(dir.string(), written, &error)) << error;
+  EXPECT_FALSE(fs::exists(dir / ".figures.tsv.tmp"));
+  std::vector<GalleryEntry> read;
+  ASSERT_TRUE(ReadFigureManifest(dir.string(), "group", &read, &error)) << error;
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0].image, fs::absolute(dir / "a.png").string());
+  EXPECT_EQ(read[0].title, "Fig. 1");
+  EXPECT_EQ(read[0].caption, "first caption");
+  EXPECT_EQ(read[0].group, "group");
+  EXPECT_EQ(read[1].image, fs::absolute(dir / "sub/b.png").string());
+  EXPECT_EQ(read[1].caption, "");
+  EXPECT_FALSE(ReadFigureManifest((dir / "none").string(), "", &read, &error));
+}
+
 }  // namespace
 }  // namespace upanel::render

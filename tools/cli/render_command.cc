@@ -264,22 +264,13 @@ int IndexCommand(const IndexCommandOptions& options) {
   std::vector<render::GalleryEntry> entries;
   for (const std::string& d : options.run_dirs) {
     const fs::path figures = fs::path(d) / "figures";
-    std::FILE* f = std::fopen((figures / kFigureManifest).c_str(), "r");
-    if (!f) {
+    std::string missing;
+    if (!render::ReadFigureManifest(figures.string(), fs::path(d).filename().string(), &entries,
+                                    &missing)) {
       std::fprintf(stderr, "upanel index: %s: no %s (run `upanel render %s` first)\n",
-                   figures.c_str(), kFigureManifest, d.c_str());
+                   figures.c_str(), render::kFigureManifest, d.c_str());
       return 1;
     }
-    char buffer[8192];
-    while (std::fgets(buffer, sizeof buffer, f)) {
-      std::string line(buffer);
-      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
-      const size_t a = line.find('\t'), b = line.find('\t', a + 1);
-      if (a == std::string::npos || b == std::string::npos) continue;
-      entries.push_back({fs::absolute(figures / line.substr(0, a)).string(), line.substr(a + 1, b - a - 1),
-                         line.substr(b + 1), fs::path(d).filename().string()});
-    }
-    std::fclose(f);
   }
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
@@ -524,20 +515,9 @@ int RenderCommand(const RenderCommandOptions& options) {
     return 1;
   }
   // A manifest (image, title, caption per line) that `upanel index` gathers into one page.
-  {
-    const fs::path manifest = out / kFigureManifest;
-    const fs::path tmp = out / (std::string(".") + kFigureManifest + ".tmp");
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    bool ok = f != nullptr;
-    for (const render::GalleryEntry& e : figures.entries) {
-      if (ok) ok = std::fprintf(f, "%s\t%s\t%s\n", e.image.c_str(), e.title.c_str(), e.caption.c_str()) > 0;
-    }
-    if (f) ok = std::fclose(f) == 0 && ok;
-    if (ok) fs::rename(tmp, manifest, ec);
-    if (!ok || ec) {
-      std::fprintf(stderr, "upanel render: cannot write %s\n", manifest.c_str());
-      return 1;
-    }
+  if (!render::WriteFigureManifest(out.string(), figures.entries, &error)) {
+    std::fprintf(stderr, "upanel render: %s\n", error.c_str());
+    return 1;
   }
   std::printf("upanel render: wrote");
   for (const render::GalleryEntry& e : figures.entries) std::printf(" %s", e.image.c_str());

@@ -83,7 +83,6 @@ int IndexCommand(const IndexCommandOptions& options);
 // markers and the fitted curve as a line, into out_dir/fit_KIND_COLUMN.png. 0 on success.
 int WriteFitFigures(const std::string& fit_csv, const std::string& out_dir,
                     std::vector<std::string>* written, std::string* error);
-inline constexpr const char* kFigureManifest = "figures.tsv";
 int RenderCommand(const RenderCommandOptions& options);
 
 // Adds --vtk, --images, --every, --view, --size and --camera to `upanel run`, filling *options (which must
