@@ -170,20 +170,17 @@ TEST(ThinSheet, ThinWingBesideAThickBodyMatchesAOnePercentThickWing) {
 // closer than on 10. With tangency at the panel midpoints the added mass was that of a longer
 // plate (|cl| / (h0/b) 2.134, 2.044, 1.991 on 10, 20, 40 panels); with SheetLattice's points
 // 1.985, 1.940, 1.930 (Theodorsen 1.904; at k 2 on 20 panels 13.60 against 13.54).
-struct HeaveResponse {
-  double amplitude = 0.0, phase_deg = 0.0;  // |cl| / (h0 / b), phase against the downward h
+struct MidspanHarmonic {
+  double amplitude = 0.0, phase_deg = 0.0;  // of the section cl (per unit of the motion), [deg]
 };
 
-HeaveResponse MidspanHeave(int chordwise) {
-  const double k = 0.5, h0 = 0.05;
+// Midspan section cl of an AR 40 flat sheet over the last two of four cycles of `mo` (frozen wake,
+// 40 steps per cycle at mo's frequency): amplitude and phase against sin(omega t).
+MidspanHarmonic MidspanResponse(const MotionOptions& mo, double omega, int chordwise) {
   const int per_cycle = 40;
-  MotionOptions mo;
-  mo.speed = 1.0;
-  mo.heave_amplitude = h0;
-  mo.heave_omega = 2.0 * k;
   SimulationOptions so;
   so.wake.rollup = false;
-  so.time_step = 2.0 * kPi / mo.heave_omega / per_cycle;
+  so.time_step = 2.0 * kPi / omega / per_cycle;
   so.steps = 4 * per_cycle;
   Simulation sim(WingBuilder(ThinRectangle(40.0, Airfoil::FlatPlate(), chordwise, 12)).Build(),
                  Motion(mo), so);
@@ -198,15 +195,27 @@ HeaveResponse MidspanHeave(int chordwise) {
     const StepResult r = sim.Step();
     EXPECT_TRUE(r.ok) << r.message;
     if (i < 2 * per_cycle) continue;
-    const double wt = mo.heave_omega * r.time;
+    const double wt = omega * r.time;
     design.row(i - 2 * per_cycle) << std::sin(wt), std::cos(wt), 1.0;
     cl(i - 2 * per_cycle) = sim.SectionLoads()[mid].cl;
   }
   const Eigen::Vector3d c = design.colPivHouseholderQr().solve(cl);
-  HeaveResponse out;
-  out.amplitude = std::hypot(c(0), c(1)) / (h0 / 0.5);
+  MidspanHarmonic out;
+  out.amplitude = std::hypot(c(0), c(1));
+  out.phase_deg = std::atan2(c(1), c(0)) / kDeg;
+  return out;
+}
+
+MidspanHarmonic MidspanHeave(int chordwise) {
+  const double k = 0.5, h0 = 0.05;
+  MotionOptions mo;
+  mo.speed = 1.0;
+  mo.heave_amplitude = h0;
+  mo.heave_omega = 2.0 * k;
+  MidspanHarmonic out = MidspanResponse(mo, mo.heave_omega, chordwise);
+  out.amplitude /= h0 / 0.5;
   // The body's heave displacement is +h0 sin(wt) upward (MotionOptions); Theodorsen's h is down.
-  out.phase_deg = std::atan2(c(1), c(0)) / kDeg + 180.0;
+  out.phase_deg += 180.0;
   while (out.phase_deg > 180.0) out.phase_deg -= 360.0;
   return out;
 }
@@ -215,12 +224,31 @@ TEST(ThinSheet, HeavingAspectRatioFortyPlateApproachesTheodorsen) {
   const double amplitude =
       TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CLamp_per_h0_over_b");
   const double phase = TableValue("theodorsen_function_and_heave_lift.csv", "k", 0.5, "CL_phase_vs_h_deg");
-  const HeaveResponse coarse = MidspanHeave(10), fine = MidspanHeave(20);
+  const MidspanHarmonic coarse = MidspanHeave(10), fine = MidspanHeave(20);
   std::printf("heave k 0.5: 10 panels %.4f %.2f deg, 20 panels %.4f %.2f deg; Theodorsen %.4f %.2f deg\n",
               coarse.amplitude, coarse.phase_deg, fine.amplitude, fine.phase_deg, amplitude, phase);
   EXPECT_NEAR(fine.amplitude / amplitude, 1.0, 0.03);
   EXPECT_NEAR(fine.phase_deg, phase, 3.0);
   EXPECT_LT(std::abs(fine.amplitude - amplitude), std::abs(coarse.amplitude - amplitude));
+}
+
+// A motion the lattice was not tuned on: pitch about the quarter chord, k 0.3, 2 deg, 20 panels,
+// against Theodorsen's CL per radian and phase lead (tests/data/theodorsen_pitch_quarter_chord.csv).
+TEST(ThinSheet, PitchingAspectRatioFortyPlateMatchesTheodorsen) {
+  const double amplitude =
+      TableValue("theodorsen_pitch_quarter_chord.csv", "k", 0.3, "CL_amp_per_rad");
+  const double phase = TableValue("theodorsen_pitch_quarter_chord.csv", "k", 0.3, "CL_phase_deg");
+  MotionOptions mo;
+  mo.speed = 1.0;
+  mo.pivot_body = Vec3(0.25, 0.0, 0.0);
+  mo.pitch_amplitude = 2.0 * kDeg;
+  mo.pitch_omega = 2.0 * 0.3;
+  MidspanHarmonic r = MidspanResponse(mo, mo.pitch_omega, 20);
+  r.amplitude /= mo.pitch_amplitude;
+  std::printf("pitch k 0.3: |cl|/alpha %.4f at %.2f deg; Theodorsen %.4f at %.2f deg\n", r.amplitude,
+              r.phase_deg, amplitude, phase);
+  EXPECT_NEAR(r.amplitude / amplitude, 1.0, 0.03);
+  EXPECT_NEAR(r.phase_deg, phase, 3.0);
 }
 
 }  // namespace
