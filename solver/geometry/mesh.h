@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "solver/geometry/vec.h"
+#include "solver/kinematics/component_frame.h"
 
 namespace upanel {
 
@@ -51,6 +52,9 @@ struct Component {
   int panel_count = 0;
   bool lifting = false;            // has shedding lines
   bool thin = false;               // an open doublet sheet with a Neumann condition (see above)
+  // Its motion relative to the body (a rotor's hub rotation); nodes are in this frame, which is
+  // the body frame at t = 0. Fixed in the body by default.
+  ComponentFrame frame;
   std::vector<Strip> strips;
 };
 

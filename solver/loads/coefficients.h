@@ -27,6 +27,9 @@ struct ReferenceValues {
 
 struct Coefficients {
   Vec3 force_body = Vec3::Zero();   // CX, CY, CZ
+  // The moment about the reference point over q S [m], body axes: the vector Cl, Cm and Cn are
+  // made from (and what a moment about another point, a rotor hub, is computed from).
+  Vec3 moment_body = Vec3::Zero();
   double CL = 0.0, CD = 0.0, CY = 0.0;
   double Cl = 0.0, Cm = 0.0, Cn = 0.0;
   double alpha = 0.0, beta = 0.0;   // of the relative wind at the reference point [rad]

@@ -66,6 +66,7 @@ Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector
   }
   Coefficients c;
   c.force_body = f / ref.area;
+  c.moment_body = m / ref.area;
   c.Cl = -m.x() / (ref.area * ref.span);
   c.Cm = m.y() / (ref.area * ref.chord);
   c.Cn = -m.z() / (ref.area * ref.span);
