@@ -1,5 +1,6 @@
 #include "solver/kinematics/component_frame.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -8,8 +9,10 @@ namespace upanel {
 
 bool ComponentFrame::SameMotion(const ComponentFrame& o) const {
   if (!Moves() && !o.Moves()) return true;
+  // The same axis line: the hubs may be any two points on it (to round-off of their positions).
+  const double scale = 1.0 + std::max(hub_body.norm(), o.hub_body.norm());
   return omega == o.omega && axis_body == o.axis_body &&
-         (hub_body - o.hub_body).cross(axis_body).norm() == 0.0;
+         (hub_body - o.hub_body).cross(axis_body).norm() <= 1e-12 * scale;
 }
 
 Mat3 ComponentFrame::Rotation(double t) const {

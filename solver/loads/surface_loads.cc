@@ -8,17 +8,21 @@
 
 namespace upanel {
 
+namespace {
+// -Cp n A, or the jump's dCp n A (towards the upper side) on a sheet, per unit dynamic pressure.
+Vec3 Force(const Panel& p, bool sheet, double cp) { return (sheet ? cp : -cp) * p.area * p.normal; }
+}  // namespace
+
 SurfaceLoads::SurfaceLoads(const Mesh& mesh, const MeshTopology& topology,
                            const std::vector<Panel>& panels, const SheetLattice& lattice)
     : mesh_(mesh), panels_(panels), gradient_(mesh, topology, panels),
       sheet_(mesh.SheetPanels()), lattice_(lattice) {}
 
 Vec3 SurfaceLoads::PanelForce(int i, const std::vector<double>& cp) const {
-  const Panel& p = panels_[i];
-  return (sheet_[i] ? cp[i] : -cp[i]) * p.area * p.normal;
+  return Force(panels_[i], sheet_[i], cp[i]);
 }
 
-void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
+void SurfaceLoads::Compute(const std::vector<Vec3>& onset_at_centroids, const Eigen::VectorXd& mu,
                            const std::vector<Eigen::VectorXd>& hist, double dt, double v_ref,
                            const std::vector<double>& vn,
                            const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
@@ -29,7 +33,7 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
   if (dmu_dt) dmu_dt->resize(n);
   for (int i = 0; i < n; ++i) {
     const Panel& p = panels_[i];
-    const Vec3 onset = state.OnsetVelocity(p.centroid);
+    const Vec3& onset = onset_at_centroids[i];
     const double v_normal = vn.empty() ? 0.0 : vn[i];
     const Vec3 grad = gradient_.At(i, mu);
     const Vec3 outside = sheet_[i] ? sheet_velocity.at(i) : onset;
@@ -56,13 +60,16 @@ void SurfaceLoads::Compute(const MotionState& state, const Eigen::VectorXd& mu,
 }
 
 Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector<double>& cp,
-                                     const ReferenceValues& ref, int first, int count) const {
+                                     const ReferenceValues& ref, int first, int count,
+                                     const std::vector<Panel>* panels_in_body) const {
   if (count < 0) count = static_cast<int>(panels_.size()) - first;
+  const std::vector<Panel>& placed = panels_in_body ? *panels_in_body : panels_;
   Vec3 f = Vec3::Zero(), m = Vec3::Zero();
   for (int i = first; i < first + count; ++i) {
-    const Vec3 df = PanelForce(i, cp);
+    const Panel& p = placed[i];
+    const Vec3 df = Force(p, sheet_[i], cp[i]);
     f += df;
-    m += (panels_[i].centroid - ref.point_body).cross(df);
+    m += (p.centroid - ref.point_body).cross(df);
   }
   Coefficients c;
   c.force_body = f / ref.area;
@@ -83,11 +90,12 @@ Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector
   return c;
 }
 
-std::vector<SectionLoad> SurfaceLoads::Sections(const MotionState& state,
+std::vector<SectionLoad> SurfaceLoads::Sections(const std::vector<MotionState>& component_states,
                                                 const std::vector<double>& cp,
                                                 const ReferenceValues& ref) const {
   std::vector<SectionLoad> out;
   for (int ci = 0; ci < static_cast<int>(mesh_.components.size()); ++ci) {
+    const MotionState& state = component_states[ci];
     const auto& strips = mesh_.components[ci].strips;
     const int ns = static_cast<int>(strips.size());
     for (int s = 0; s < ns; ++s) {

@@ -64,11 +64,14 @@ class SurfaceLoads {
   SurfaceLoads(const Mesh& mesh, const MeshTopology& topology, const std::vector<Panel>& panels_body,
                const SheetLattice& lattice);
 
-  // Surface velocities [body axes, m/s] and Cp for the given solution. mu_history holds the
-  // previous one to three steps' doublets (newest last), for dmu/dt. sheet_velocity: per panel,
-  // the mean velocity of a sheet's two sides [body axes, m/s], read on thin panels only (may be
-  // empty without sheets). On a sheet, velocity is that mean and cp the jump dCp.
-  void Compute(const MotionState& state, const Eigen::VectorXd& mu,
+  // Surface velocities and Cp for the given solution, each panel in the axes of its component's
+  // frame (the body frame unless the component moves on its own: ComponentFrame) [m/s].
+  // onset: per panel, the onset velocity at its centroid in those axes (Eq. 17 with the
+  // component's rotation). mu_history holds the previous one to three steps' doublets (newest
+  // last), for dmu/dt, taken at the panel fixed in its frame. sheet_velocity: per panel, the mean
+  // velocity of a sheet's two sides [same axes, m/s], read on thin panels only (may be empty
+  // without sheets). On a sheet, velocity is that mean and cp the jump dCp.
+  void Compute(const std::vector<Vec3>& onset, const Eigen::VectorXd& mu,
                const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
                const std::vector<double>& transpiration,
                const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
@@ -77,11 +80,17 @@ class SurfaceLoads {
   Vec3 PanelForce(int panel, const std::vector<double>& cp) const;
   bool Sheet(int panel) const { return sheet_[panel]; }
 
-  // Coefficients of the panels in [first, first + count) (all when count < 0).
-  Coefficients Integrate(const MotionState& state, const std::vector<double>& cp,
-                         const ReferenceValues& ref, int first = 0, int count = -1) const;
+  // Coefficients of the panels in [first, first + count) (all when count < 0), in body axes, wind
+  // axes from the body state. panels_in_body: the panels placed in the body frame now, when some
+  // component moves relative to the body (null: the mesh's panels are in the body frame).
+  Coefficients Integrate(const MotionState& body_state, const std::vector<double>& cp,
+                         const ReferenceValues& ref, int first = 0, int count = -1,
+                         const std::vector<Panel>* panels_in_body = nullptr) const;
 
-  std::vector<SectionLoad> Sections(const MotionState& state, const std::vector<double>& cp,
+  // Per strip, in the frame of its component: component_states[c] is component c's frame state
+  // (ComponentFrame::Compose of the body's), whose onset gives the local speed.
+  std::vector<SectionLoad> Sections(const std::vector<MotionState>& component_states,
+                                    const std::vector<double>& cp,
                                     const ReferenceValues& ref) const;
   std::vector<ChordwiseCut> Chordwise(const std::vector<double>& cp,
                                       const std::vector<double>& stations) const;

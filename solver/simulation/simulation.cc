@@ -113,6 +113,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     }
   }
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
+  AssignFrames();
   ResolveDefaults();
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
@@ -137,6 +138,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options,
 void Simulation::ResolveDefaults() {
   ReferenceValues& ref = options_.reference;
   const MotionState s0 = motion_.At(0.0);
+  const std::vector<MotionState> frames0 = FrameStates(s0);
   // Speed: flight speed or freestream; for pure rotation the tip speed about the axis.
   if (ref.speed == 0.0) {
     const MotionOptions& mo = motion_.options();
@@ -144,7 +146,9 @@ void Simulation::ResolveDefaults() {
       ref.speed = motion_.CharacteristicSpeed();
     } else {
       double vmax = 0.0;
-      for (const Vec3& x : mesh_.nodes_body) vmax = std::max(vmax, s0.OnsetVelocity(x).norm());
+      for (int i = 0; i < mesh_.NodeCount(); ++i) {
+        vmax = std::max(vmax, frames0[node_frame_[i]].OnsetVelocity(mesh_.nodes_body[i]).norm());
+      }
       ref.speed = vmax > 0.0 ? vmax : motion_.CharacteristicSpeed();
     }
     if (!(ref.speed > 0.0)) {
@@ -204,7 +208,8 @@ void Simulation::ResolveDefaults() {
             }
           }
         }
-        const double speed = std::max(s0.OnsetVelocity(0.5 * (a + b)).norm(), 1e-3 * ref.speed);
+        const MotionState& s = frames0[node_frame_[line.nodes[k]]];
+        const double speed = std::max(s.OnsetVelocity(0.5 * (a + b)).norm(), 1e-3 * ref.speed);
         sum += len / speed;
         weight += 1.0;
         row_length += len;
@@ -221,10 +226,83 @@ void Simulation::ResolveDefaults() {
 
 void Simulation::PlaceBody(const MotionState& state) {
   state_ = state;
+  frame_states_ = FrameStates(state);
   nodes_inertial_.resize(mesh_.nodes_body.size());
   for (size_t i = 0; i < nodes_inertial_.size(); ++i)
-    nodes_inertial_[i] = state_.ToInertial(mesh_.nodes_body[i]);
+    nodes_inertial_[i] = frame_states_[node_frame_[i]].ToInertial(mesh_.nodes_body[i]);
   panels_inertial_ = BuildPanels(mesh_, nodes_inertial_);
+  if (!moving_frames_) return;
+  std::vector<Vec3> nodes_body(mesh_.nodes_body.size());
+  for (size_t i = 0; i < nodes_body.size(); ++i)
+    nodes_body[i] = frames_[node_frame_[i]].ToBody(mesh_.nodes_body[i], state.time);
+  panels_in_body_ = BuildPanels(mesh_, nodes_body);
+  if (!relative_motion_) return;
+  // Components move relative to each other: the influence matrix of this placement, factored
+  // again (every time level; measured in the note of the architecture issue).
+  std::vector<Vec3> neumann_points(mesh_.PanelCount());
+  for (int i : neumann_)
+    neumann_points[i] = frames_[panel_frame_[i]].ToBody(lattice_.collocation_body(i), state.time);
+  system_ = BodySystem(panels_in_body_, options_.far_field_factor, Conditions(mesh_), neumann_points);
+}
+
+void Simulation::AssignFrames() {
+  frames_.assign(1, ComponentFrame());
+  panel_frame_.assign(mesh_.PanelCount(), 0);
+  node_frame_.assign(mesh_.NodeCount(), -1);
+  component_frame_.assign(mesh_.components.size(), 0);
+  for (size_t c = 0; c < mesh_.components.size(); ++c) {
+    const Component& comp = mesh_.components[c];
+    if (std::string e; !comp.frame.IsValid(&e))
+      throw std::invalid_argument("simulation: component '" + comp.name + "': frame " + e);
+    int f = 0;
+    if (comp.frame.Moves()) {
+      for (size_t g = 1; g < frames_.size() && f == 0; ++g)
+        if (frames_[g].SameMotion(comp.frame)) f = static_cast<int>(g);
+      if (f == 0) {
+        f = static_cast<int>(frames_.size());
+        frames_.push_back(comp.frame);
+      }
+    }
+    component_frame_[c] = f;
+    for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) panel_frame_[p] = f;
+  }
+  std::vector<bool> used(frames_.size(), false);
+  for (int p = 0; p < mesh_.PanelCount(); ++p) {
+    const int f = panel_frame_[p];
+    used[f] = true;
+    for (int id : mesh_.panels[p]) {
+      if (node_frame_[id] >= 0 && node_frame_[id] != f) {
+        throw std::invalid_argument("simulation: node " + std::to_string(id) +
+                                    " is shared by components that move differently (component '" +
+                                    mesh_.components[mesh_.ComponentOf(p)].name + "')");
+      }
+      node_frame_[id] = f;
+    }
+  }
+  for (int& f : node_frame_) f = std::max(f, 0);
+  moving_frames_ = std::any_of(panel_frame_.begin(), panel_frame_.end(), [](int f) { return f != 0; });
+  relative_motion_ = std::count(used.begin(), used.end(), true) > 1;
+}
+
+std::vector<MotionState> Simulation::FrameStates(const MotionState& body) const {
+  std::vector<MotionState> out;
+  out.reserve(frames_.size());
+  out.push_back(body);
+  for (size_t f = 1; f < frames_.size(); ++f) out.push_back(frames_[f].Compose(body));
+  return out;
+}
+
+std::vector<Vec3> Simulation::OnsetAtCentroids() const {
+  std::vector<Vec3> onset(panels_body_.size());
+  for (size_t i = 0; i < onset.size(); ++i)
+    onset[i] = PanelState(static_cast<int>(i)).OnsetVelocity(panels_body_[i].centroid);
+  return onset;
+}
+
+std::vector<MotionState> Simulation::ComponentStates() const {
+  std::vector<MotionState> out;
+  for (int f : component_frame_) out.push_back(frame_states_[f]);
+  return out;
 }
 
 std::vector<int> Simulation::EdgesPerLine() const {
@@ -310,9 +388,9 @@ StepResult Simulation::Step() {
   // 3. Right-hand side.
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
-  sigma_ = Sources(state_);
+  sigma_ = Sources(frame_states_);
   Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
-  AddSheetOnset(state_, &b);
+  AddSheetOnset(frame_states_, &b);
   const std::vector<Vec3> collocation = CollocationPoints(true);
   AddFrozenWake(collocation, &b);
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
@@ -383,7 +461,7 @@ StepResult Simulation::Step() {
   const auto t_field = Clock::now();
   const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
   const double field_seconds = Seconds(t_field, Clock::now());
-  loads_.Compute(state_, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
+  loads_.Compute(OnsetAtCentroids(), mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
                  SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_);
   mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
@@ -427,19 +505,26 @@ StepResult Simulation::Step() {
 }
 
 StepResult Simulation::SolveSteady(double t, double wake_length) {
+  if (relative_motion_) {
+    throw std::invalid_argument(
+        "simulation: no steady solution while components move relative to each other");
+  }
   StepResult r;
   r.time = t;
   const MotionState state = motion_.At(t);
   r.state = state;
   if (wake_length <= 0.0) wake_length = 200.0 * options_.reference.span;
   const int n = mesh_.PanelCount();
-  const Eigen::VectorXd sigma = Sources(state);
+  // Without relative motion every panel is in one frame, the one the matrix is built in.
+  const std::vector<MotionState> frames = FrameStates(state);
+  const MotionState& mesh_state = frames[panel_frame_.empty() ? 0 : panel_frame_[0]];
+  const Eigen::VectorXd sigma = Sources(frames);
   std::vector<Panel> trailing;
   for (const SheddingLine& line : mesh_.shedding_lines) {
     std::vector<Vec3> far(line.nodes.size());
     for (size_t k = 0; k < line.nodes.size(); ++k) {
       const Vec3& x = mesh_.nodes_body[line.nodes[k]];
-      far[k] = x + wake_length * state.OnsetVelocity(x).normalized();
+      far[k] = x + wake_length * mesh_state.OnsetVelocity(x).normalized();
     }
     for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
       trailing.push_back(Panel::FromCorners({mesh_.nodes_body[line.nodes[k]], far[k], far[k + 1],
@@ -455,7 +540,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
       u(i, k) = RowInfluence(trailing[k], i, collocation[i], panels_body_[i].normal);
   }
   Eigen::VectorXd b = -(system_.source_matrix() * sigma);
-  AddSheetOnset(state, &b);
+  AddSheetOnset(frames, &b);
   mu_ = system_.Solve(b, u, kutta_);
   sigma_ = sigma;
   r.linear_residual = system_.last_relative_residual();
@@ -470,9 +555,9 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
       sheet.node_rows.resize(2);
       for (size_t k = 0; k < line.nodes.size(); ++k) {
         const Vec3& x = mesh_.nodes_body[line.nodes[k]];
-        sheet.node_rows[0].push_back(state.ToInertial(x));
+        sheet.node_rows[0].push_back(mesh_state.ToInertial(x));
         sheet.node_rows[1].push_back(
-            state.ToInertial(x + wake_length * state.OnsetVelocity(x).normalized()));
+            mesh_state.ToInertial(x + wake_length * mesh_state.OnsetVelocity(x).normalized()));
       }
       sheet.mu.push_back(shed[l]);
       sheet.age.push_back(0.0);
@@ -483,28 +568,31 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   }
   const std::vector<Vec3> at_sheets =
       neumann_.empty() ? std::vector<Vec3>() : InducedVelocity(SheetPoints());
-  loads_.Compute(state_, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
+  loads_.Compute(OnsetAtCentroids(), mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
                  SheetVelocities(at_sheets), &velocity_, &cp_);
   IntegrateLoads(&r);
   return r;
 }
 
-Eigen::VectorXd Simulation::Sources(const MotionState& state) const {
+Eigen::VectorXd Simulation::Sources(const std::vector<MotionState>& frames) const {
   // Eq. 14 with transpiration (Eq. 11b): sigma = n.v_onset - v_N, v_N outward. A sheet carries
   // none: its tangency (and transpiration) is its Neumann row (AddSheetOnset).
   Eigen::VectorXd sigma(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    sigma(i) = system_.Neumann(i) ? 0.0 : p.normal.dot(state.OnsetVelocity(p.centroid)) - vn;
+    sigma(i) = system_.Neumann(i)
+                   ? 0.0
+                   : p.normal.dot(frames[panel_frame_[i]].OnsetVelocity(p.centroid)) - vn;
   }
   return sigma;
 }
 
-void Simulation::AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) const {
+void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b) const {
   for (int i : neumann_) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
+    const MotionState& state = frames[panel_frame_[i]];
     (*b)(i) += vn - p.normal.dot(state.OnsetVelocity(lattice_.collocation_body(i)));
   }
 }
@@ -542,7 +630,8 @@ std::vector<Vec3> Simulation::CollocationPoints(bool inertial) const {
     if (!system_.Neumann(i)) {
       x[i] = (inertial ? panels_inertial_ : panels_body_)[i].centroid;
     } else {
-      x[i] = inertial ? state_.ToInertial(lattice_.collocation_body(i)) : lattice_.collocation_body(i);
+      x[i] = inertial ? PanelState(i).ToInertial(lattice_.collocation_body(i))
+                      : lattice_.collocation_body(i);
     }
   }
   return x;
@@ -570,21 +659,28 @@ std::vector<Vec3> Simulation::SheetVelocities(std::span<const Vec3> v) const {
   std::vector<Vec3> out;
   if (neumann_.empty()) return out;
   out.assign(mesh_.PanelCount(), Vec3::Zero());
-  const Mat3 to_body = state_.body_to_inertial.transpose();
   const Vec3& freestream = motion_.options().freestream_inertial;
   for (size_t r = 0; r < neumann_.size(); ++r) {
     const int i = neumann_[r];
-    out[i] = to_body * (v[r] - freestream) + state_.OnsetVelocity(panels_body_[i].centroid);
+    const MotionState& state = PanelState(i);
+    const Mat3 to_frame = state.body_to_inertial.transpose();
+    out[i] = to_frame * (v[r] - freestream) + state.OnsetVelocity(panels_body_[i].centroid);
   }
   return out;
 }
 
 void Simulation::IntegrateLoads(StepResult* r) {
-  total_ = loads_.Integrate(state_, cp_, options_.reference);
+  const std::vector<Panel>* placed = moving_frames_ ? &panels_in_body_ : nullptr;
+  total_ = loads_.Integrate(state_, cp_, options_.reference, 0, -1, placed);
   r->total = total_;
   for (const Component& c : mesh_.components) {
     r->components.push_back(
-        loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count));
+        loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count, placed));
+  }
+  // The Trefftz plane assumes a wake trailing straight downstream: not a rotor's.
+  if (moving_frames_) {
+    r->trefftz = TrefftzLoads();
+    return;
   }
   r->trefftz = TrefftzPlaneLoads(mesh_, panels_body_, KuttaDoublets(mu_),
                                  state_.OnsetVelocity(options_.reference.point_body),
@@ -664,7 +760,7 @@ SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& 
 }
 
 std::vector<SectionLoad> Simulation::SectionLoads() const {
-  return loads_.Sections(state_, cp_, options_.reference);
+  return loads_.Sections(ComponentStates(), cp_, options_.reference);
 }
 
 std::vector<ChordwiseCut> Simulation::Chordwise(const std::vector<double>& stations) const {
@@ -688,9 +784,10 @@ SimulationSnapshot Simulation::Snapshot() const {
   s.mu.assign(mu_.data(), mu_.data() + mu_.size());
   s.sigma.assign(sigma_.data(), sigma_.data() + sigma_.size());
   s.cp = cp_;
-  const Mat3& rot = state_.body_to_inertial;
-  for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rot * velocity_[i]);
-  for (const Panel& p : panels_body_) s.normal_inertial.push_back(rot * p.normal);
+  auto rotation = [&](size_t i) -> const Mat3& { return frame_states_[panel_frame_[i]].body_to_inertial; };
+  for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rotation(i) * velocity_[i]);
+  for (size_t i = 0; i < panels_body_.size(); ++i)
+    s.normal_inertial.push_back(rotation(i) * panels_body_[i].normal);
   for (const WakeSheet& sheet : wake_.sheets()) {
     const int base = static_cast<int>(s.wake_nodes_inertial.size());
     const int cols = sheet.Edges() + 1;

@@ -27,6 +27,14 @@
 //   6. Observers get a snapshot.
 //   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
 //      body and the whole wake (rollup) or by the freestream only (frozen wake); truncation.
+// Components with their own motion (Component::frame, a rotor's hub rotation on the body's G1/G2)
+// are placed, driven and loaded in their own frames: onset velocity, sources, tangency, dmu/dt at
+// the panel fixed in its frame, and surface velocities are per frame; forces and moments are
+// summed in body axes. When every panel is in one frame (a wing; a rotor alone) the body matrix
+// is factored once, in that frame. When panels of several frames move relative to each other (a
+// rotor beside a fuselage) the matrix of each time level's placement is assembled and factored
+// again: O(N^2) influences and an O(N^3) LU per step instead of none; the Kutta update, the wake
+// and the loads are unchanged by it.
 // A non-physical state (NaN, a wake node moving more than a reference chord in a step) ends the
 // run: Step() returns ok = false with a message and Run() stops, leaving earlier results valid.
 // What a step reads besides mesh, motion and options is one SimulationState: State() copies it,
@@ -95,7 +103,8 @@ struct StepResult {
   double linear_residual = 0.0;  // |A mu - b| / |b| of the full (Kutta-coupled) system
   double max_bound_circulation = 0.0;
   // Far field: the Trefftz-plane induced drag and lift of the present Kutta doublets on the
-  // shedding lines, projected along the wind (trefftz_drag.h says which wake that is).
+  // shedding lines, projected along the wind (trefftz_drag.h says which wake that is). Zero
+  // when a component rotates relative to the body (a rotor's wake does not trail downstream).
   TrefftzLoads trefftz;
   StepTimings timings;
 };
@@ -175,9 +184,10 @@ class Simulation {
   // mu_upper - mu_lower of every shedding edge, line by line: the Kutta doublet of the newest
   // wake row, the steady trailing wake and the Trefftz trace.
   std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
-  Eigen::VectorXd Sources(const MotionState& state) const;
-  // b_i += v_N - n_i . v_onset on the Neumann rows (thin sheets).
-  void AddSheetOnset(const MotionState& state, Eigen::VectorXd* b) const;
+  // sigma of every panel for the frames' states (FrameStates).
+  Eigen::VectorXd Sources(const std::vector<MotionState>& frames) const;
+  // b_i += v_N - n_i . v_onset on the Neumann rows (thin sheets), for the frames' states.
+  void AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b) const;
   // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
   // Neumann rows (collocation points inertial).
   void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
@@ -195,7 +205,17 @@ class Simulation {
   // the field's velocity at SheetPoints() (InducedVelocity: inertial, with the freestream).
   std::vector<Vec3> SheetVelocities(std::span<const Vec3> field_at_sheet_points) const;
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
-  void PlaceBody(const MotionState& state);  // state_, nodes_inertial_, panels_inertial_
+  // state_, the frames' states, nodes_inertial_, panels_inertial_; with relative motion also the
+  // placement in the body frame and the body system rebuilt for it.
+  void PlaceBody(const MotionState& state);
+  // Frame 0 is the body; every distinct moving ComponentFrame of the mesh one more. Fills
+  // panel_frame_, node_frame_, component_frame_ and relative_motion_. Throws std::invalid_argument
+  // for an invalid frame or a node shared by components that move differently.
+  void AssignFrames();
+  std::vector<MotionState> FrameStates(const MotionState& body) const;
+  const MotionState& PanelState(int panel) const { return frame_states_[panel_frame_[panel]]; }
+  std::vector<Vec3> OnsetAtCentroids() const;  // per panel, in its frame's axes (state_'s time)
+  std::vector<MotionState> ComponentStates() const;  // per component, its frame's state now
   std::vector<int> EdgesPerLine() const;
 
   Mesh mesh_;
@@ -214,11 +234,22 @@ class Simulation {
   std::vector<int> neumann_, dirichlet_;  // the rows of each kind, in order
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities
+  // Component frames (ComponentFrame): frames_[0] is the body's own; a panel or node belongs to
+  // its component's frame. With panels in more than one frame (relative_motion_) the relative
+  // geometry changes with time, so the body system is rebuilt for the placement at every time
+  // level (PlaceBody); with one frame (a wing, or a rotor alone) it is factored once in that
+  // frame, as for a rigid body.
+  std::vector<ComponentFrame> frames_;
+  std::vector<int> panel_frame_, node_frame_, component_frame_;
+  bool moving_frames_ = false;    // some panels move relative to the body
+  bool relative_motion_ = false;  // panels in more than one frame
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.
   int step_ = 0;
   MotionState state_;
+  std::vector<MotionState> frame_states_;  // per frame, at state_'s time (frame 0: state_)
   std::vector<Vec3> nodes_inertial_;
+  std::vector<Panel> panels_in_body_;      // with moving frames: the panels placed in the body frame
   std::vector<Panel> panels_inertial_;
   Eigen::VectorXd mu_, sigma_;
   std::vector<Eigen::VectorXd> mu_history_;  // previous three steps, newest last
