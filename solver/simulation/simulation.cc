@@ -7,6 +7,7 @@
 
 #include "solver/geometry/mesh_check.h"
 #include "solver/kernels/panel_kernels.h"
+#include "solver/wake/surface_proximity.h"
 
 namespace upanel {
 
@@ -69,6 +70,8 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("wake.newest_row_fraction must be in (0, 1]");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
   if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
+  if (!(wake.max_revolutions >= 0.0)) return fail("wake.max_revolutions must be >= 0 (0: no limit)");
+  if (!(wake.surface_standoff >= 0.0)) return fail("wake.surface_standoff must be >= 0 (0: off)");
   if (std::string e; !influence.IsValid(&e)) return fail("influence: " + e);
   return true;
 }
@@ -115,6 +118,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
   AssignFrames();
   ResolveDefaults();
+  FindRotatingGroups();
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
   // Over the first step the flow has no perturbation yet (mu = 0 at rest), so the starting nodes
@@ -139,6 +143,11 @@ void Simulation::ResolveDefaults() {
   ReferenceValues& ref = options_.reference;
   const MotionState s0 = motion_.At(0.0);
   const std::vector<MotionState> frames0 = FrameStates(s0);
+  for (int i = 0; i < mesh_.NodeCount(); ++i) {
+    max_body_speed_ = std::max(
+        max_body_speed_, (frames0[node_frame_[i]].OnsetVelocity(mesh_.nodes_body[i]) -
+                          frames0[node_frame_[i]].freestream_body).norm());
+  }
   // Speed: flight speed or freestream; for pure rotation the tip speed about the axis.
   if (ref.speed == 0.0) {
     const MotionOptions& mo = motion_.options();
@@ -305,6 +314,76 @@ std::vector<MotionState> Simulation::ComponentStates() const {
   return out;
 }
 
+void Simulation::FindRotatingGroups() {
+  const MotionState s0 = motion_.At(0.0);
+  for (int f = 1; f < static_cast<int>(frames_.size()); ++f) {
+    const ComponentFrame& frame = frames_[f];
+    RotatingGroup g;
+    g.frame = f;
+    for (int c = 0; c < static_cast<int>(component_frame_.size()); ++c)
+      if (component_frame_[c] == f) g.components.push_back(c);
+    for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l)
+      if (node_frame_[mesh_.shedding_lines[l].nodes.front()] == f) g.lines.push_back(l);
+    for (int i = 0; i < mesh_.NodeCount(); ++i) {
+      if (node_frame_[i] == f)
+        g.radius = std::max(g.radius, (mesh_.nodes_body[i] - frame.hub_body).cross(frame.axis_body).norm());
+    }
+    const double tip_speed = std::abs(frame.omega) * g.radius;
+    const double hub_onset = s0.OnsetVelocity(frame.hub_body).norm();
+    g.far_wake = options_.wake.far_wake == WakeOptions::FarWake::kAuto && !g.lines.empty() &&
+                 g.radius > 0.0 && hub_onset < 0.05 * tip_speed;
+    rotating_.push_back(std::move(g));
+  }
+}
+
+VortexCylinder Simulation::FarWakeCylinder(const RotatingGroup& g, const StepResult& r) const {
+  const ComponentFrame& frame = frames_[g.frame];
+  const ReferenceValues& ref = options_.reference;
+  // Thrust along the axis per unit dynamic pressure [m^2]; the wake leaves against it.
+  double thrust = 0.0;
+  for (int c : g.components) thrust += r.components[c].force_body.dot(frame.axis_body) * ref.area;
+  const double disk = kPi * g.radius * g.radius;
+  VortexCylinder cyl;
+  cyl.axis = state_.body_to_inertial * (thrust >= 0.0 ? -frame.axis_body : frame.axis_body);
+  // Momentum theory: T = 2 rho A v_i^2 and T = thrust q = thrust rho V^2 / 2, so
+  // v_i = V sqrt(thrust / (4 A)); the far slipstream moves at 2 v_i, the cylinder's gamma.
+  cyl.gamma = 2.0 * ref.speed * std::sqrt(std::abs(thrust) / (4.0 * disk));
+  const Vec3 hub = state_.ToInertial(frame.hub_body);
+  double depth = 0.0, radius = 0.0;
+  int rows = 0;
+  for (int l : g.lines) {
+    const std::vector<Vec3>& oldest = wake_.sheets()[l].node_rows.back();
+    double d = 0.0, outer = 0.0;
+    for (const Vec3& x : oldest) {
+      const double along = (x - hub).dot(cyl.axis);
+      d += along;
+      outer = std::max(outer, (x - hub - along * cyl.axis).norm());
+    }
+    depth += d / static_cast<double>(oldest.size());
+    radius += outer;
+    ++rows;
+  }
+  depth /= rows;
+  radius /= rows;
+  cyl.radius = std::max(radius, 0.1 * g.radius);
+  cyl.edge_core = 0.1 * cyl.radius;
+  // One edge core below the oldest rows: their outermost nodes, which set the radius, would sit
+  // on the cylinder's start edge, where the field is singular and its side a matter of round-off.
+  cyl.start = hub + (std::max(depth, 0.0) + cyl.edge_core) * cyl.axis;
+  return cyl;
+}
+
+std::vector<int> Simulation::MaxRowsPerLine() const {
+  std::vector<int> rows(mesh_.shedding_lines.size(), options_.wake.max_rows);
+  if (options_.wake.max_revolutions <= 0.0) return rows;
+  for (const RotatingGroup& g : rotating_) {
+    const double per_revolution = 2.0 * kPi / (std::abs(frames_[g.frame].omega) * options_.time_step);
+    const int keep = std::max(1, static_cast<int>(std::ceil(options_.wake.max_revolutions * per_revolution)));
+    for (int l : g.lines) rows[l] = rows[l] > 0 ? std::min(rows[l], keep) : keep;
+  }
+  return rows;
+}
+
 std::vector<int> Simulation::EdgesPerLine() const {
   std::vector<int> edges;
   for (const SheddingLine& line : mesh_.shedding_lines)
@@ -457,7 +536,28 @@ StepResult Simulation::Step() {
   std::vector<Vec3> nodes = wake_.Nodes();
   std::vector<Vec3> targets = SheetPoints();
   const size_t sheet_points = targets.size();
-  if (options_.wake.rollup) targets.insert(targets.end(), nodes.begin(), nodes.end());
+  // Nodes of rows 2 and older near the surface take their velocity off it (SurfaceProximity).
+  std::vector<char> near_surface_rows;
+  std::unique_ptr<SurfaceProximity> proximity;
+  // A frozen wake is prescribed: it is left where the freestream takes it.
+  if (options_.wake.surface_standoff > 0.0 && options_.wake.rollup) {
+    for (const WakeSheet& sheet : wake_.sheets())
+      for (size_t row = 0; row < sheet.node_rows.size(); ++row)
+        near_surface_rows.insert(near_surface_rows.end(), sheet.node_rows[row].size(), row >= 2);
+    std::vector<bool> thick(mesh_.PanelCount());
+    for (int i = 0; i < mesh_.PanelCount(); ++i) thick[i] = !system_.Neumann(i);
+    proximity = std::make_unique<SurfaceProximity>(panels_inertial_, thick,
+                                                   options_.wake.surface_standoff);
+  }
+  if (options_.wake.rollup) {
+    const size_t first = targets.size();
+    targets.insert(targets.end(), nodes.begin(), nodes.end());
+    if (proximity) {
+#pragma omp parallel for schedule(dynamic, 64)
+      for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
+        if (near_surface_rows[i]) targets[first + i] = proximity->EvaluationPoint(nodes[i]);
+    }
+  }
   const auto t_field = Clock::now();
   const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
   const double field_seconds = Seconds(t_field, Clock::now());
@@ -483,23 +583,49 @@ StepResult Simulation::Step() {
   } else {
     vel.assign(nodes.size(), motion_.options().freestream_inertial);
   }
-  const double limit = options_.max_node_step_chords * options_.reference.chord;
+  for (const RotatingGroup& g : rotating_) {
+    if (!g.far_wake) continue;
+    const VortexCylinder far = FarWakeCylinder(g, r);
+    for (size_t i = 0; i < nodes.size(); ++i) vel[i] += far.Velocity(nodes[i]);
+  }
+  const double limit = options_.max_node_step_chords *
+                       std::max(options_.reference.chord, 2.0 * max_body_speed_ * dt);
   for (size_t i = 0; i < nodes.size(); ++i) {
     const Vec3 dx = vel[i] * dt;
     if (!dx.allFinite() || dx.norm() > limit) {
       r.ok = false;
       std::ostringstream msg;
       msg << "non-physical state at step " << step_ << ": a wake node would move "
-          << dx.norm() << " m in one step (limit " << limit << " m = "
-          << options_.max_node_step_chords << " reference chord)";
+          << dx.norm() << " m in one step (limit " << limit << " m: "
+          << options_.max_node_step_chords
+          << " x the larger of the reference chord and twice the fastest body point's travel)";
+      // Which node: its sheet, row (age in steps) and place, for the user to see what blew up.
+      size_t first = 0;
+      for (size_t l = 0; l < wake_.sheets().size(); ++l) {
+        const WakeSheet& sheet = wake_.sheets()[l];
+        const size_t count = sheet.node_rows.size() * (sheet.Edges() + 1);
+        if (i < first + count) {
+          const size_t row = (i - first) / (sheet.Edges() + 1);
+          msg << "; node " << (i - first) % (sheet.Edges() + 1) << " of row " << row << " of the wake of '"
+              << mesh_.shedding_lines[l].name << "', at (" << nodes[i].x() << ", " << nodes[i].y()
+              << ", " << nodes[i].z() << ") m";
+          break;
+        }
+        first += count;
+      }
       r.message = msg.str();
       return r;
     }
     nodes[i] += dx;
   }
+  if (proximity) {
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
+      if (near_surface_rows[i]) nodes[i] = proximity->PushedOut(nodes[i]);
+  }
   wake_.SetNodes(nodes);
   wake_.Age(dt);
-  wake_.Truncate(options_.wake.max_rows);
+  wake_.Truncate(MaxRowsPerLine());
   r.timings.rollup = Seconds(t3, Clock::now()) + field_seconds;
   return r;
 }

@@ -59,6 +59,7 @@
 #include "solver/loads/trefftz_drag.h"
 #include "solver/simulation/simulation_state.h"
 #include "solver/simulation/snapshot.h"
+#include "solver/wake/vortex_cylinder.h"
 #include "solver/wake/wake.h"
 
 namespace upanel {
@@ -71,6 +72,25 @@ struct WakeOptions {
   // the step's travel behind the edge: 0.5 at the middle of the stretch it was shed over; 1.0
   // at its far end (the plain old-edge-to-new-edge row), which is first order in dt.
   double newest_row_fraction = 0.5;
+  // Rotors (components on a rotating ComponentFrame): the wake beyond the modelled rows is closed
+  // by a semi-infinite vortex cylinder (VortexCylinder) that starts just below the oldest rows
+  // (their mean depth plus its edge core, a tenth of its radius), at the radius of their
+  // outermost nodes (the contracted tip vortex), with the
+  // strength momentum theory gives the rotor's present thrust: inner velocity 2 v_i,
+  // v_i = sqrt(T / (2 rho A)), A the disk. Its velocity is added to the convection of the wake's
+  // nodes only, the paper's prescribed far-wake downwash on the wake: it carries the starting
+  // vortex out of the rotor plane before the next blade arrives, and lets a truncated wake
+  // descend as a long one. kAuto: for each rotor whose hub sees an onset (flight, wind) below
+  // 5 % of its tip speed (hover); an axial cylinder is not a forward-flight wake.
+  enum class FarWake { kAuto, kOff };
+  FarWake far_wake = FarWake::kAuto;
+  // Rotors: keep at most this many revolutions of each rotor's wake rows (0: no limit); the
+  // far-wake cylinder stands for the rest.
+  double max_revolutions = 0.0;
+  // Near-surface treatment of a free wake (SurfaceProximity), for the nodes of rows 2 and older: a
+  // node closer than standoff x sqrt(panel area) to the body takes its velocity that far off the
+  // surface, and a node convected into a thick body or that close to it is put back there. 0: off.
+  double surface_standoff = 0.5;
 };
 
 struct SimulationOptions {
@@ -82,7 +102,9 @@ struct SimulationOptions {
   // The wake potential, rollup and field velocities: direct or tree, and the tree's accuracy.
   // Its far_field_factor is not used: the one above serves the body and the wake alike.
   InfluenceOptions influence;
-  double max_node_step_chords = 1.0;  // a wake node moving further than this in a step stops the run
+  // A wake node moving further in a step than this many times the larger of the reference chord
+  // and twice the fastest body point's travel (a rotor tip may travel a chord a step) stops the run.
+  double max_node_step_chords = 1.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -217,6 +239,18 @@ class Simulation {
   std::vector<Vec3> OnsetAtCentroids() const;  // per panel, in its frame's axes (state_'s time)
   std::vector<MotionState> ComponentStates() const;  // per component, its frame's state now
   std::vector<int> EdgesPerLine() const;
+  // A set of components turning on one ComponentFrame (a rotor): what the far-wake closure and
+  // the truncation by revolutions need.
+  struct RotatingGroup {
+    int frame = 0;
+    std::vector<int> components, lines;
+    double radius = 0.0;  // largest distance of its nodes from the axis [m]
+    bool far_wake = false;
+  };
+  void FindRotatingGroups();
+  // The far-wake cylinder of a rotating group for the loads of step r (inertial).
+  VortexCylinder FarWakeCylinder(const RotatingGroup& group, const StepResult& r) const;
+  std::vector<int> MaxRowsPerLine() const;
 
   Mesh mesh_;
   Motion motion_;
@@ -243,6 +277,8 @@ class Simulation {
   std::vector<int> panel_frame_, node_frame_, component_frame_;
   bool moving_frames_ = false;    // some panels move relative to the body
   bool relative_motion_ = false;  // panels in more than one frame
+  std::vector<RotatingGroup> rotating_;
+  double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.
   int step_ = 0;

@@ -26,9 +26,14 @@ void Wake::SetNewestStrengths(int line, const std::vector<double>& mu) {
 }
 
 void Wake::Truncate(int max_rows) {
-  if (max_rows <= 0) return;
-  for (WakeSheet& s : sheets_) {
-    while (s.PanelRows() > max_rows) {
+  Truncate(std::vector<int>(sheets_.size(), max_rows));
+}
+
+void Wake::Truncate(const std::vector<int>& max_rows) {
+  for (size_t l = 0; l < sheets_.size(); ++l) {
+    if (max_rows.at(l) <= 0) continue;
+    WakeSheet& s = sheets_[l];
+    while (s.PanelRows() > max_rows[l]) {
       s.mu.pop_back();
       s.age.pop_back();
       s.node_rows.pop_back();

@@ -41,7 +41,8 @@ class Wake {
   // reaching to the previous row's edge nodes, convected one step.
   void Shed(int line, const std::vector<Vec3>& edge_nodes);
   void SetNewestStrengths(int line, const std::vector<double>& mu);
-  void Truncate(int max_panel_rows);
+  void Truncate(int max_panel_rows);  // every sheet; 0: no limit
+  void Truncate(const std::vector<int>& max_panel_rows);  // one limit per line; 0: none
   void Age(double dt);
   // Replaces every sheet (one per line, in line order). Throws std::invalid_argument when the
   // count or a sheet's shape is wrong (node rows = panel rows + 1, all rows `edges` + 1 wide, one

@@ -68,6 +68,8 @@ SimulationOptions Options(int steps, double azimuth_step) {
   so.reference.chord = kChord;
   so.reference.span = 2 * kRadius;
   so.reference.speed = kOmega * kRadius;
+  // The far-wake closure is for rotors on their own frames only (a model, not a frame effect).
+  so.wake.far_wake = WakeOptions::FarWake::kOff;
   return so;
 }
 

@@ -1,0 +1,105 @@
+// A rotor in hover from an impulsive start: the Caradonna-Tung model rotor (2 blades, NACA 0012,
+// R = 1.143 m, c = 0.1905 m, untwisted, 0.5 deg precone, collective 8 deg, 1250 rpm; measured
+// CT 0.00459, tests/data/caradonna_tung_ct_theta8.csv), each blade on its own hub frame
+// (ComponentFrame), coarse: 8 chordwise panels per surface, 10 cosine-spaced spanwise, 10 deg of
+// azimuth a step, free wake.
+// - With the far-wake closure (WakeOptions::far_wake, a momentum-theory vortex cylinder under the
+//   oldest rows) two revolutions run, the starting vortex having been carried out of the rotor
+//   plane; without it blade 2 meets blade 1's starting vortex near half a turn and the run stops
+//   before one revolution (the behaviour the rotor issue reported).
+// - CT after two revolutions is within 20 % of the measurement: the wake is not developed yet
+//   (CT still falls), so this bounds the start-up, it does not validate the hover thrust.
+// - The two blades carry equal thrust at every step (images under a half turn): to 1e-13 over the
+//   first 20 steps, and then round-off (the two blades' influence sums run in different orders)
+//   grows in the free wake to 1.1e-8 relative at step 71; asserted at 1e-7, not the rotor
+//   issue's 1e-8, which would need symmetric summation orders.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/case_io/csv_table.h"
+#include "solver/geometry/wing_builder.h"
+#include "solver/simulation/simulation.h"
+
+namespace upanel {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+constexpr double kRadius = 1.143, kChord = 0.1905, kOmega = 1250.0 * 2.0 * kPi / 60.0;
+
+double MeasuredCT() {
+  const CsvTable t = CsvTable::Read(std::string(UPANEL_TEST_DATA_DIR) + "/caradonna_tung_ct_theta8.csv");
+  const std::vector<double> rpm = t.NumericColumn("rpm"), ct = t.NumericColumn("CT");
+  for (size_t i = 0; i < rpm.size(); ++i)
+    if (rpm[i] == 1250.0) return ct[i];
+  ADD_FAILURE() << "no 1250 rpm row";
+  return std::nan("");
+}
+
+Mesh CaradonnaTung() {
+  Mesh rotor;
+  for (int b = 0; b < 2; ++b) {
+    WingOptions o;
+    o.name = "blade" + std::to_string(b + 1);
+    for (double y : {0.2 * kRadius, kRadius}) {
+      WingSection s;
+      s.leading_edge_body = Vec3(-0.25 * kChord, y, 0);  // pitch axis at the quarter chord
+      s.chord = kChord;
+      s.twist = 8.0 * kDeg;
+      s.airfoil = Airfoil::Naca4("0012", 60);
+      o.sections.push_back(s);
+    }
+    o.chordwise_intervals = 8;
+    o.spanwise_intervals = {10};
+    o.spanwise_spacing = Spacing::kCosine;
+    Mesh m = WingBuilder(o).Build();
+    m.Transform(EulerToMatrix(Vec3(0.5 * kDeg, 0, 0)), Vec3::Zero(), Vec3::Zero());  // precone
+    m.Transform(EulerToMatrix(Vec3(0, 0, kPi * b)), Vec3::Zero(), Vec3::Zero());
+    for (Component& c : m.components) c.frame.omega = kOmega;  // about +z through the origin
+    rotor.Append(m);
+  }
+  return rotor;
+}
+
+SimulationOptions Hover(int revolutions) {
+  SimulationOptions so;
+  so.time_step = 10.0 * kDeg / kOmega;
+  so.steps = 36 * revolutions;
+  so.reference.area = kPi * kRadius * kRadius;
+  so.reference.chord = kChord;
+  so.reference.span = kRadius;
+  so.reference.speed = kOmega * kRadius;  // CT = CZ / 2 on these references
+  return so;
+}
+
+TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
+  const SimulationOptions so = Hover(2);
+  Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
+  double ct = 0.0;
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    ct = 0.5 * r.total.force_body.z();
+    const double t1 = r.components[0].force_body.z(), t2 = r.components[1].force_body.z();
+    EXPECT_NEAR(t1, t2, 1e-7 * std::abs(t1)) << "step " << r.step;
+  }
+  const double measured = MeasuredCT();
+  std::printf("Caradonna-Tung hover, 2 revolutions: CT %.5f (measured %.5f, %+.1f %%)\n", ct,
+              measured, 100.0 * (ct / measured - 1.0));
+  EXPECT_NEAR(ct, measured, 0.2 * measured);
+}
+
+TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {
+  SimulationOptions so = Hover(1);
+  so.wake.far_wake = WakeOptions::FarWake::kOff;
+  Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
+  const SimulationSummary s = sim.Run();
+  std::printf("without the far-wake closure: %s after %d steps\n",
+              s.termination == Termination::kCompleted ? "completed" : "stopped", s.steps);
+  EXPECT_EQ(s.termination, Termination::kNonPhysical);
+  EXPECT_LT(s.steps, 36);
+}
+
+}  // namespace
+}  // namespace upanel
