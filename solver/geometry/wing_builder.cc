@@ -34,9 +34,11 @@ double EnclosedArea(const std::vector<Vec2>& c) {
   return 0.5 * std::abs(a);
 }
 
+}  // namespace
+
 // A thin wing uses only the mean line, so the trailing-edge gap and the thickness, which only
 // the closed surface needs, are not checked for it.
-bool AirfoilIsValid(const Airfoil& a, const std::string& field, bool thin, std::string* error) {
+bool WingAirfoilIsValid(const Airfoil& a, const std::string& field, bool thin, std::string* error) {
   const std::string label = field + " ('" + a.name + "')";
   if (a.points.size() < 5) {
     return Fail(error,
@@ -67,6 +69,8 @@ bool AirfoilIsValid(const Airfoil& a, const std::string& field, bool thin, std::
   }
   return true;
 }
+
+namespace {
 
 // Closes an open trailing edge of a contour resampled with n intervals per surface (2n + 1
 // points, LE at index n) by moving each surface linearly in x towards the TE midpoint.
@@ -362,7 +366,7 @@ bool WingOptions::IsValid(std::string* error) const {
     if (!(std::abs(sec.twist) < 0.5 * kPi)) {
       return Fail(error, field + ".twist must be within (-pi/2, pi/2) rad, got " + Num(sec.twist));
     }
-    if (!AirfoilIsValid(sec.airfoil, field + ".airfoil", thin, error)) return false;
+    if (!WingAirfoilIsValid(sec.airfoil, field + ".airfoil", thin, error)) return false;
     max_chord = std::max(max_chord, sec.chord);
   }
   if (chordwise_intervals < 2) {
@@ -443,7 +447,7 @@ bool WingPlanform::IsValid(std::string* error) const {
     return Fail(error, "root_leading_edge_body.y must be 0 when mirror is set, got " +
                            Num(root_leading_edge_body.y()));
   }
-  return AirfoilIsValid(airfoil, "airfoil", thin, error);
+  return WingAirfoilIsValid(airfoil, "airfoil", thin, error);
 }
 
 WingOptions WingPlanform::ToWingOptions() const {

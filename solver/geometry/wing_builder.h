@@ -102,6 +102,12 @@ struct WingPlanform {
   WingOptions ToWingOptions() const;
 };
 
+// The checks WingOptions and WingPlanform apply to a section's airfoil (enough points, the
+// leading edge inside the contour; unless thin, a trailing-edge gap the builder can close and a
+// nonzero area), with messages that start with `field`; for other builders of lifting surfaces.
+bool WingAirfoilIsValid(const Airfoil& airfoil, const std::string& field, bool thin,
+                        std::string* error);
+
 class WingBuilder {
  public:
   // Throws std::invalid_argument with IsValid's message for invalid options.
