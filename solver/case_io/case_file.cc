@@ -5,10 +5,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "solver/case_io/body_reader.h"
+#include "solver/case_io/case_loader.h"
 #include "solver/case_io/case_node.h"
-#include "solver/geometry/body_of_revolution.h"
+#include "solver/case_io/wing_reader.h"
 #include "solver/geometry/mesh_check.h"
-#include "solver/geometry/wing_builder.h"
 #include "solver/two_d/body_2d.h"
 
 // The case-file schema. Lengths in m, times in s, angles in degrees (keys say so: *_deg),
@@ -61,107 +62,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
-
-const char kNumber[] = "a number";
-const char kPositive[] = "a number > 0";
-const char kNonNegative[] = "a number >= 0";
-const char kVector3[] = "a list of 3 numbers [x, y, z]";
-const char kAirfoil3D[] = "nacaXXXX (four digits), {file: PATH} or flat (thin wings)";
-
-bool Positive(double v) { return v > 0.0; }
-bool NonNegative(double v) { return v >= 0.0; }
-bool Angle(double v) { return std::abs(v) < 90.0; }
-
-bool IsName(const std::string& s) {
-  if (s.empty()) return false;
-  for (char ch : s) {
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
-  }
-  return true;
-}
-
-std::string ReadName(const CaseNode& n) {
-  const std::string expected = "a name of letters, digits, '_' and '-'";
-  const std::string s = n.String(expected);
-  if (!IsName(s)) n.Fail(expected);
-  return s;
-}
-
-Spacing ReadSpacing(const CaseNode& n, Spacing fallback) {
-  if (n.missing()) return fallback;
-  const std::string s = n.IsScalar() ? n.yaml().Scalar() : "";
-  if (s == "cosine") return Spacing::kCosine;
-  if (s == "uniform") return Spacing::kUniform;
-  n.Fail("cosine or uniform");
-}
-
-// Everything one load shares: the source for messages and the folder relative paths start in.
-struct Loader {
-  CaseSource source;
-  fs::path folder;
-
-  std::string ExistingFile(const CaseNode& n, const std::string& what) const {
-    const std::string given = n.String("a file name (" + what + ")");
-    fs::path p(given);
-    if (p.is_relative()) p = folder / p;
-    p = fs::absolute(p).lexically_normal();
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) {
-      n.Fail("an existing " + what, "'" + given + "' (" + p.string() + " does not exist)");
-    }
-    return p.string();
-  }
-
-  // `flat_allowed`: a 3-D wing, which may be thin (whether it is, the wing checks); 2-D
-  // sections are closed bodies.
-  CaseAirfoil ReadAirfoil(const CaseNode& n, bool flat_allowed) const {
-    const std::string expected = flat_allowed ? kAirfoil3D : "nacaXXXX (four digits) or {file: PATH}";
-    CaseAirfoil a;
-    if (n.IsMap()) {
-      n.CheckKeys({"file"});
-      const CaseNode file = n["file"];
-      if (file.missing()) n.Fail(expected);
-      a.file = ExistingFile(file, "Selig airfoil file");
-      return a;
-    }
-    if (!n.IsScalar()) n.Fail(expected);
-    const std::string s = n.yaml().Scalar();
-    std::string lower = s;
-    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (lower == "flat") {
-      if (!flat_allowed) n.Fail(expected + " (a flat plate is a thin 3-D wing)");
-      a.flat = true;
-      return a;
-    }
-    std::string prefix = s.substr(0, 4);
-    for (char& ch : prefix) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    const std::string digits = s.size() > 4 ? s.substr(4) : "";
-    if (prefix != "naca" || digits.size() != 4 ||
-        digits.find_first_not_of("0123456789") != std::string::npos) {
-      n.Fail(expected);
-    }
-    try {
-      Airfoil::Naca4(digits, 8);
-    } catch (const std::invalid_argument& e) {
-      n.Fail("a NACA 4-digit section that exists", "'" + s + "' (" + e.what() + ")");
-    }
-    a.naca = digits;
-    return a;
-  }
-
-  // The section contour; a file that cannot be read fails at `at`.
-  Airfoil MakeAirfoil(const CaseAirfoil& a, int points_per_side, Spacing spacing,
-                      const CaseNode& at) const {
-    if (a.flat) return Airfoil::FlatPlate(points_per_side);
-    if (!a.naca.empty()) return Airfoil::Naca4(a.naca, points_per_side, spacing);
-    try {
-      return Airfoil::FromSeligFile(a.file);
-    } catch (const std::exception& e) {
-      at.Fail("a readable Selig airfoil file", e.what());
-    }
-  }
-};
+using namespace case_reading;
 
 // --- overrides ------------------------------------------------------------------------------
 
@@ -225,207 +126,6 @@ void ApplyOverride(YAML::Node root, const std::string& text, CaseSource* source)
   }
   if (!root.IsMap()) return;  // the root check reports it
   SetAt(root, path, 0, value, *source);
-}
-
-// --- geometry -------------------------------------------------------------------------------
-
-CaseWing ReadWing(const Loader& L, const CaseNode& n) {
-  n.RequireMap("a map of wing settings");
-  n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
-               "twist_deg", "incidence_deg", "position", "mirror", "thin", "chordwise_panels",
-               "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections"});
-  CaseWing w;
-  if (n.Has("name")) w.name = ReadName(n["name"]);
-  // Read first: whether a flat section and a pointed tip are allowed depends on it.
-  w.thin = n.BoolOr("thin", false);
-  auto read_airfoil = [&](const CaseNode& at) {
-    const CaseAirfoil a = L.ReadAirfoil(at, true);
-    if (a.flat && !w.thin) {
-      at.Fail("nacaXXXX (four digits) or {file: PATH} on a thick wing (airfoil: flat needs "
-              "thin: true)");
-    }
-    return a;
-  };
-  const bool has_airfoil = n.Has("airfoil");
-  if (has_airfoil) w.airfoil = read_airfoil(n["airfoil"]);
-  // A pointed tip: a chord or taper of 0, for thin wings only.
-  const std::string chord_expected =
-      w.thin ? "a number >= 0 (0: a pointed tip)" : "a number > 0 (0, a pointed tip, needs thin: true)";
-  const auto chord_ok = w.thin ? NonNegative : Positive;
-  w.use_sections = n.Has("sections");
-  if (w.use_sections) {
-    for (const char* key : {"span", "root_chord", "taper", "sweep_deg", "dihedral_deg", "twist_deg"}) {
-      if (n.Has(key)) {
-        n[key].Fail("either sections or the planform keys (span, root_chord, taper, sweep_deg, "
-                    "dihedral_deg, twist_deg)",
-                    "both");
-      }
-    }
-    const CaseNode list = n["sections"];
-    const std::string expected = "a list of at least 2 sections {le, chord, twist_deg, airfoil}";
-    if (!list.IsList() || list.size() < 2) list.Fail(expected);
-    for (int i = 0; i < list.size(); ++i) {
-      const CaseNode s = list[i];
-      s.RequireMap("a map {le, chord, twist_deg, airfoil}");
-      s.CheckKeys({"le", "chord", "twist_deg", "airfoil"});
-      CaseWingSection sec;
-      sec.leading_edge = s["le"].Vector3(kVector3);
-      sec.chord = s["chord"].Number(chord_expected, chord_ok);
-      sec.twist_deg = s.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
-      if (s.Has("airfoil")) {
-        sec.airfoil = read_airfoil(s["airfoil"]);
-      } else if (has_airfoil) {
-        sec.airfoil = w.airfoil;
-      } else {
-        s["airfoil"].Fail("an airfoil (" + std::string(kAirfoil3D) +
-                          ") here or for the whole wing");
-      }
-      w.sections.push_back(sec);
-    }
-  } else {
-    if (!has_airfoil) n["airfoil"].Fail(kAirfoil3D);
-    w.span = n["span"].Number(kPositive, Positive);
-    w.root_chord = n["root_chord"].Number(kPositive, Positive);
-    w.taper = n.NumberOr("taper", 1.0, chord_expected, chord_ok);
-    w.sweep_deg = n.NumberOr("sweep_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
-    w.dihedral_deg = n.NumberOr("dihedral_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
-    w.twist_deg = n.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
-  }
-  w.incidence_deg = n.NumberOr("incidence_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
-  w.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
-  w.mirror = n.BoolOr("mirror", true);
-  if (w.mirror && w.position.y() != 0.0) {
-    n["position"].Fail("y = 0 for a mirrored wing (its root lies on the symmetry plane)");
-  }
-  if (w.mirror && w.use_sections && w.sections.front().leading_edge.y() != 0.0) {
-    n["sections"][0]["le"].Fail("y = 0 for the root section of a mirrored wing");
-  }
-  w.chordwise_panels = n.IntegerOr("chordwise_panels", 12, "an integer >= 2",
-                                   [](int v) { return v >= 2; });
-  w.spanwise_panels = n.IntegerOr("spanwise_panels", 10, "an integer >= 1",
-                                  [](int v) { return v >= 1; });
-  w.chordwise_spacing = ReadSpacing(n["chordwise_spacing"], Spacing::kCosine);
-  w.spanwise_spacing = ReadSpacing(n["spanwise_spacing"], Spacing::kUniform);
-  return w;
-}
-
-CaseBody ReadBody(const CaseNode& n) {
-  n.RequireMap("a map of body settings");
-  n.CheckKeys({"name", "profile", "ellipsoid", "sphere", "position", "axial_panels",
-               "circumferential_panels"});
-  CaseBody b;
-  if (n.Has("name")) b.name = ReadName(n["name"]);
-  std::vector<std::string> shapes;
-  for (const char* key : {"profile", "ellipsoid", "sphere"}) {
-    if (n.Has(key)) shapes.push_back(key);
-  }
-  if (shapes.empty()) n.Fail("one of profile, ellipsoid or sphere", "none");
-  if (shapes.size() > 1) {
-    n[shapes[1]].Fail("only one of profile, ellipsoid or sphere",
-                      "both " + shapes[0] + " and " + shapes[1]);
-  }
-  if (shapes[0] == "profile") {
-    b.shape = CaseBody::Shape::kProfile;
-    const CaseNode p = n["profile"];
-    if (!p.IsList() || p.size() < 3) p.Fail("a list of at least 3 points [x, r]");
-    for (int i = 0; i < p.size(); ++i) b.profile.push_back(p[i].Vector2("a point [x, r]"));
-  } else if (shapes[0] == "ellipsoid") {
-    b.shape = CaseBody::Shape::kEllipsoid;
-    const CaseNode e = n["ellipsoid"];
-    e.RequireMap("a map {a, b}");
-    e.CheckKeys({"a", "b"});
-    b.semi_axis_x = e["a"].Number(kPositive, Positive);
-    b.semi_axis_r = e["b"].Number(kPositive, Positive);
-  } else {
-    b.shape = CaseBody::Shape::kSphere;
-    const CaseNode s = n["sphere"];
-    s.RequireMap("a map {radius}");
-    s.CheckKeys({"radius"});
-    b.radius = s["radius"].Number(kPositive, Positive);
-  }
-  b.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
-  b.axial_panels = n.IntegerOr("axial_panels", 24, "an integer >= 2", [](int v) { return v >= 2; });
-  b.circumferential_panels = n.IntegerOr("circumferential_panels", 24, "an integer >= 3",
-                                         [](int v) { return v >= 3; });
-  return b;
-}
-
-Mesh BuildWing(const Loader& L, const CaseWing& w, const CaseNode& at) {
-  WingOptions o;
-  if (w.use_sections) {
-    o.name = w.name;
-    o.mirror = w.mirror;
-    o.thin = w.thin;
-    for (size_t i = 0; i < w.sections.size(); ++i) {
-      const CaseWingSection& s = w.sections[i];
-      WingSection sec;
-      sec.leading_edge_body = s.leading_edge + w.position;
-      sec.chord = s.chord;
-      sec.twist = s.twist_deg * kDeg;
-      sec.airfoil = L.MakeAirfoil(s.airfoil, w.chordwise_panels, w.chordwise_spacing,
-                                  at["sections"][static_cast<int>(i)]["airfoil"]);
-      o.sections.push_back(sec);
-    }
-  } else {
-    WingPlanform p;
-    p.name = w.name;
-    p.span = w.span;
-    p.root_chord = w.root_chord;
-    p.taper_ratio = w.taper;
-    p.le_sweep = w.sweep_deg * kDeg;
-    p.dihedral = w.dihedral_deg * kDeg;
-    p.tip_twist = w.twist_deg * kDeg;
-    p.airfoil = L.MakeAirfoil(w.airfoil, w.chordwise_panels, w.chordwise_spacing, at["airfoil"]);
-    p.root_leading_edge_body = w.position;
-    p.mirror = w.mirror;
-    p.thin = w.thin;
-    std::string error;
-    if (!p.IsValid(&error)) at.Fail("a wing planform the builder accepts", error);
-    o = p.ToWingOptions();
-  }
-  o.chordwise_intervals = w.chordwise_panels;
-  o.spanwise_intervals = {w.spanwise_panels};
-  o.chordwise_spacing = w.chordwise_spacing;
-  o.spanwise_spacing = w.spanwise_spacing;
-  Mesh mesh;
-  try {
-    mesh = WingBuilder(o).Build();
-  } catch (const std::exception& e) {
-    at.Fail("a wing the builder accepts", e.what());
-  }
-  if (w.incidence_deg != 0.0) {
-    const Vec3 root_le = o.sections.front().leading_edge_body;
-    const Vec3 pivot = root_le + Vec3(0.25 * o.sections.front().chord, 0.0, 0.0);
-    const Mat3 rotation = Eigen::AngleAxisd(w.incidence_deg * kDeg, Vec3::UnitY()).toRotationMatrix();
-    mesh.Transform(rotation, pivot, Vec3::Zero());
-  }
-  return mesh;
-}
-
-Mesh BuildBody(const CaseBody& b, const CaseNode& at) {
-  BodyOfRevolutionOptions o;
-  switch (b.shape) {
-    case CaseBody::Shape::kProfile:
-      o.profile = b.profile;
-      o.axial_intervals = b.axial_panels;
-      o.circumferential_intervals = b.circumferential_panels;
-      break;
-    case CaseBody::Shape::kEllipsoid:
-      o = BodyOfRevolution::EllipsoidOptions(b.semi_axis_x, b.semi_axis_r, b.axial_panels,
-                                             b.circumferential_panels);
-      break;
-    case CaseBody::Shape::kSphere:
-      o = BodyOfRevolution::EllipsoidOptions(b.radius, b.radius, b.axial_panels,
-                                             b.circumferential_panels);
-      break;
-  }
-  o.name = b.name;
-  o.origin_body = b.position;
-  try {
-    return BodyOfRevolution(o).Build();
-  } catch (const std::exception& e) {
-    at.Fail("a body of revolution the builder accepts", e.what());
-  }
 }
 
 // --- motion ---------------------------------------------------------------------------------
@@ -738,9 +438,9 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   for (size_t i = 0; i < c->components.size(); ++i) {
     const CaseNode item = geometry[static_cast<int>(i)];
     if (const CaseWing* w = std::get_if<CaseWing>(&c->components[i])) {
-      c->mesh.Append(BuildWing(L, *w, item["wing"]));
+      c->mesh.Append(WingMesh(L, *w, item["wing"]));
     } else {
-      c->mesh.Append(BuildBody(std::get<CaseBody>(c->components[i]), item["body"]));
+      c->mesh.Append(BodyMesh(std::get<CaseBody>(c->components[i]), item["body"]));
     }
   }
   try {
