@@ -8,6 +8,7 @@
 #include "solver/case_io/body_reader.h"
 #include "solver/case_io/case_loader.h"
 #include "solver/case_io/case_node.h"
+#include "solver/case_io/rotor_reader.h"
 #include "solver/case_io/wing_reader.h"
 #include "solver/geometry/mesh_check.h"
 #include "solver/two_d/body_2d.h"
@@ -31,12 +32,23 @@
 //             the first or last section (the last when mirror).
 //     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
 //             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
+//     - rotor: name (rotor), blades, radius (required), root_cutout (0.2, r/R in [0, 1)), chord
+//             or root_chord and tip_chord (required; linear in r from the cutout to the tip),
+//             airfoil (as a wing's, required), thin (false), collective_deg (0: the pitch at
+//             r/R = 0.75), twist_deg (0: tip minus root, linear), precone_deg (0: towards
+//             +axis), hub ([0, 0, 0]), axis ([0, 0, 1], normalised), exactly one of rpm or
+//             omega [rad/s] (> 0), direction (ccw: right-handed about the axis | cw),
+//             chordwise_panels (12), spanwise_panels (10, per blade), chordwise_spacing and
+//             spanwise_spacing (cosine). Components <name>.blade1 .. <name>.bladeB; the frames
+//             and conventions are solver/geometry/rotor_builder.h's.
 //   motion: speed (0), alpha_deg, beta_deg (0), pivot, freestream ([0, 0, 0]),
 //           heave: {amplitude [m], reduced_frequency | omega, phase_deg},
 //           pitch: {mean_deg, amplitude_deg, reduced_frequency | omega, phase_deg},
 //           rotation: {rates_deg_s: [p, q, r]} | {rpm, axis (z)}, coning: {rate_deg_s},
 //           table: PATH (replaces speed, angles and every law)
-//   reference: area, chord, span, speed (derived), point ([0, 0, 0])
+//   reference: area, chord, span, speed (derived), point ([0, 0, 0]); with a rotor, what is not
+//              given comes from the first rotor: area pi R^2, chord the blade's mean chord,
+//              span R, speed omega R, point the hub
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
 //               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
 //               shed vorticity is lumped once solved, as a fraction of the step's travel),
@@ -325,7 +337,19 @@ void ReadReference(const CaseNode& n, bool three_d, CaseReference* r) {
   r->point = n.Vector3Or("point", Vec3::Zero(), kVector3);
 }
 
-void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
+// What a rotor implies for the reference values the file leaves out (absent or 0; the point
+// only when absent), from the case's first rotor: the disk area pi R^2, the blade's mean chord,
+// the radius as span, the tip speed omega R and the hub. Written into the resolved case.
+void DefaultRotorReference(const RotorOptions& rotor, const CaseNode& n, CaseReference* r) {
+  if (r->area == 0.0) r->area = rotor.DiskArea();
+  if (r->chord == 0.0) r->chord = rotor.MeanChord();
+  if (r->span == 0.0) r->span = rotor.radius;
+  if (r->speed == 0.0) r->speed = rotor.TipSpeed();
+  if (!n.Has("point")) r->point = rotor.hub_body;
+}
+
+// `has_strips`: a wing or a rotor, whose blades have strips too.
+void ReadOutputs(const CaseNode& n, bool has_strips, CaseOutputs* o) {
   if (n.missing()) return;
   n.RequireMap("a map of output settings");
   n.CheckKeys({"sections", "chordwise_stations", "sections_every", "view", "camera", "image_size"});
@@ -361,8 +385,8 @@ void ReadOutputs(const CaseNode& n, bool has_wing, CaseOutputs* o) {
     o->image_width = list[0].Integer(expected, in_range);
     o->image_height = list[1].Integer(expected, in_range);
   }
-  if (!has_wing) {
-    const std::string why = " (only wings have section strips)";
+  if (!has_strips) {
+    const std::string why = " (only wings and rotors have section strips)";
     if (o->sections) n["sections"].Fail("false" + why);
     if (!o->chordwise_stations.empty()) n["chordwise_stations"].Fail("no stations" + why);
     if (o->sections_every > 0) n["sections_every"].Fail("0" + why);
@@ -386,15 +410,15 @@ void SetHarmonicLaws(const CaseMotion& m, MotionOptionsT* mo) {
 
 void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   const CaseNode geometry = root["geometry"];
-  const std::string expected = "a list of components (- wing: ... or - body: ...)";
+  const std::string expected = "a list of components (- wing: ..., - body: ... or - rotor: ...)";
   if (!geometry.IsList() || geometry.size() == 0) geometry.Fail(expected);
   std::vector<std::string> names;
   for (int i = 0; i < geometry.size(); ++i) {
     const CaseNode item = geometry[i];
-    if (!item.IsMap() || item.Keys().empty()) item.Fail("a map with one key, wing or body");
+    if (!item.IsMap() || item.Keys().empty()) item.Fail("a map with one key, wing, body or rotor");
     const std::vector<std::string> kinds = item.Keys();
     if (kinds.size() > 1) {
-      item[kinds[1]].Fail("one component per list entry (- wing: ... or - body: ...)",
+      item[kinds[1]].Fail("one component per list entry (- wing: ..., - body: ... or - rotor: ...)",
                           "'" + kinds[1] + "' besides '" + kinds[0] + "'");
     }
     const std::string kind = kinds.front();
@@ -403,16 +427,19 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       c->components.push_back(ReadWing(L, spec));
     } else if (kind == "body") {
       c->components.push_back(ReadBody(spec));
+    } else if (kind == "rotor") {
+      c->components.push_back(ReadRotor(L, spec));
     } else {
       const CaseNode key(item.yaml(), spec.path_parts(), spec.path_parts(),
                          item.yaml().begin()->first.Mark(), &L.source);
       std::string got = "'" + kind + "'";
-      if (kind == "blade" || kind == "rotor") {
-        got += " (not available yet)";
-      } else if (!ClosestName(kind, {"wing", "body"}).empty()) {
-        got += " (did you mean '" + ClosestName(kind, {"wing", "body"}) + "'?)";
+      const std::vector<std::string> kinds_known = {"wing", "body", "rotor"};
+      if (kind == "blade") {
+        got += " (blades are a rotor's: - rotor: {blades: ...})";
+      } else if (!ClosestName(kind, kinds_known).empty()) {
+        got += " (did you mean '" + ClosestName(kind, kinds_known) + "'?)";
       }
-      key.Fail("wing or body", got);
+      key.Fail("wing, body or rotor", got);
     }
     const std::string name = std::visit([](const auto& x) { return x.name; }, c->components.back());
     for (const std::string& other : names) {
@@ -426,10 +453,16 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
 
   ReadMotion3D(L, root["motion"], &c->motion);
   ReadReference(root["reference"], true, &c->reference);
+  // Before the frequencies resolve: a rotor case's reduced frequencies refer to its chord.
+  if (const CaseRotor* rotor = c->FirstRotor()) {
+    DefaultRotorReference(ToRotorOptions(*rotor), root["reference"], &c->reference);
+  }
   ReadSimulation(root["simulation"], true, &c->simulation);
-  bool has_wing = false;
-  for (const CaseComponent& comp : c->components) has_wing |= std::holds_alternative<CaseWing>(comp);
-  ReadOutputs(root["outputs"], has_wing, &c->outputs);
+  bool has_strips = false;
+  for (const CaseComponent& comp : c->components) {
+    has_strips |= !std::holds_alternative<CaseBody>(comp);
+  }
+  ReadOutputs(root["outputs"], has_strips, &c->outputs);
   const double chord = c->FrequencyChord();
   ResolveFrequency(&c->motion.heave, c->motion.speed, chord, root["motion"]["heave"]);
   ResolveFrequency(&c->motion.pitch, c->motion.speed, chord, root["motion"]["pitch"]);
@@ -439,6 +472,8 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
     const CaseNode item = geometry[static_cast<int>(i)];
     if (const CaseWing* w = std::get_if<CaseWing>(&c->components[i])) {
       c->mesh.Append(WingMesh(L, *w, item["wing"]));
+    } else if (const CaseRotor* r = std::get_if<CaseRotor>(&c->components[i])) {
+      c->mesh.Append(RotorMesh(L, *r, item["rotor"]));
     } else {
       c->mesh.Append(BodyMesh(std::get<CaseBody>(c->components[i]), item["body"]));
     }
@@ -602,8 +637,16 @@ std::vector<std::string> Case::ComponentNames() const {
   return names;
 }
 
+const CaseRotor* Case::FirstRotor() const {
+  if (mode != CaseMode::k3D) return nullptr;
+  for (const CaseComponent& comp : components) {
+    if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) return r;
+  }
+  return nullptr;
+}
+
 bool Case::RotationDominated() const {
-  return mode == CaseMode::k3D && (motion.rotation.present || motion.coning);
+  return mode == CaseMode::k3D && (motion.rotation.present || motion.coning || FirstRotor());
 }
 
 double Case::FrequencyChord() const {
@@ -616,6 +659,7 @@ double Case::FrequencyChord() const {
 }
 
 double Case::RevolutionRate() const {
+  if (const CaseRotor* r = FirstRotor()) return r->omega;
   if (motion.rotation.present) return motion.rotation.rates_deg_s.norm() * kDeg;
   if (motion.coning) return std::abs(motion.coning_rate_deg_s) * kDeg;
   return 0.0;

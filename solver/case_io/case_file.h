@@ -20,6 +20,7 @@
 #include "solver/case_io/case_error.h"
 #include "solver/geometry/airfoil.h"
 #include "solver/geometry/mesh.h"
+#include "solver/geometry/rotor_builder.h"
 #include "solver/kinematics/motion.h"
 #include "solver/simulation/simulation.h"
 #include "solver/two_d/motion_2d.h"
@@ -83,7 +84,34 @@ struct CaseBody {
   int circumferential_panels = 24;
 };
 
-using CaseComponent = std::variant<CaseWing, CaseBody>;
+// A rotor of `blades` identical blades spinning about `axis` through `hub` (RotorOptions in
+// solver/geometry/rotor_builder.h states the frames, the azimuth and the pitch law).
+struct CaseRotor {
+  std::string name = "rotor";
+  int blades = 0;                    // B (required)
+  double radius = 0.0;               // R [m], hub axis to tip (required)
+  double root_cutout = 0.2;          // the blade root, r/R
+  double root_chord = 0.0;           // [m] at the root; `chord` gives both (required)
+  double tip_chord = 0.0;            // [m] at the tip
+  CaseAirfoil airfoil;               // (required)
+  double collective_deg = 0.0;       // pitch at r/R = 0.75, leading edge towards +axis positive
+  double twist_deg = 0.0;            // pitch at the tip minus at the root, linear in r
+  double precone_deg = 0.0;          // blades tilted towards +axis
+  Vec3 hub = Vec3::Zero();           // [m, body axes]
+  Vec3 axis = Vec3::UnitZ();         // unit: the loader normalises the direction the file gives
+  // The rate as given: rpm (from_rpm) or omega; `omega` is always the resolved magnitude [rad/s].
+  bool from_rpm = false;
+  double rpm = 0.0;
+  double omega = 0.0;
+  RotorDirection direction = RotorDirection::kCcw;  // ccw: right-handed about the axis
+  bool thin = false;                 // zero-thickness blades (WingOptions::thin)
+  int chordwise_panels = 12;         // per surface (per strip of a thin blade)
+  int spanwise_panels = 10;          // per blade
+  Spacing chordwise_spacing = Spacing::kCosine;
+  Spacing spanwise_spacing = Spacing::kCosine;  // clustered at root and tip
+};
+
+using CaseComponent = std::variant<CaseWing, CaseBody, CaseRotor>;
 
 // A harmonic law, heave (amplitude in m) or pitch (mean and amplitude in degrees). The frequency
 // is kept as given: a reduced frequency k (omega = 2 k V / c_ref) or omega itself; `omega` is
@@ -120,7 +148,9 @@ struct CaseMotion {
 };
 
 struct CaseReference {
-  // 3-D: zero means "derived by Simulation"; after RunCase the resolved values.
+  // 3-D: zero means "derived by Simulation"; after RunCase the resolved values. In a case with a
+  // rotor the loader fills what the file leaves out from the first rotor: area pi R^2, chord the
+  // blade's mean chord, span R, speed the tip speed omega R, point the hub.
   double area = 0.0, chord = 0.0, span = 0.0, speed = 0.0;
   Vec3 point = Vec3::Zero();         // moment reference, body axes [m]
   double point_x = 0.25;             // 2-D moment reference [chords from the LE]
@@ -176,13 +206,16 @@ struct Case {
 
   // Names of the components in mesh order (3-D).
   std::vector<std::string> ComponentNames() const;
-  // True when the motion has a rotation or coning law (history.csv then counts revolutions),
-  // and the rate used to count them [rad/s].
+  // The first rotor of a 3-D case, or null.
+  const CaseRotor* FirstRotor() const;
+  // True when the case has a rotor or the motion has a rotation or coning law (history.csv
+  // then counts revolutions), and the rate used to count them [rad/s]: the first rotor's omega,
+  // else the body's rotation rate, else the coning rate.
   bool RotationDominated() const;
   double RevolutionRate() const;
   // The chord reduced frequencies refer to (k = omega c / (2 V), V = motion.speed):
-  // reference.chord when given, else the first wing's root chord (3-D), the chord (2-D); 0 when
-  // there is none.
+  // reference.chord when given (in a case with a rotor, by default the blade's mean chord), else
+  // the first wing's root chord (3-D), the chord (2-D); 0 when there is none.
   double FrequencyChord() const;
 };
 

@@ -146,6 +146,41 @@ void WriteBody(CaseEmitter& e, const CaseBody& b) {
   e.EndMap();
 }
 
+// A constant chord as `chord`, a taper as root_chord and tip_chord (either reads back to the
+// same two values); the rate as it was given, rpm or omega.
+void WriteRotor(CaseEmitter& e, const CaseRotor& r) {
+  e.BeginMap("rotor");
+  e.Text("name", r.name);
+  e.Integer("blades", r.blades);
+  e.Number("radius", r.radius);
+  e.Number("root_cutout", r.root_cutout);
+  if (r.root_chord == r.tip_chord) {
+    e.Number("chord", r.root_chord);
+  } else {
+    e.Number("root_chord", r.root_chord);
+    e.Number("tip_chord", r.tip_chord);
+  }
+  e.Airfoil("airfoil", r.airfoil);
+  e.Bool("thin", r.thin);
+  e.Number("collective_deg", r.collective_deg);
+  e.Number("twist_deg", r.twist_deg);
+  e.Number("precone_deg", r.precone_deg);
+  e.Vector("hub", r.hub);
+  e.Vector("axis", r.axis);
+  if (r.from_rpm) {
+    e.Number("rpm", r.rpm);
+    e.out() << YAML::Comment("omega " + Num(r.omega) + " rad/s");
+  } else {
+    e.Number("omega", r.omega);
+  }
+  e.Text("direction", r.direction == RotorDirection::kCcw ? "ccw" : "cw");
+  e.Integer("chordwise_panels", r.chordwise_panels);
+  e.Integer("spanwise_panels", r.spanwise_panels);
+  e.Text("chordwise_spacing", SpacingName(r.chordwise_spacing));
+  e.Text("spanwise_spacing", SpacingName(r.spanwise_spacing));
+  e.EndMap();
+}
+
 // 2-D runs have no wake rows to limit or shape and no far field.
 void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
   e.BeginMap("simulation");
@@ -198,6 +233,8 @@ void Write3D(CaseEmitter& e, const Case& c) {
     e.out() << YAML::BeginMap;
     if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
       WriteWing(e, *w);
+    } else if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) {
+      WriteRotor(e, *r);
     } else {
       WriteBody(e, std::get<CaseBody>(comp));
     }

@@ -85,8 +85,9 @@ inline constexpr OutputColumn kLinearResidual{"linear_residual", "-",
 // motion has a rotation or coning law.
 inline constexpr OutputColumn kComponentCL{"CL_wind[NAME]", "-",
                                            "one component's CL_wind on the same reference values"};
-inline constexpr OutputColumn kRevolutions{"revolutions", "-",
-                                           "rotation angle / 360 deg (rotation or coning runs)"};
+inline constexpr OutputColumn kRevolutions{
+    "revolutions", "-",
+    "rotation angle / 360 deg (runs with a rotor, the first rotor's; else rotation or coning)"};
 // history.csv, 2-D.
 inline constexpr OutputColumn kVtOverC2D{"Vt_over_c", "-", "chords travelled, V t / c"};
 inline constexpr OutputColumn kAlpha2D{"alpha_deg", "deg", "alpha0 + theta(t), nose up positive"};

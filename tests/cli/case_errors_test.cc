@@ -42,6 +42,22 @@ const char kValid2D[] =
     "simulation:\n"
     "  steps: 5\n";
 
+// A valid rotor case: 1 name  2 geometry  3 - rotor  4 blades  5 radius  6 chord  7 airfoil
+// 8 rpm  9 chordwise_panels  10 spanwise_panels  11 simulation  12 steps
+const char kValidRotor[] =
+    "name: bad_rotor\n"
+    "geometry:\n"
+    "  - rotor:\n"
+    "      blades: 2\n"
+    "      radius: 1\n"
+    "      chord: 0.1\n"
+    "      airfoil: naca0012\n"
+    "      rpm: 600\n"
+    "      chordwise_panels: 4\n"
+    "      spanwise_panels: 2\n"
+    "simulation:\n"
+    "  steps: 2\n";
+
 // `text` with its first `from` replaced by `to`.
 std::string Edit(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
@@ -148,9 +164,47 @@ std::vector<Malformed> MalformedCases() {
       {"ModeIs3dOr2d", Edit(v, "name: bad_case\n", "name: bad_case\nmode: 4d\n"),
        ":2:7: mode: expected 3d or 2d, got '4d'"},
       {"MisspelledComponentSuggestsWing", Edit(v, "- wing:", "- wnig:"),
-       ":3:5: geometry.0.wnig: expected wing or body, got 'wnig' (did you mean 'wing'?)"},
-      {"BladesAreNotAvailableYet", Edit(v, "- wing:", "- blade:"),
-       ":3:5: geometry.0.blade: expected wing or body, got 'blade' (not available yet)"},
+       ":3:5: geometry.0.wnig: expected wing, body or rotor, got 'wnig' (did you mean 'wing'?)"},
+      {"BladesBelongToARotor", Edit(v, "- wing:", "- blade:"),
+       ":3:5: geometry.0.blade: expected wing, body or rotor, got 'blade' (blades are a rotor's: "
+       "- rotor: {blades: ...})"},
+      // Rotors: each setting named, with what it expects.
+      {"RotorNeedsARadius", Edit(kValidRotor, "      radius: 1\n", ""),
+       ":3:5: geometry.0.rotor.radius: expected a number > 0 [m], got nothing"},
+      {"RotorRateIsRpmOrOmegaNotBoth",
+       Edit(kValidRotor, "rpm: 600\n", "rpm: 600\n      omega: 60\n"),
+       ":9:14: geometry.0.rotor.omega: expected rpm or omega, not both, got both"},
+      {"RotorNeedsARate", Edit(kValidRotor, "      rpm: 600\n", ""),
+       ":3:5: geometry.0.rotor: expected rpm or omega [rad/s] (the rotation rate), got neither"},
+      {"RotorDirectionIsCcwOrCw",
+       Edit(kValidRotor, "rpm: 600\n", "rpm: 600\n      direction: clockwise\n"),
+       ":9:18: geometry.0.rotor.direction: expected ccw or cw (seen looking down the axis from "
+       "its + side; ccw is right-handed about it), got 'clockwise'"},
+      {"RotorAxisMustNotBeZero",
+       Edit(kValidRotor, "rpm: 600\n", "rpm: 600\n      axis: [0, 0, 0]\n"),
+       ":9:7: geometry.0.rotor.axis: expected a nonzero direction [x, y, z] (the rotation "
+       "axis), got a vector of length 0"},
+      {"RotorCutoutMustBeBelowOne",
+       Edit(kValidRotor, "rpm: 600\n", "rpm: 600\n      root_cutout: 1\n"),
+       ":9:20: geometry.0.rotor.root_cutout: expected a number in [0, 1) (r/R of the blade "
+       "root), got 1"},
+      {"RotorChordOrRootAndTipChords",
+       Edit(kValidRotor, "chord: 0.1\n", "chord: 0.1\n      tip_chord: 0.05\n"),
+       ":7:18: geometry.0.rotor.tip_chord: expected either chord or root_chord and tip_chord, "
+       "got both"},
+      {"RotorTipChordNeedsARootChord",
+       Edit(kValidRotor, "      chord: 0.1\n", "      tip_chord: 0.05\n"),
+       ":3:5: geometry.0.rotor.root_chord: expected a number > 0 [m], got nothing"},
+      {"RotorNeedsABlade", Edit(kValidRotor, "blades: 2", "blades: 0"),
+       ":4:15: geometry.0.rotor.blades: expected an integer >= 1, got 0"},
+      {"FlatBladesNeedThinBlades", Edit(kValidRotor, "naca0012", "flat"),
+       ":7:16: geometry.0.rotor.airfoil: expected nacaXXXX (four digits) or {file: PATH} on a "
+       "thick blade (airfoil: flat needs thin: true), got 'flat'"},
+      {"RotorPitchStaysWithinAQuarterTurn",
+       Edit(kValidRotor, "rpm: 600\n",
+            "rpm: 600\n      collective_deg: 60\n      twist_deg: -60\n"),
+       ":3:5: geometry.0.rotor: expected a rotor the builder accepts, got collective and twist: "
+       "the pitch at r/R = 0.2 is 1.62316 rad; it must be within (-pi/2, pi/2) rad"},
       {"PivotNeedsThreeNumbers", Edit(v, "  speed: 10\n", "  speed: 10\n  pivot: [0.25, 0]\n"),
        ":11:3: motion.pivot: expected a list of 3 numbers [x, y, z], got a list of 2 items"},
       {"HeaveAmplitudeNeedsAFrequency",

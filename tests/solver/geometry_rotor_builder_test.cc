@@ -125,7 +125,8 @@ TEST(RotorBuilder, BladeKIsBladeZeroTurnedByTwoPiKOverBAboutTheAxis) {
     // Positive right-handed about the axis for ccw, negative for cw: the direction of rotation.
     const double sense = o.direction == RotorDirection::kCcw ? 1.0 : -1.0;
     for (int k = 1; k < 3; ++k) {
-      const Mat3 turn = Eigen::AngleAxisd(sense * 2.0 * kPi * k / 3.0, o.axis_body).toRotationMatrix();
+      const Mat3 turn =
+          Eigen::AngleAxisd(sense * 2.0 * kPi * k / 3.0, o.axis_body).toRotationMatrix();
       double worst = 0.0;
       for (int i = 0; i < nodes_per_blade; ++i) {
         const Vec3 expected = o.hub_body + turn * (m.nodes_body[i] - o.hub_body);
@@ -135,8 +136,8 @@ TEST(RotorBuilder, BladeKIsBladeZeroTurnedByTwoPiKOverBAboutTheAxis) {
       for (size_t s = 0; s < m.components[0].strips.size(); ++s) {
         const Strip& a = m.components[0].strips[s];
         const Strip& b = m.components[k].strips[s];
-        EXPECT_LT((b.leading_edge_body - (o.hub_body + turn * (a.leading_edge_body - o.hub_body))).norm(),
-                  1e-12);
+        const Vec3 expected = o.hub_body + turn * (a.leading_edge_body - o.hub_body);
+        EXPECT_LT((b.leading_edge_body - expected).norm(), 1e-12);
         EXPECT_EQ(b.span_station, a.span_station);
       }
     }
@@ -297,7 +298,8 @@ TEST(RotorBuilder, IsValidNamesTheField) {
        "axis_body must be a unit vector, got one of length 2"},
       {[](RotorOptions* o) { o->omega = -1.0; },
        "omega must be >= 0 and finite (its sign is the direction), got -1"},
-      {[](RotorOptions* o) { o->spanwise_intervals = 0; }, "spanwise_intervals must be at least 1, got 0"},
+      {[](RotorOptions* o) { o->spanwise_intervals = 0; },
+       "spanwise_intervals must be at least 1, got 0"},
       {[](RotorOptions* o) { o->airfoil = Airfoil::FlatPlate(8); },
        "airfoil ('flat') encloses no area (a zero-thickness section); only a thin wing "
        "(thin = true) can be built on it"},
