@@ -12,6 +12,11 @@ std::string ComponentCLColumn(const std::string& component) {
   return std::string(kComponentCLPrefix) + component + "]";
 }
 
+std::string RotorColumn(const OutputColumn& column, const std::string& name) {
+  const std::string_view pattern = column.name;  // "CT[NAME]"
+  return std::string(pattern.substr(0, pattern.find('[') + 1)) + name + "]";
+}
+
 bool IsComponentCLColumn(std::string_view name) {
   return name.size() > kComponentCLPrefix.size() + 1 && name.starts_with(kComponentCLPrefix) &&
          name.back() == ']';
@@ -20,6 +25,11 @@ bool IsComponentCLColumn(std::string_view name) {
 const OutputColumn* FindOutputColumn(std::string_view name) {
   if (IsComponentCLColumn(name)) return &columns::kComponentCL;
   if (name == columns::kRevolutions.name) return &columns::kRevolutions;
+  for (const OutputColumn* c : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM}) {
+    const std::string_view pattern = c->name;
+    const std::string_view prefix = pattern.substr(0, pattern.find('[') + 1);
+    if (name.size() > prefix.size() + 1 && name.starts_with(prefix) && name.back() == ']') return c;
+  }
   for (std::span<const OutputColumn> table :
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),

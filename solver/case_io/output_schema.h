@@ -88,6 +88,16 @@ inline constexpr OutputColumn kComponentCL{"CL_wind[NAME]", "-",
 inline constexpr OutputColumn kRevolutions{
     "revolutions", "-",
     "rotation angle / 360 deg (runs with a rotor, the first rotor's; else rotation or coning)"};
+// Then, per rotor (NAME the rotor's name) and per blade (NAME.bladeK), RotorLoads' coefficients
+// on rho pi R^2 (Omega R)^2 (rotor_loads.h); FM per rotor only.
+inline constexpr OutputColumn kRotorCT{"CT[NAME]", "-",
+                                       "thrust along the rotor axis / (rho pi R^2 (Omega R)^2)"};
+inline constexpr OutputColumn kRotorCQ{"CQ[NAME]", "-",
+                                       "shaft torque / (rho pi R^2 (Omega R)^2 R), about the axis"};
+inline constexpr OutputColumn kRotorCP{"CP[NAME]", "-",
+                                       "shaft power / (rho pi R^2 (Omega R)^3), equal to CQ"};
+inline constexpr OutputColumn kRotorFM{"FM[NAME]", "-",
+                                       "figure of merit CT^1.5 / (sqrt(2) CP), 0 unless CT, CP > 0"};
 // history.csv, 2-D.
 inline constexpr OutputColumn kVtOverC2D{"Vt_over_c", "-", "chords travelled, V t / c"};
 inline constexpr OutputColumn kAlpha2D{"alpha_deg", "deg", "alpha0 + theta(t), nose up positive"};
@@ -156,6 +166,8 @@ inline constexpr std::array kWakeVortexColumns{
 
 // "CL_wind[NAME]" of one component, and whether a header cell is one.
 std::string ComponentCLColumn(const std::string& component);
+// A rotor column for rotor (or blade) NAME: RotorColumn(kRotorCT, "main") is "CT[main]".
+std::string RotorColumn(const OutputColumn& column, const std::string& name);
 bool IsComponentCLColumn(std::string_view name);
 
 // The column of any table above called `name` (a component's CL_wind[NAME] gives kComponentCL),

@@ -13,6 +13,7 @@
 #include "solver/case_io/csv_row.h"
 #include "solver/case_io/json_text.h"
 #include "solver/case_io/output_schema.h"
+#include "solver/loads/rotor_loads.h"
 #include "solver/simulation/circulation_check.h"
 #include "solver/simulation/simulation.h"
 #include "solver/two_d/simulation_2d.h"
@@ -160,11 +161,46 @@ void FinishSummary(const OutputFolder& folder, RunSummary* s, double final_time,
 
 // --- 3-D ------------------------------------------------------------------------------------
 
-// The history's columns: the schema's, one CL_wind[NAME] per component, revolutions when asked.
+// A rotor of the case and its blades' component indices (mesh order), for RotorLoads.
+struct RotorBlades {
+  std::string name;
+  std::vector<int> blades;
+  RotorGeometry geometry;
+};
+
+std::vector<RotorBlades> Rotors(const Case& c) {
+  std::vector<RotorBlades> out;
+  const std::vector<std::string> names = c.ComponentNames();
+  for (const CaseComponent& comp : c.components) {
+    const CaseRotor* rotor = std::get_if<CaseRotor>(&comp);
+    if (!rotor) continue;
+    RotorBlades r;
+    r.name = rotor->name;
+    for (int k = 1; k <= rotor->blades; ++k) {
+      const auto it = std::find(names.begin(), names.end(), rotor->name + ".blade" + std::to_string(k));
+      if (it != names.end()) r.blades.push_back(static_cast<int>(it - names.begin()));
+    }
+    r.geometry.hub_body = rotor->hub;
+    r.geometry.axis_body = rotor->axis;
+    r.geometry.omega = rotor->direction == RotorDirection::kCcw ? rotor->omega : -rotor->omega;
+    r.geometry.radius = rotor->radius;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The history's columns: the schema's, one CL_wind[NAME] per component, revolutions when asked,
+// then per rotor CT, CQ, CP and FM and per blade CT (rotor_loads.h).
 CsvRow HistoryRow3D(const Case& c) {
   std::vector<std::string> extra;
   for (const std::string& name : c.ComponentNames()) extra.push_back(ComponentCLColumn(name));
   if (c.RotationDominated()) extra.push_back(columns::kRevolutions.name);
+  const std::vector<std::string> names = c.ComponentNames();
+  for (const RotorBlades& r : Rotors(c)) {
+    for (const OutputColumn* col : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM})
+      extra.push_back(RotorColumn(*col, r.name));
+    for (int b : r.blades) extra.push_back(RotorColumn(columns::kRotorCT, names[b]));
+  }
   return CsvRow(kHistory3DColumns, extra);
 }
 
@@ -174,6 +210,10 @@ void WriteHistoryHeader3D(std::ostream& out, const CsvRow& row, const Case& c,
   std::vector<OutputColumn> columns(kHistory3DColumns.begin(), kHistory3DColumns.end());
   columns.push_back(columns::kComponentCL);
   if (c.RotationDominated()) columns.push_back(columns::kRevolutions);
+  if (!Rotors(c).empty()) {
+    for (const OutputColumn& col : {columns::kRotorCT, columns::kRotorCQ, columns::kRotorCP, columns::kRotorFM})
+      columns.push_back(col);
+  }
   WriteTableHead(
       out, row, "history of case '" + c.name + "' (3-D), one row per completed time step", columns,
       {"reference: area S = " + F(r.area) + " m^2, chord c = " + F(r.chord) + " m, span b = " +
@@ -221,6 +261,17 @@ void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const Refe
   row.Set(kLinearResidual, r.linear_residual);
   for (size_t i = 0; i < names.size(); ++i) row.Set(ComponentCLColumn(names[i]), r.components.at(i).CL);
   if (c.RotationDominated()) row.Set(kRevolutions, c.RevolutionRate() * r.time / (2.0 * kPi));
+  for (const RotorBlades& rotor : Rotors(c)) {
+    std::vector<Coefficients> blades;
+    for (int b : rotor.blades) blades.push_back(r.components.at(b));
+    const RotorCoefficients k = RotorLoads(blades, ref, rotor.geometry);
+    row.Set(RotorColumn(kRotorCT, rotor.name), k.CT);
+    row.Set(RotorColumn(kRotorCQ, rotor.name), k.CQ);
+    row.Set(RotorColumn(kRotorCP, rotor.name), k.CP);
+    row.Set(RotorColumn(kRotorFM, rotor.name), k.FM);
+    for (int b : rotor.blades)
+      row.Set(RotorColumn(kRotorCT, names[b]), RotorLoads({r.components.at(b)}, ref, rotor.geometry).CT);
+  }
   row.Write(out);
 }
 

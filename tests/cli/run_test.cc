@@ -369,5 +369,40 @@ TEST(Run3D, AThinWingWritesSheetRowsAndItsDragIsTheTiltedNormalForce) {
   EXPECT_LT(cdi, 0.5 * cd);
 }
 
+TEST(Run3D, ARotorInHoverWritesItsThrustTorqueAndFigureOfMerit) {
+  // tests/data/cases/coarse_rotor_hover.yaml: the Caradonna-Tung rotor, coarse, one revolution.
+  // Checks of the columns against each other and against momentum theory's ideal power:
+  // CT is the blades' sum, the blades are images (equal), CP = CQ, and FM = CT^1.5/(sqrt 2 CP).
+  ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const CommandResult r = RunUpanel(
+      {"run", CaseData("coarse_rotor_hover.yaml"), "--out", out.string(), "--quiet"}, scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> history = CsvLines(out / "history.csv");
+  ASSERT_EQ(history.size(), 37u);
+  const std::string& head = history[0];
+  for (size_t i = 1; i < history.size(); ++i) {
+    const std::string& row = history[i];
+    const double ct = Cell(row, Column(head, "CT[rotor]"));
+    const double b1 = Cell(row, Column(head, "CT[rotor.blade1]"));
+    const double b2 = Cell(row, Column(head, "CT[rotor.blade2]"));
+    const double cq = Cell(row, Column(head, "CQ[rotor]")), cp = Cell(row, Column(head, "CP[rotor]"));
+    EXPECT_NEAR(ct, b1 + b2, 1e-9 * ct);
+    EXPECT_NEAR(b1, b2, 1e-8 * ct);
+    EXPECT_EQ(cq, cp);
+    EXPECT_GT(ct, 0.0);
+    EXPECT_GT(cq, 0.0);
+    EXPECT_NEAR(Cell(row, Column(head, "FM[rotor]")), std::pow(ct, 1.5) / (std::sqrt(2.0) * cp),
+                1e-6);
+  }
+  EXPECT_NEAR(Cell(history.back(), Column(head, "revolutions")), 1.0, 1e-9);
+  // One revolution from an impulsive start: the thrust has come down from its start-up peak
+  // towards hover but is not developed (CT 0.0064 against the measured 0.00459).
+  const double first_quarter = Cell(history[9], Column(head, "CT[rotor]"));
+  const double last = Cell(history.back(), Column(head, "CT[rotor]"));
+  EXPECT_LT(last, first_quarter);
+  EXPECT_GT(last, 0.00459);
+}
+
 }  // namespace
 }  // namespace upanel
