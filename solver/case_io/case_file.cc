@@ -53,7 +53,10 @@
 //               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
 //               shed vorticity is lumped once solved, as a fraction of the step's travel),
 //               solver (direct: pairwise sums | tree: Barnes-Hut, solver/influence),
-//               accuracy (0.2, in (0, 1): the tree's opening angle)},
+//               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
+//               momentum-theory vortex cylinder under a hovering rotor's wake | off),
+//               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
+//               the free wake's near-surface treatment, 0 off)},
 //               far_field_factor (5),
 //               max_node_step_chords (1)
 //   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
@@ -285,7 +288,7 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     w.RequireMap("a map of wake settings");
     if (three_d) {
       w.CheckKeys({"rollup", "max_rows", "core_radius", "newest_row_fraction", "solver",
-                   "accuracy"});
+                   "accuracy", "far_wake", "max_revolutions", "surface_standoff"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -311,6 +314,18 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
           "accuracy", s->wake_accuracy,
           "a number in (0, 1) (the tree's opening angle: smaller is more accurate)",
           [](double v) { return v > 0.0 && v < 1.0; });
+      if (w.Has("far_wake")) {
+        const CaseNode m = w["far_wake"];
+        s->far_wake = m.String("one of auto, off");
+        if (s->far_wake != "auto" && s->far_wake != "off") m.Fail("one of auto, off");
+      }
+      s->max_revolutions = w.NumberOr("max_revolutions", s->max_revolutions,
+                                      "a number >= 0 (a rotor's wake revolutions kept; 0: all)",
+                                      NonNegative);
+      s->surface_standoff = w.NumberOr(
+          "surface_standoff", s->surface_standoff,
+          "a number >= 0 (standoff of the free wake from the body, in sqrt(panel area); 0: off)",
+          NonNegative);
     }
   }
   if (three_d) {
@@ -522,6 +537,10 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.wake.max_rows = c->simulation.max_rows;
   so.wake.core_radius = c->simulation.core_radius;
   so.wake.newest_row_fraction = c->simulation.newest_row_fraction;
+  so.wake.far_wake = c->simulation.far_wake == "off" ? WakeOptions::FarWake::kOff
+                                                     : WakeOptions::FarWake::kAuto;
+  so.wake.max_revolutions = c->simulation.max_revolutions;
+  so.wake.surface_standoff = c->simulation.surface_standoff;
   so.influence.method = c->simulation.wake_solver == "tree" ? InfluenceOptions::Method::kTree
                                                             : InfluenceOptions::Method::kDirect;
   so.influence.tree_theta = c->simulation.wake_accuracy;

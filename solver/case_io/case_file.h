@@ -165,6 +165,9 @@ struct CaseSimulation {
   double newest_row_fraction = WakeOptions().newest_row_fraction;  // 3-D, in (0, 1]
   std::string wake_solver = "direct";  // 3-D: direct | tree (InfluenceEvaluator's method)
   double wake_accuracy = InfluenceOptions().tree_theta;  // 3-D, tree: opening angle in (0, 1)
+  std::string far_wake = "auto";     // 3-D: auto | off (WakeOptions::far_wake)
+  double max_revolutions = WakeOptions().max_revolutions;    // 3-D, >= 0
+  double surface_standoff = WakeOptions().surface_standoff;  // 3-D, >= 0
   double far_field_factor = 5.0;     // 3-D
   double max_node_step_chords = 1.0; // 3-D
 };

@@ -194,6 +194,9 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
     e.Number("newest_row_fraction", s.newest_row_fraction);
     e.Text("solver", s.wake_solver);
     e.Number("accuracy", s.wake_accuracy);
+    e.Text("far_wake", s.far_wake);
+    e.Number("max_revolutions", s.max_revolutions);
+    e.Number("surface_standoff", s.surface_standoff);
   }
   e.EndMap();
   if (three_d) {
