@@ -63,6 +63,10 @@ if(TARGET upanel)
     FIT indicial --s-min 2
     RUN ${vtk}
     REFERENCES reference_tuck_steady.csv)
+  upanel_gallery_case(06_rotor_start
+    COARSE simulation.steps=9 simulation.time_step=0.0013333333333333333
+    geometry.0.rotor.chordwise_panels=6 geometry.0.rotor.spanwise_panels=6
+    RUN --vtk --every 9)
   upanel_gallery_case(10_heave_ar4 COARSE simulation.steps=20
     geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4
     RUN ${vtk}
