@@ -101,6 +101,33 @@ TEST(RenderCommand, MakesTheFiguresAndTheirIndexFromARunFolder) {
   EXPECT_NE(html.str().find("cp_top.png"), std::string::npos);
 }
 
+TEST(RenderCommand, DrawsARotorsThrustTorqueAndFigureOfMeritAgainstRevolutions) {
+  // A rotor's history (columns as upanel run writes them, values made up): one chart each of
+  // CT (the rotor's with its blades'), CQ and FM, against revolutions.
+  const fs::path dir = render::testing::FreshDirectory("render_rotor");
+  std::ofstream h(dir / "history.csv");
+  h << "step,time_s,Vt_over_c,CL_wind,revolutions,CT[main],CQ[main],CP[main],FM[main],"
+       "CT[main.blade1],CT[main.blade2]\n";
+  for (int i = 1; i <= 6; ++i) {
+    const double ct = 0.004 + 0.002 / i, cq = 0.0004 + 0.0001 / i;
+    h << i << ',' << 0.001 * i << ',' << 0.1 * i << ",0," << i / 6.0 << ',' << ct << ',' << cq << ','
+      << cq << ',' << std::pow(ct, 1.5) / (std::sqrt(2.0) * cq) << ',' << ct / 2 << ',' << ct / 2 << '\n';
+  }
+  h.close();
+  std::ofstream(dir / "case.yaml") << TinyWingCase();
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.size = "320x240";
+  ASSERT_EQ(RenderCommand(o), 0);
+  for (const char* f : {"history_CT_main.png", "history_CQ_main.png", "history_FM_main.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / "figures" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "figures" / "history_CT_main.blade1.png"));  // blades go on CT's chart
+  std::ifstream in(dir / "figures" / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("CT[main] against revolutions"), std::string::npos);
+}
+
 TEST(RenderCommand, PlotsEachFitWithItsDataAndGathersAGalleryPage) {
   std::vector<std::string> report;
   const fs::path dir = MakeRunFolder("render_command_fit", &report);

@@ -367,6 +367,35 @@ int RenderCommand(const RenderCommandOptions& options) {
           std::string("The ") + c.what + " against " + render::ColumnTitle(x) + ".", name,
           &figures);
   }
+  // 1b. Rotors (FM[NAME] marks one): thrust (the rotor's and its blades'), torque and figure of
+  // merit against revolutions.
+  for (const std::string& col : history.columns()) {
+    const std::string fm_prefix = RotorColumn(schema::kRotorFM, "");  // "FM[]"
+    if (!col.starts_with(fm_prefix.substr(0, fm_prefix.size() - 1)) || col.back() != ']') continue;
+    const std::string rotor = col.substr(fm_prefix.size() - 1, col.size() - fm_prefix.size());
+    struct RotorChart {
+      const OutputColumn& column;
+      const char* what;
+    };
+    for (const RotorChart& rc : {RotorChart{schema::kRotorCT, "thrust coefficient"},
+                                 RotorChart{schema::kRotorCQ, "torque coefficient"},
+                                 RotorChart{schema::kRotorFM, "figure of merit"}}) {
+      const std::string y = RotorColumn(rc.column, rotor);
+      if (!history.Has(y)) continue;
+      std::vector<std::string> ys = {y};
+      if (&rc.column == &schema::kRotorCT) {
+        const std::string blades = y.substr(0, y.size() - 1) + ".blade";  // "CT[NAME.blade"
+        for (const std::string& blade : history.columns())
+          if (blade.starts_with(blades)) ys.push_back(blade);
+      }
+      render::ChartSpec spec = render::HistoryChart(history, x, ys, refs.For(x, y));
+      spec.options.title = name + ": " + y + " against " + x;
+      const std::string stem(rc.column.name, std::string_view(rc.column.name).find('['));
+      Chart(*charts, spec, out, "history_" + stem + "_" + rotor + ".png",
+            std::string("The rotor's ") + rc.what + " against " + render::ColumnTitle(x) + ".",
+            name, &figures);
+    }
+  }
   // 2. Loops, when the incidence varies.
   const std::string alpha = history.Has(schema::kAlpha.name) ? schema::kAlpha.name : "";
   if (!alpha.empty() && HasSpread(history.Numbers(alpha))) {
