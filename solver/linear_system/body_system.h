@@ -1,5 +1,6 @@
 // BodySystem: the influence matrices of Eq. 16 for the body panels and the solve of each step.
-// Owned by Simulation; built once per geometry (body frame, so it never changes with the motion).
+// Owned by Simulation; built once per geometry (body frame, so it never changes with the motion),
+// or per rigid group with coupling blocks rebuilt as the groups move (the grouped constructor).
 //
 // Each panel's row is one of two boundary conditions (BoundaryCondition), in one linear system:
 // - Dirichlet (a thick body, Katz & Maskew Eq. 16): the perturbation potential at the collocation
@@ -50,6 +51,25 @@ class BodySystem {
              const std::vector<BoundaryCondition>& conditions,
              const std::vector<Vec3>& neumann_points_body = {});
 
+  // Panels in rigid groups that move relative to each other (components on different frames,
+  // simulation.h): group[i] names panel i's group. `panels` and `neumann_points` are each in its
+  // group's own frame, where a group's own block never changes: each group's block is built and
+  // factored once, as a BodySystem of its own. Place() puts every group into one frame and
+  // rebuilds the coupling blocks between groups; Solve() then runs GMRES on the whole system,
+  // preconditioned by the groups' own solves (with their own Kutta updates), so a step costs the
+  // coupling blocks' influences and a few mat-vecs instead of an O(N^3) factorisation. With one
+  // group this is the plain system.
+  BodySystem(const std::vector<Panel>& panels, double far_factor,
+             const std::vector<BoundaryCondition>& conditions,
+             const std::vector<Vec3>& neumann_points, const std::vector<int>& group);
+  // The groups placed in one frame (panels and Neumann points in it): the coupling blocks anew.
+  void Place(const std::vector<Panel>& panels, const std::vector<Vec3>& neumann_points);
+  // S sigma, the source part of the right-hand side.
+  Eigen::VectorXd SourceProduct(const Eigen::VectorXd& sigma) const { return source_ * sigma; }
+  bool Grouped() const { return !groups_.empty(); }
+  // GMRES iterations of the last grouped Solve.
+  int last_iterations() const { return last_iterations_; }
+
   // Solves for the body doublets given the right-hand side b = -(S sigma + D_w mu_w) and the
   // newest row's influence U (column k: the potential -- or, in a Neumann row, the normal velocity
   // -- at every collocation point of a unit doublet on newest panel k, whose strength is
@@ -66,10 +86,24 @@ class BodySystem {
   double last_relative_residual() const { return last_residual_; }
 
  private:
+  // One row's influence coefficients (doublet, source) of panel j at row i's collocation point.
+  static void Entry(const std::vector<Panel>& panels, const std::vector<Vec3>& neumann_points,
+                    BoundaryCondition condition, double far_factor, int i, int j, double* doublet,
+                    double* source);
+  Eigen::VectorXd SolveGrouped(const Eigen::VectorXd& b, const Eigen::MatrixXd& u,
+                               const std::vector<KuttaPair>& kutta) const;
+
   Eigen::MatrixXd doublet_, source_;
   std::vector<BoundaryCondition> conditions_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   mutable double last_residual_ = 0.0;
+  mutable int last_iterations_ = 0;
+  // Grouped systems: each group's panel indices, its own system and where each panel sits in it.
+  double far_factor_ = 0.0;
+  std::vector<int> group_;
+  std::vector<std::vector<int>> groups_;
+  std::vector<BodySystem> group_systems_;
+  std::vector<int> local_;
 };
 
 }  // namespace upanel

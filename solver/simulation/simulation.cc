@@ -117,6 +117,12 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   }
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
   AssignFrames();
+  if (relative_motion_) {
+    // Each frame's panels a rigid group: its block built and factored once in its own frame.
+    std::vector<Vec3> points(panels_body_.size());
+    for (size_t i = 0; i < points.size(); ++i) points[i] = lattice_.collocation_body(static_cast<int>(i));
+    system_ = BodySystem(panels_body_, options_.far_field_factor, Conditions(mesh_), points, panel_frame_);
+  }
   ResolveDefaults();
   FindRotatingGroups();
   PlaceBody(motion_.At(0.0));
@@ -246,12 +252,11 @@ void Simulation::PlaceBody(const MotionState& state) {
     nodes_body[i] = frames_[node_frame_[i]].ToBody(mesh_.nodes_body[i], state.time);
   panels_in_body_ = BuildPanels(mesh_, nodes_body);
   if (!relative_motion_) return;
-  // Components move relative to each other: the influence matrix of this placement, factored
-  // again (every time level; measured in the note of the architecture issue).
+  // Components move relative to each other: the coupling blocks of this placement.
   std::vector<Vec3> neumann_points(mesh_.PanelCount());
   for (int i : neumann_)
     neumann_points[i] = frames_[panel_frame_[i]].ToBody(lattice_.collocation_body(i), state.time);
-  system_ = BodySystem(panels_in_body_, options_.far_field_factor, Conditions(mesh_), neumann_points);
+  system_.Place(panels_in_body_, neumann_points);
 }
 
 void Simulation::AssignFrames() {
@@ -468,7 +473,7 @@ StepResult Simulation::Step() {
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
   sigma_ = Sources(frame_states_);
-  Eigen::VectorXd b = -(system_.source_matrix() * sigma_);
+  Eigen::VectorXd b = -(system_.SourceProduct(sigma_));
   AddSheetOnset(frame_states_, &b);
   const std::vector<Vec3> collocation = CollocationPoints(true);
   AddFrozenWake(collocation, &b);
@@ -665,7 +670,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
     for (int k = 0; k < m; ++k)
       u(i, k) = RowInfluence(trailing[k], i, collocation[i], panels_body_[i].normal);
   }
-  Eigen::VectorXd b = -(system_.source_matrix() * sigma);
+  Eigen::VectorXd b = -(system_.SourceProduct(sigma));
   AddSheetOnset(frames, &b);
   mu_ = system_.Solve(b, u, kutta_);
   sigma_ = sigma;

@@ -32,9 +32,10 @@
 // the panel fixed in its frame, and surface velocities are per frame; forces and moments are
 // summed in body axes. When every panel is in one frame (a wing; a rotor alone) the body matrix
 // is factored once, in that frame. When panels of several frames move relative to each other (a
-// rotor beside a fuselage) the matrix of each time level's placement is assembled and factored
-// again: O(N^2) influences and an O(N^3) LU per step instead of none; the Kutta update, the wake
-// and the loads are unchanged by it.
+// rotor beside a fuselage) each frame's block is built and factored once in its own frame and
+// only the coupling blocks between frames are rebuilt at each time level; the solve is GMRES
+// preconditioned by the frames' own solves (BodySystem's grouped form). The Kutta update, the
+// wake and the loads are unchanged by it.
 // A non-physical state (NaN, a wake node moving more than a reference chord in a step) ends the
 // run: Step() returns ok = false with a message and Run() stops, leaving earlier results valid.
 // What a step reads besides mesh, motion and options is one SimulationState: State() copies it,
@@ -271,8 +272,8 @@ class Simulation {
   // Component frames (ComponentFrame): frames_[0] is the body's own; a panel or node belongs to
   // its component's frame. With panels in more than one frame (relative_motion_) the relative
   // geometry changes with time, so the body system is rebuilt for the placement at every time
-  // level (PlaceBody); with one frame (a wing, or a rotor alone) it is factored once in that
-  // frame, as for a rigid body.
+  // level (PlaceBody: its coupling blocks); with one frame (a wing, or a rotor alone) it is
+  // factored once in that frame, as for a rigid body.
   std::vector<ComponentFrame> frames_;
   std::vector<int> panel_frame_, node_frame_, component_frame_;
   bool moving_frames_ = false;    // some panels move relative to the body
