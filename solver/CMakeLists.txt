@@ -11,3 +11,10 @@ target_link_libraries(upanel_solver
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE upanel_build_options OpenMP::OpenMP_CXX yaml-cpp)
 target_compile_definitions(upanel_solver PUBLIC UPANEL_VERSION="${PROJECT_VERSION}")
+# The SIMD kernels are dispatched at run time (kernels/target_lanes.h). Without contraction into
+# FMA every dispatched version rounds alike, so a run gives the same bits on any x86-64 CPU;
+# without errno from sqrt (never read) and floating-point traps (never enabled) the square roots
+# and the guarded division vectorise.
+set_source_files_properties(kernels/vortex_segment_arrays.cc influence/taylor_coefficients.cc
+  influence/tree_evaluator.cc
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")

@@ -1,6 +1,9 @@
 #include "solver/influence/direct_evaluator.h"
 
+#include <algorithm>
+
 #include "solver/kernels/panel_kernels.h"
+#include "solver/kernels/vortex_segment_arrays.h"
 
 namespace upanel {
 
@@ -13,19 +16,33 @@ std::vector<Vec3> DirectEvaluator::Velocity(const VelocitySources& sources,
   const double source_core = sources.source_core_radius;
   const VortexSegmentBatch& vs = sources.vortices;
   const double far = far_field_factor_;
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < n; ++i) {
-    const Vec3& x = targets[i];
-    Vec3 u = sources.uniform;
-    for (int j = 0; j < np; ++j) {
-      if (sp.strengths[j] != 0.0) {
-        u += sp.strengths[j] * SourceVelocity(sp.panels[j], x, source_core, far);
+  VortexSegmentArrays segments;
+  segments.Reserve(static_cast<int>(vs.segments.size()));
+  for (const VortexSegment& s : vs.segments) segments.Add(s.a, s.b, s.gamma);
+  const int blocks = (n + kLanes - 1) / kLanes;
+#pragma omp parallel for schedule(dynamic, 2)
+  for (int block = 0; block < blocks; ++block) {
+    // Eight targets at once; the lanes past n repeat the last target and are dropped.
+    const int first = block * kLanes;
+    TargetLanes x;
+    VelocityLanes u;
+    for (int l = 0; l < kLanes; ++l) {
+      const Vec3& xl = targets[std::min(first + l, n - 1)];
+      x.x[l] = xl.x();
+      x.y[l] = xl.y();
+      x.z[l] = xl.z();
+      Vec3 ul = sources.uniform;
+      for (int j = 0; j < np; ++j) {
+        if (sp.strengths[j] != 0.0) {
+          ul += sp.strengths[j] * SourceVelocity(sp.panels[j], xl, source_core, far);
+        }
       }
+      u.x[l] = ul.x();
+      u.y[l] = ul.y();
+      u.z[l] = ul.z();
     }
-    for (const VortexSegment& s : vs.segments) {
-      u += s.gamma * VortexSegmentVelocity(s.a, s.b, x, vs.core_radius);
-    }
-    v[i] = u;
+    segments.AddVelocities(0, segments.size(), vs.core_radius, x, &u);
+    for (int l = 0; l < kLanes && first + l < n; ++l) v[first + l] = Vec3(u.x[l], u.y[l], u.z[l]);
   }
   return v;
 }

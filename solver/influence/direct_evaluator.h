@@ -5,8 +5,11 @@
 // The summation order is fixed and part of the contract, since runs are compared to the bit: per
 // target, the uniform stream first, then the source panels in batch order (zero strengths
 // skipped), then the vortex segments in batch order; potentials take the doublet panels, then the
-// source panels, in batch order. Targets are shared among OpenMP threads, one target per thread,
-// so the result does not depend on the thread count.
+// source panels, in batch order. The segments go through the SIMD kernel of
+// kernels/vortex_segment_arrays.h, eight targets at a time (its terms agree with
+// VortexSegmentVelocity's to round-off); the panels through the scalar kernels. Blocks of
+// targets are shared among OpenMP threads, each target's sum made by one thread in that fixed
+// order, so the result does not depend on the thread count.
 #pragma once
 
 #include "solver/influence/influence_evaluator.h"
