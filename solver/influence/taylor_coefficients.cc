@@ -1,5 +1,6 @@
 #include "solver/influence/taylor_coefficients.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +38,60 @@ TaylorCoefficients::TaylorCoefficients(int order) : order_(order) {
       }
     }
   }
+  for (int m = 0; m < count; ++m) {
+    const int n = index_[m][0] + index_[m][1] + index_[m][2];
+    for (int i = 0; i < 3; ++i) {
+      lane_minus1_.push_back(std::max(minus1_[m][i], 0));
+      lane_use1_.push_back(minus1_[m][i] >= 0 ? 1.0 : 0.0);
+      lane_minus2_.push_back(std::max(minus2_[m][i], 0));
+      lane_use2_.push_back(minus2_[m][i] >= 0 ? 1.0 : 0.0);
+    }
+    lane_c1_.push_back(n > 0 ? (2.0 * n - 1.0) / n : 0.0);
+    lane_c2_.push_back(n > 0 ? (n - 1.0) / n : 0.0);
+  }
+}
+
+namespace {
+
+// The recurrence of Evaluate, lane by lane; the weights 0 and 1 stand for absent and present
+// terms, so that every lane runs the same instructions.
+UPANEL_SIMD_CLONES
+void EvaluateRecurrenceLanes(int count, const int* __restrict minus1, const int* __restrict minus2,
+                             const double* __restrict use1, const double* __restrict use2,
+                             const double* __restrict c1, const double* __restrict c2,
+                             const TargetLanes& r, double* __restrict a) {
+  double inv_r2[kLanes];
+#pragma omp simd
+  for (int l = 0; l < kLanes; ++l) {
+    inv_r2[l] = 1.0 / (r.x[l] * r.x[l] + r.y[l] * r.y[l] + r.z[l] * r.z[l]);
+    a[l] = std::sqrt(inv_r2[l]);
+  }
+  for (int m = 1; m < count; ++m) {
+    const int* m1 = minus1 + 3 * m;
+    const int* m2 = minus2 + 3 * m;
+    const double* u1 = use1 + 3 * m;
+    const double* u2 = use2 + 3 * m;
+    const double* a1x = a + m1[0] * kLanes;
+    const double* a1y = a + m1[1] * kLanes;
+    const double* a1z = a + m1[2] * kLanes;
+    const double* a2x = a + m2[0] * kLanes;
+    const double* a2y = a + m2[1] * kLanes;
+    const double* a2z = a + m2[2] * kLanes;
+    double* am = a + m * kLanes;
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+      const double s1 = u1[0] * r.x[l] * a1x[l] + u1[1] * r.y[l] * a1y[l] + u1[2] * r.z[l] * a1z[l];
+      const double s2 = u2[0] * a2x[l] + u2[1] * a2y[l] + u2[2] * a2z[l];
+      am[l] = (c1[m] * s1 - c2[m] * s2) * inv_r2[l];
+    }
+  }
+}
+
+}  // namespace
+
+void TaylorCoefficients::EvaluateLanes(const TargetLanes& r, double* a) const {
+  EvaluateRecurrenceLanes(size(), lane_minus1_.data(), lane_minus2_.data(), lane_use1_.data(),
+                          lane_use2_.data(), lane_c1_.data(), lane_c2_.data(), r, a);
 }
 
 void TaylorCoefficients::Evaluate(const Vec3& r, double* a) const {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "solver/geometry/vec.h"
+#include "solver/kernels/target_lanes.h"
 
 namespace upanel {
 
@@ -40,6 +41,8 @@ class TaylorCoefficients {
 
   // a_k(R) for all |k| <= order into `a` (size()). R must be non-zero.
   void Evaluate(const Vec3& r, double* a) const;
+  // The same for eight R at once (SIMD across the lanes): a[k * kLanes + l] = a_k(R_l).
+  void EvaluateLanes(const TargetLanes& r, double* a) const;
   // d^k for all |k| <= order into `mono` (size()).
   void Monomials(const Vec3& d, double* mono) const;
 
@@ -48,6 +51,10 @@ class TaylorCoefficients {
   std::vector<std::array<int, 3>> index_;
   std::vector<std::array<int, 3>> raised_, minus1_, minus2_;
   std::vector<int> lowered_, lowered_axis_;
+  // The recurrence as flat tables for EvaluateLanes: per coefficient, its three a_{k - e_i} and
+  // a_{k - 2 e_i} (index 0, a_0, with a zero weight where absent) and the weights of the two sums.
+  std::vector<int> lane_minus1_, lane_minus2_;
+  std::vector<double> lane_use1_, lane_use2_, lane_c1_, lane_c2_;
 };
 
 }  // namespace upanel

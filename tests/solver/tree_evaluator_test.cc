@@ -1,7 +1,8 @@
 // TreeEvaluator against DirectEvaluator: on random sources and on a rolled-up wake sheet, the
-// multipole tree reproduces the direct sums to 1e-4 of the largest value at the default opening
-// angle, more closely as the angle shrinks, independently of the thread count; and a whole run
-// with the tree wake gives the direct run's lift.
+// multipole tree reproduces the direct sums at the default opening angle to 1e-4 of the largest
+// velocity and 1e-5 of the largest potential, more closely as the angle shrinks, independently
+// of the thread count; single and coincident sources and targets are summed exactly; and a
+// whole run with the tree wake gives the direct run's lift.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -166,7 +167,7 @@ TEST(TreeEvaluator, RandomSourcesMatchTheDirectSumsAtTheDefaultAccuracy) {
   RecordProperty("velocity_error", Sci(ev));
   RecordProperty("potential_error", Sci(ep));
   EXPECT_LT(ev, 1e-4);
-  EXPECT_LT(ep, 1e-4);
+  EXPECT_LT(ep, 1e-5);
   EXPECT_GT(ev, 0.0);  // the expansions were used
 }
 
@@ -186,8 +187,56 @@ TEST(TreeEvaluator, ARolledUpWakeSheetMatchesTheDirectSumsAtTheDefaultAccuracy) 
   RecordProperty("velocity_error", Sci(ev));
   RecordProperty("potential_error", Sci(ep));
   EXPECT_LT(ev, 1e-4);
-  EXPECT_LT(ep, 1e-4);
+  EXPECT_LT(ep, 1e-5);
   EXPECT_GT(ev, 0.0);
+}
+
+TEST(TreeEvaluator, ThePotentialErrorFallsAsTheOpeningAngleShrinks) {
+  // Points a span above and beside the sheet, where cells of every size are accepted (close to
+  // it the panels' own far-field switch keeps most of the sum exact at any angle).
+  const Sheet s = MakeRolledSheet(60, 40);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 300; ++i)
+    points.push_back(Vec3(0.02 * i, std::sin(0.1 * i), 0.3 + 0.5 * std::cos(0.07 * i)));
+  PotentialSources pot;
+  pot.doublet_panels = {s.panels, s.mu};
+  const std::vector<double> exact = Direct()->Potential(pot, points);
+  double previous = 1.0;
+  // Above 0.45 the panels' own far-field switch, not the angle, limits what these points accept
+  // (the error stays at 3e-6 up to 0.9); at 0.2 no expansion is left.
+  for (double theta : {0.45, 0.35, 0.3, 0.2}) {
+    const double e = RelativeError(Tree(theta)->Potential(pot, points), exact);
+    EXPECT_LT(e, 0.5 * previous) << "theta " << theta;
+    previous = e;
+  }
+}
+
+TEST(TreeEvaluator, OneSourceAndCoincidentPointsAreSummedExactly) {
+  // One segment and one panel: nothing to expand, so the direct kernels' values.
+  const Panel panel = Panel::FromCorners(
+      {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0), Vec3(0, 0.1, 0)});
+  const std::vector<Panel> panels = {panel};
+  const std::vector<double> sigma = {0.7}, mu = {-1.3};
+  const std::vector<VortexSegment> segment = {{Vec3(0, 0, 0), Vec3(0, 0, 1), 2.0}};
+  // A thousand copies of one point, on the segment's end and beside it: the target octree stops
+  // splitting at its depth limit and the group is still one list.
+  std::vector<Vec3> x(1000, Vec3(0.3, 0.2, 0.1));
+  x.push_back(Vec3(0, 0, 0));
+  x.push_back(Vec3(0.05, 0.05, 0.0));
+  VelocitySources vel;
+  vel.vortices = {segment, 0.0};
+  vel.source_panels = {panels, sigma};
+  PotentialSources pot;
+  pot.doublet_panels = {panels, mu};
+  pot.source_panels = {panels, sigma};
+  EXPECT_EQ(Tree()->Velocity(vel, x), Direct()->Velocity(vel, x));
+  EXPECT_EQ(Tree()->Potential(pot, x), Direct()->Potential(pot, x));
+  // Many coincident sources (a wake row shed onto itself): the source octree, too.
+  const std::vector<VortexSegment> stacked(500, segment[0]);
+  vel.vortices = {stacked, 0.01};
+  const std::vector<Vec3> far = {Vec3(5, 0, 0), Vec3(0, 7, 3)};
+  const std::vector<Vec3> vt = Tree()->Velocity(vel, far), vd = Direct()->Velocity(vel, far);
+  for (size_t i = 0; i < far.size(); ++i) EXPECT_LT((vt[i] - vd[i]).norm(), 1e-12 * vd[i].norm());
 }
 
 TEST(TreeEvaluator, TheErrorFallsAsTheOpeningAngleShrinks) {
