@@ -1,7 +1,8 @@
 // upanel-bench: where the time of a step goes, against panel count and wake size, and what
 // factoring the body matrix once saves over refactoring it every step.
 //
-//   upanel-bench [--quick] [--wake]
+//   upanel-bench [--quick] [--wake] [--kernel]
+//   upanel-bench --case FILE [--steps N] [--solver direct|tree|both] [--accuracy THETA]
 //
 // For rectangular AR 6 wings of increasing panel count it runs an impulsive start with rollup
 // and reports the mean per-step seconds of the four phases (wake influence on the right-hand
@@ -10,14 +11,26 @@
 // measured in the same run. Last (or alone, with --wake), the wake-velocity sum of rollup (every
 // wake node, every wake segment) at 1e3, 4e3 and 1.6e4 wake panels of a rolled-up sheet,
 // DirectEvaluator against TreeEvaluator at its default opening angle, with the tree's error.
+// Before it (or alone, with --kernel), the direct kernel's segment-point evaluations per second,
+// scalar and SIMD, on one and two threads.
+// With --case, a case file (tools/bench/vortexje_reference.yaml is issue 8's reference case) run
+// through Simulation with the direct and the tree wake in turn (or one of them): wall time, the
+// phases of StepResult::timings summed over the run, and the final CL, with the ratios.
 // Speeds are ratios; absolute seconds depend on the machine.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
+#include <omp.h>
 
+#include "solver/case_io/case_error.h"
+#include "solver/case_io/case_file.h"
 #include "solver/geometry/wing_builder.h"
 #include "solver/influence/influence_evaluator.h"
 #include "solver/kernels/panel_kernels.h"
@@ -68,12 +81,14 @@ void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<Vorte
 void WakeVelocityBench() {
   std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
               InfluenceOptions().tree_theta);
-  std::printf("%12s %10s %10s %12s %12s %10s %12s\n", "wake_panels", "segments", "targets",
-              "direct_s", "tree_s", "speedup", "max_rel_err");
+  // slope: d log(tree_s) / d log(wake_panels) from the size before.
+  std::printf("%12s %10s %10s %12s %12s %10s %12s %8s\n", "wake_panels", "segments", "targets",
+              "direct_s", "tree_s", "speedup", "max_rel_err", "slope");
   InfluenceOptions tree_options;
   tree_options.method = InfluenceOptions::Method::kTree;
   const auto direct = InfluenceEvaluator::Create({});
   const auto tree = InfluenceEvaluator::Create(tree_options);
+  double previous_s = 0.0, previous_n = 0.0;
   for (int spans : {20, 40, 80}) {
     const int rows = 50 * spans / 20;  // 1e3, 4e3, 1.6e4 panels
     std::vector<Vec3> nodes;
@@ -92,18 +107,180 @@ void WakeVelocityBench() {
       err = std::max(err, (vt[i] - vd[i]).norm());
       scale = std::max(scale, vd[i].norm());
     }
-    std::printf("%12d %10zu %10zu %12.4f %12.4f %10.1f %12.1e\n", rows * spans, segments.size(),
-                nodes.size(), direct_s, tree_s, direct_s / tree_s, err / scale);
+    const double n = static_cast<double>(rows) * spans;
+    const double slope = previous_n > 0.0 ? std::log(tree_s / previous_s) / std::log(n / previous_n) : 0.0;
+    std::printf("%12d %10zu %10zu %12.4f %12.4f %10.1f %12.1e %8.2f\n", rows * spans, segments.size(),
+                nodes.size(), direct_s, tree_s, direct_s / tree_s, err / scale, slope);
+    previous_s = tree_s;
+    previous_n = n;
   }
+}
+
+// Segment-point evaluations per second of the direct velocity sum: the scalar kernel
+// (VortexSegmentVelocity, one pair at a time, one thread) against DirectEvaluator's SIMD kernel
+// on one and on two threads, on the rolled-up sheet's segments and nodes.
+void KernelBench() {
+  std::vector<Vec3> nodes;
+  std::vector<VortexSegment> segments;
+  RolledWake(100, 40, &nodes, &segments);  // 4e3 panels
+  const double pairs = static_cast<double>(nodes.size()) * segments.size();
+  const double core = 0.005;
+  std::printf("\n# direct segment-point evaluations: %zu segments x %zu targets\n",
+              segments.size(), nodes.size());
+  std::printf("%20s %8s %12s %14s %10s\n", "kernel", "threads", "seconds", "evals_per_s",
+              "speedup");
+  double t0 = Now();
+  std::vector<Vec3> scalar(nodes.size());
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    Vec3 u = Vec3::Zero();
+    for (const VortexSegment& s : segments) u += s.gamma * VortexSegmentVelocity(s.a, s.b, nodes[i], core);
+    scalar[i] = u;
+  }
+  const double scalar_s = Now() - t0;
+  std::printf("%20s %8d %12.4f %14.3e %10.1f\n", "scalar", 1, scalar_s, pairs / scalar_s, 1.0);
+  const auto direct = InfluenceEvaluator::Create({});
+  VelocitySources sources;
+  sources.vortices = {segments, core};
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    double best = 1e30;
+    std::vector<Vec3> simd;
+    for (int rep = 0; rep < 3; ++rep) {  // the best of three: the machine is shared
+      t0 = Now();
+      simd = direct->Velocity(sources, nodes);
+      best = std::min(best, Now() - t0);
+    }
+    double err = 0.0, scale = 0.0;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      err = std::max(err, (simd[i] - scalar[i]).norm());
+      scale = std::max(scale, scalar[i].norm());
+    }
+    std::printf("%20s %8d %12.4f %14.3e %10.1f   (max |dv| / max |v| = %.1e)\n", "simd (direct)", t,
+                best, pairs / best, scalar_s / best, err / scale);
+  }
+  omp_set_num_threads(threads);
+}
+
+struct CaseRun {
+  bool ok = false;
+  std::string message;
+  double wall = 0.0;
+  StepTimings phases;  // summed over the steps
+  double cl = 0.0;
+  int wake_panels = 0;
+  std::vector<double> cl_history;
+};
+
+CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
+  SimulationOptions so = c.simulation_options;
+  so.influence.method = method;
+  CaseRun run;
+  const double t0 = Now();
+  Simulation sim(c.mesh, Motion(c.motion_options), so);
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    if (!r.ok) {
+      run.message = r.message;
+      return run;
+    }
+    run.phases.rhs += r.timings.rhs;
+    run.phases.solve += r.timings.solve;
+    run.phases.loads += r.timings.loads;
+    run.phases.rollup += r.timings.rollup;
+    run.cl = r.total.CL;
+    run.wake_panels = r.wake_panels;
+    run.cl_history.push_back(r.total.CL);
+  }
+  run.wall = Now() - t0;  // with the body matrix's assembly and factorisation
+  run.ok = true;
+  return run;
+}
+
+int CaseBench(const std::string& path, int steps, const std::string& solver,
+              const std::string& accuracy) {
+  Case c;
+  try {
+    std::vector<std::string> overrides;
+    if (steps > 0) overrides.push_back("simulation.steps=" + std::to_string(steps));
+    if (!accuracy.empty()) overrides.push_back("simulation.wake.accuracy=" + accuracy);
+    c = LoadCase(path, overrides);
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "upanel-bench: %s\n", e.what());
+    return 1;
+  }
+  std::printf("# %s: %d panels, %d steps, dt %.4g s, rollup %s; tree theta %.3g\n", path.c_str(),
+              c.mesh.PanelCount(), c.simulation_options.steps, c.simulation_options.time_step,
+              c.simulation_options.wake.rollup ? "on" : "off",
+              c.simulation_options.influence.tree_theta);
+  std::printf("%8s %10s %10s %10s %10s %10s %12s %12s\n", "solver", "wall_s", "rhs_s", "solve_s",
+              "loads_s", "rollup_s", "wake_panels", "CL");
+  std::vector<std::pair<std::string, InfluenceOptions::Method>> methods;
+  if (solver != "tree") methods.push_back({"direct", InfluenceOptions::Method::kDirect});
+  if (solver != "direct") methods.push_back({"tree", InfluenceOptions::Method::kTree});
+  std::vector<CaseRun> runs;
+  for (const auto& [name, method] : methods) {
+    runs.push_back(RunCaseWith(c, method));
+    const CaseRun& r = runs.back();
+    if (!r.ok) {
+      std::fprintf(stderr, "upanel-bench: %s: %s\n", name.c_str(), r.message.c_str());
+      return 1;
+    }
+    std::printf("%8s %10.3f %10.3f %10.3f %10.3f %10.3f %12d %12.6f\n", name.c_str(), r.wall,
+                r.phases.rhs, r.phases.solve, r.phases.loads, r.phases.rollup, r.wake_panels, r.cl);
+  }
+  if (runs.size() == 2) {
+    const CaseRun &d = runs[0], &t = runs[1];
+    double dcl = 0.0;
+    for (size_t i = 0; i < d.cl_history.size(); ++i)
+      dcl = std::max(dcl, std::abs(t.cl_history[i] - d.cl_history[i]));
+    auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
+    std::printf("%8s %10.1f %10.1f %10.1f %10.1f %10.1f %12s %12.1e\n", "ratio",
+                ratio(d.wall, t.wall), ratio(d.phases.rhs, t.phases.rhs),
+                ratio(d.phases.solve, t.phases.solve), ratio(d.phases.loads, t.phases.loads),
+                ratio(d.phases.rollup, t.phases.rollup), "max|dCL|", dcl);
+  }
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, wake_only = false;
+  bool quick = false, wake_only = false, kernel_only = false;
+  std::string case_path, solver = "both", accuracy;
+  int case_steps = 0;
   for (int i = 1; i < argc; ++i) {
-    quick = quick || std::strcmp(argv[i], "--quick") == 0;
-    wake_only = wake_only || std::strcmp(argv[i], "--wake") == 0;
+    const bool has_value = i + 1 < argc;
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--wake") == 0) {
+      wake_only = true;
+    } else if (std::strcmp(argv[i], "--kernel") == 0) {
+      kernel_only = true;
+    } else if (std::strcmp(argv[i], "--case") == 0 && has_value) {
+      case_path = argv[++i];
+    } else if (std::strcmp(argv[i], "--steps") == 0 && has_value) {
+      case_steps = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--accuracy") == 0 && has_value) {
+      accuracy = argv[++i];
+    } else if (std::strcmp(argv[i], "--solver") == 0 && has_value) {
+      solver = argv[++i];
+    } else {
+      std::fprintf(stderr,
+                   "usage: upanel-bench [--quick] [--wake] [--kernel] | --case FILE [--steps N] "
+                   "[--solver direct|tree|both] [--accuracy THETA]\n");
+      return 2;
+    }
+  }
+  if (solver != "direct" && solver != "tree" && solver != "both") {
+    std::fprintf(stderr, "upanel-bench: --solver: expected direct, tree or both, got %s\n",
+                 solver.c_str());
+    return 2;
+  }
+  if (!case_path.empty()) return CaseBench(case_path, case_steps, solver, accuracy);
+  if (kernel_only) {
+    KernelBench();
+    return 0;
   }
   if (wake_only) {
     WakeVelocityBench();
@@ -185,6 +362,7 @@ int main(int argc, char** argv) {
     std::printf("%8d %10d %14.5f %14.5f %10.1f   (|x1-x2|/|x2| = %.1e)\n", n, m, woodbury, refactor,
                 refactor / woodbury, (x1 - x2).norm() / x2.norm());
   }
+  KernelBench();
   WakeVelocityBench();
   return 0;
 }
