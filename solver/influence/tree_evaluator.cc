@@ -320,7 +320,8 @@ struct TreeEvaluator::Tree {
     const double g = 0.5 * std::sqrt(0.6);
     const std::array<double, 3> t = {0.5 - g, 0.5, 0.5 + g};
     const std::array<double, 3> w = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-#pragma omp parallel for schedule(dynamic, 8)
+    // Serial, as the shift and the tensors below: they cost a few percent of the evaluation, and
+    // on a busy machine every extra parallel region's barrier can wait out a descheduled thread.
     for (int id = 0; id < n_cells; ++id) {
       const Cell& c = cells[id];
       if (!c.leaf) continue;
@@ -381,7 +382,6 @@ struct TreeEvaluator::Tree {
     const TaylorCoefficients& tc = Coefficients();
     const int stride = velocity ? 3 * kCoefficients : kCoefficients;
     far.assign(static_cast<size_t>(n_cells) * stride, 0.0);
-#pragma omp parallel for schedule(static)
     for (int id = 0; id < n_cells; ++id) {
       const double* q = &moments[static_cast<size_t>(id) * kAll];
       const double* p = q + kMoments;
