@@ -83,6 +83,12 @@ const MomentShift& Shift() {
 
 enum class Kind { kSourcePanel, kDoubletPanel, kSegment };
 
+// One entry of a target group's interaction list with one tree, in walk order.
+struct Interaction {
+  int cell;
+  bool far;  // the cell's expansion; else its members, exactly
+}; 
+
 // One source of a call, as the tree sees it.
 struct Element {
   int index;         // into its batch
@@ -208,12 +214,6 @@ struct TreeEvaluator::Tree {
     std::array<int, 8> child;
     bool leaf = true;
   };
-  // One entry of a group's interaction list, in walk order.
-  struct Interaction {
-    int cell;
-    bool far;  // the cell's expansion; else its members, exactly
-  };
-
   Kind kind;
   const PanelBatch* panels = nullptr;            // source or doublet panels
   const VortexSegmentBatch* segments = nullptr;  // segments
@@ -482,18 +482,37 @@ struct TreeEvaluator::Tree {
 
 namespace {
 
-// The group's targets from `first` on, eight of them; lanes past the group's end repeat its last
-// target (computed and dropped).
-TargetLanes Lanes(std::span<const Vec3> targets, const TargetGroups& groups, const TargetGroup& g,
-                  int first) {
-  TargetLanes x;
-  for (int l = 0; l < kLanes; ++l) {
-    const Vec3& xl = targets[groups.Target(std::min(first + l, g.end - 1))];
-    x.x[l] = xl.x();
-    x.y[l] = xl.y();
-    x.z[l] = xl.z();
+// Walks the two trees once per target group and hands the group's targets to
+// `evaluate(lists, x, a, index)` eight at a time: x their positions, `a` room for the Taylor
+// coefficients of eight offsets, index[l] the target of lane l (-1 past the group's end, where
+// the lane repeats its last target). Groups are shared among the threads.
+template <typename Trees, typename Evaluate>
+void ForEachLaneBlock(std::span<const Vec3> targets, const Trees& trees, double theta,
+                      Evaluate evaluate) {
+  const TargetGroups groups(targets, TreeEvaluator::kGroupSize);
+  const int n_groups = static_cast<int>(groups.groups().size());
+#pragma omp parallel
+  {
+    std::array<std::vector<Interaction>, 2> lists;
+    std::vector<double> a(kCoefficients * kLanes);
+#pragma omp for schedule(dynamic, 1)
+    for (int gi = 0; gi < n_groups; ++gi) {
+      const TargetGroup& g = groups.groups()[gi];
+      for (int t = 0; t < 2; ++t) trees[t].Walk(g, theta, &lists[t]);
+      for (int first = g.begin; first < g.end; first += kLanes) {
+        TargetLanes x;
+        std::array<int, kLanes> index;
+        for (int l = 0; l < kLanes; ++l) {
+          const Vec3& xl = targets[groups.Target(std::min(first + l, g.end - 1))];
+          x.x[l] = xl.x();
+          x.y[l] = xl.y();
+          x.z[l] = xl.z();
+          index[l] = first + l < g.end ? groups.Target(first + l) : -1;
+        }
+        evaluate(lists, x, a.data(), index);
+      }
+    }
   }
-  return x;
 }
 
 }  // namespace
@@ -506,44 +525,30 @@ std::vector<Vec3> TreeEvaluator::Velocity(const VelocitySources& sources,
   trees.emplace_back(Kind::kSourcePanel, &sources.source_panels, nullptr);
   trees.emplace_back(Kind::kSegment, nullptr, &sources.vortices);
   for (Tree& t : trees) t.Build(true, far);
-
   const TaylorCoefficients& tc = Coefficients();
-  const TargetGroups groups(targets, kGroupSize);
-  const int n_groups = static_cast<int>(groups.groups().size());
   std::vector<Vec3> v(targets.size());
-#pragma omp parallel
-  {
-    std::vector<Tree::Interaction> lists[2];
-    std::vector<double> a(kCoefficients * kLanes);
-#pragma omp for schedule(dynamic, 1)
-    for (int gi = 0; gi < n_groups; ++gi) {
-      const TargetGroup& g = groups.groups()[gi];
-      for (int t = 0; t < 2; ++t) trees[t].Walk(g, theta_, &lists[t]);
-      for (int first = g.begin; first < g.end; first += kLanes) {
-        const TargetLanes x = Lanes(targets, groups, g, first);
-        VelocityLanes u;
-        for (int l = 0; l < kLanes; ++l) {
-          u.x[l] = sources.uniform.x();
-          u.y[l] = sources.uniform.y();
-          u.z[l] = sources.uniform.z();
+  ForEachLaneBlock(targets, trees, theta_, [&](const auto& lists, const TargetLanes& x, double* a,
+                                               const std::array<int, kLanes>& index) {
+    VelocityLanes u;
+    for (int l = 0; l < kLanes; ++l) {
+      u.x[l] = sources.uniform.x();
+      u.y[l] = sources.uniform.y();
+      u.z[l] = sources.uniform.z();
+    }
+    for (int t = 0; t < 2; ++t) {
+      const Tree& tree = trees[t];
+      for (const Interaction& it : lists[t]) {
+        if (it.far) {
+          tc.EvaluateLanes(tree.Offsets(it.cell, x), a);
+          AddFarVelocities(&tree.far[static_cast<size_t>(it.cell) * 3 * kCoefficients], a, &u);
+        } else {
+          tree.ExactVelocities(it.cell, x, sources.source_core_radius, far, &u);
         }
-        for (int t = 0; t < 2; ++t) {
-          const Tree& tree = trees[t];
-          for (const Tree::Interaction& it : lists[t]) {
-            if (it.far) {
-              tc.EvaluateLanes(tree.Offsets(it.cell, x), a.data());
-              AddFarVelocities(&tree.far[static_cast<size_t>(it.cell) * 3 * kCoefficients],
-                               a.data(), &u);
-            } else {
-              tree.ExactVelocities(it.cell, x, sources.source_core_radius, far, &u);
-            }
-          }
-        }
-        for (int l = 0; l < kLanes && first + l < g.end; ++l)
-          v[groups.Target(first + l)] = Vec3(u.x[l], u.y[l], u.z[l]);
       }
     }
-  }
+    for (int l = 0; l < kLanes; ++l)
+      if (index[l] >= 0) v[index[l]] = Vec3(u.x[l], u.y[l], u.z[l]);
+  });
   return v;
 }
 
@@ -554,38 +559,25 @@ std::vector<double> TreeEvaluator::Potential(const PotentialSources& sources,
   trees.emplace_back(Kind::kDoubletPanel, &sources.doublet_panels, nullptr);
   trees.emplace_back(Kind::kSourcePanel, &sources.source_panels, nullptr);
   for (Tree& t : trees) t.Build(false, far);
-
   const TaylorCoefficients& tc = Coefficients();
-  const TargetGroups groups(targets, kGroupSize);
-  const int n_groups = static_cast<int>(groups.groups().size());
   std::vector<double> phi(targets.size());
-#pragma omp parallel
-  {
-    std::vector<Tree::Interaction> lists[2];
-    std::vector<double> a(kCoefficients * kLanes);
-#pragma omp for schedule(dynamic, 1)
-    for (int gi = 0; gi < n_groups; ++gi) {
-      const TargetGroup& g = groups.groups()[gi];
-      for (int t = 0; t < 2; ++t) trees[t].Walk(g, theta_, &lists[t]);
-      for (int first = g.begin; first < g.end; first += kLanes) {
-        const TargetLanes x = Lanes(targets, groups, g, first);
-        double s[kLanes] = {};
-        for (int t = 0; t < 2; ++t) {
-          const Tree& tree = trees[t];
-          for (const Tree::Interaction& it : lists[t]) {
-            if (it.far) {
-              tc.EvaluateLanes(tree.Offsets(it.cell, x), a.data());
-              AddFarPotentials(&tree.far[static_cast<size_t>(it.cell) * kCoefficients], a.data(),
-                               s);
-            } else {
-              tree.ExactPotentials(it.cell, x, far, s);
-            }
-          }
+  ForEachLaneBlock(targets, trees, theta_, [&](const auto& lists, const TargetLanes& x, double* a,
+                                               const std::array<int, kLanes>& index) {
+    double s[kLanes] = {};
+    for (int t = 0; t < 2; ++t) {
+      const Tree& tree = trees[t];
+      for (const Interaction& it : lists[t]) {
+        if (it.far) {
+          tc.EvaluateLanes(tree.Offsets(it.cell, x), a);
+          AddFarPotentials(&tree.far[static_cast<size_t>(it.cell) * kCoefficients], a, s);
+        } else {
+          tree.ExactPotentials(it.cell, x, far, s);
         }
-        for (int l = 0; l < kLanes && first + l < g.end; ++l) phi[groups.Target(first + l)] = s[l];
       }
     }
-  }
+    for (int l = 0; l < kLanes; ++l)
+      if (index[l] >= 0) phi[index[l]] = s[l];
+  });
   return phi;
 }
 

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <initializer_list>
 #include <random>
 #include <stdexcept>
 
@@ -124,6 +126,17 @@ double RelativeError(const std::vector<double>& a, const std::vector<double>& b)
   return err / scale;
 }
 
+// error(theta) at each angle in turn is below half the one before.
+void ExpectTheErrorHalvesAtEachAngle(std::initializer_list<double> thetas,
+                                     const std::function<double(double)>& error) {
+  double previous = 1.0;
+  for (double theta : thetas) {
+    const double e = error(theta);
+    EXPECT_LT(e, 0.5 * previous) << "theta " << theta;
+    previous = e;
+  }
+}
+
 TEST(TaylorCoefficients, AreTheDerivativesOfTheInverseDistance) {
   const TaylorCoefficients tc(3);
   const Vec3 r(0.3, -0.7, 0.5);
@@ -201,14 +214,11 @@ TEST(TreeEvaluator, ThePotentialErrorFallsAsTheOpeningAngleShrinks) {
   PotentialSources pot;
   pot.doublet_panels = {s.panels, s.mu};
   const std::vector<double> exact = Direct()->Potential(pot, points);
-  double previous = 1.0;
   // Above 0.45 the panels' own far-field switch, not the angle, limits what these points accept
   // (the error stays at 3e-6 up to 0.9); at 0.2 no expansion is left.
-  for (double theta : {0.45, 0.35, 0.3, 0.2}) {
-    const double e = RelativeError(Tree(theta)->Potential(pot, points), exact);
-    EXPECT_LT(e, 0.5 * previous) << "theta " << theta;
-    previous = e;
-  }
+  ExpectTheErrorHalvesAtEachAngle({0.45, 0.35, 0.3, 0.2}, [&](double theta) {
+    return RelativeError(Tree(theta)->Potential(pot, points), exact);
+  });
 }
 
 TEST(TreeEvaluator, OneSourceAndCoincidentPointsAreSummedExactly) {
@@ -247,12 +257,9 @@ TEST(TreeEvaluator, TheErrorFallsAsTheOpeningAngleShrinks) {
   VelocitySources vel;
   vel.vortices = {s.rings, 0.01};
   const std::vector<Vec3> exact = Direct()->Velocity(vel, nodes);
-  double previous = 1.0;
-  for (double theta : {0.8, 0.6, 0.4, 0.25}) {
-    const double e = RelativeError(Tree(theta)->Velocity(vel, nodes), exact);
-    EXPECT_LT(e, 0.5 * previous) << "theta " << theta;
-    previous = e;
-  }
+  ExpectTheErrorHalvesAtEachAngle({0.8, 0.6, 0.4, 0.25}, [&](double theta) {
+    return RelativeError(Tree(theta)->Velocity(vel, nodes), exact);
+  });
 }
 
 TEST(TreeEvaluator, SumsDoNotDependOnTheThreadCount) {
