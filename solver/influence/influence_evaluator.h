@@ -53,10 +53,12 @@ struct InfluenceOptions {
   // Panels further than this many diameters act as point singularities (panel_kernels.h).
   double far_field_factor = 5.0;
   // Tree: the Barnes-Hut opening angle, cell radius / distance below which a cell's multipole
-  // expansion replaces its sources (tree_evaluator.h). At 0.2 the velocity and potential errors
-  // are below 1e-5 of the largest over the targets, and an AR 6 run's CL is within 1e-6 of the
-  // direct run's (tree_evaluator_test.cc); 0.5 already costs 3e-4 in CL, since the right-hand
-  // side takes differences of the wake potential across the thin wing.
+  // expansion replaces its sources (tree_evaluator.h). At 0.2 the wake velocity is within 1.3e-7
+  // and the frozen-wake potential at the collocation points within 1.4e-6 of the largest direct
+  // value, and the reference case's CL (tools/bench/vortexje_reference.yaml) within 1.8e-6 of the
+  // direct run's at every step. At 0.3 the potential error is already 2e-5 (at the trailing
+  // edge), and it matters: the right-hand side takes differences of the wake potential across
+  // the thin trailing edge (tree_evaluator_test.cc, upanel-bench --case ... --accuracy).
   double tree_theta = 0.2;
 
   bool IsValid(std::string* error) const;
