@@ -21,14 +21,28 @@ double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 
 namespace {
 
-// Solid angle of the panel's two triangles (0,1,2) and (0,2,3) seen from x, positive on +n.
+// Solid angle of the panel's two triangles (0,1,2) and (0,2,3) seen from x, positive on +n:
+// TriangleSolidAngle's terms for both, the distances to the shared corners 0 and 2 taken once.
+// Where each triangle's half angle lies within +-pi/2 (den > 0: every point not close to the
+// panel) the two arctangents are one, atan2(n1, d1) + atan2(n2, d2) = atan2(n1 d2 + n2 d1,
+// d1 d2 - n1 n2), the sum then being inside (-pi, pi); the wake's potential at the collocation
+// points and the newest row's unit influences spend most of their time here.
 double QuadSolidAngle(const Panel& p, const Vec3& x) {
   const auto& c = p.corners;
-  double omega = TriangleSolidAngle(c[0], c[1], c[2], x);
-  if ((c[3] - c[0]).squaredNorm() > 0.0 && (c[3] - c[2]).squaredNorm() > 0.0) {
-    omega += TriangleSolidAngle(c[0], c[2], c[3], x);
+  if (!((c[3] - c[0]).squaredNorm() > 0.0 && (c[3] - c[2]).squaredNorm() > 0.0)) {
+    return TriangleSolidAngle(c[0], c[1], c[2], x);
   }
-  return omega;
+  const Vec3 r0 = c[0] - x, r1 = c[1] - x, r2 = c[2] - x, r3 = c[3] - x;
+  const double l0 = r0.norm(), l1 = r1.norm(), l2 = r2.norm(), l3 = r3.norm();
+  const double d02 = r0.dot(r2);
+  const double num1 = r0.dot(r1.cross(r2));
+  const double den1 = l0 * l1 * l2 + r0.dot(r1) * l2 + d02 * l1 + r1.dot(r2) * l0;
+  const double num2 = r0.dot(r2.cross(r3));
+  const double den2 = l0 * l2 * l3 + d02 * l3 + r0.dot(r3) * l2 + r2.dot(r3) * l0;
+  if (den1 > 0.0 && den2 > 0.0) {
+    return -2.0 * std::atan2(num1 * den2 + num2 * den1, den1 * den2 - num1 * num2);
+  }
+  return -2.0 * std::atan2(num1, den1) + -2.0 * std::atan2(num2, den2);
 }
 
 // Sum over edges of the in-plane edge terms of Int 1/r dS and of its in-plane gradient, for the
