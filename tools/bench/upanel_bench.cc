@@ -9,7 +9,7 @@
 // side, solve, loads, rollup) at growing wake sizes; then, at each panel count, the time of one
 // Woodbury-updated solve against a fresh LU factorisation of the Kutta-coupled matrix, as a ratio
 // measured in the same run. Last (or alone, with --wake), the wake-velocity sum of rollup (every
-// wake node, every wake segment) at 1e3, 4e3 and 1.6e4 wake panels of a rolled-up sheet,
+// wake node, every wake segment) at 1e3, 4e3, 1.6e4 and 6.4e4 wake panels of a rolled-up sheet,
 // DirectEvaluator against TreeEvaluator at its default opening angle, with the tree's error.
 // Before it (or alone, with --kernel), the direct kernel's segment-point evaluations per second,
 // scalar and SIMD, on one and two threads.
@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,7 +82,9 @@ void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<Vorte
 void WakeVelocityBench() {
   std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
               InfluenceOptions().tree_theta);
-  // slope: d log(tree_s) / d log(wake_panels) from the size before.
+  // Above 1.6e4 panels the direct sum is timed on every k-th node and scaled by k (its cost is
+  // the same for every node); the error is taken on those nodes. slope: d log(tree_s) /
+  // d log(wake_panels) from the size before.
   std::printf("%12s %10s %10s %12s %12s %10s %12s %8s\n", "wake_panels", "segments", "targets",
               "direct_s", "tree_s", "speedup", "max_rel_err", "slope");
   InfluenceOptions tree_options;
@@ -89,22 +92,25 @@ void WakeVelocityBench() {
   const auto direct = InfluenceEvaluator::Create({});
   const auto tree = InfluenceEvaluator::Create(tree_options);
   double previous_s = 0.0, previous_n = 0.0;
-  for (int spans : {20, 40, 80}) {
-    const int rows = 50 * spans / 20;  // 1e3, 4e3, 1.6e4 panels
+  for (int spans : {20, 40, 80, 160}) {
+    const int rows = 50 * spans / 20;  // 1e3, 4e3, 1.6e4, 6.4e4 panels
     std::vector<Vec3> nodes;
     std::vector<VortexSegment> segments;
     RolledWake(rows, spans, &nodes, &segments);
     VelocitySources sources;
     sources.vortices = {segments, 0.005};
+    const size_t every = spans > 80 ? 16 : 1;
+    std::vector<Vec3> sample;
+    for (size_t i = 0; i < nodes.size(); i += every) sample.push_back(nodes[i]);
     double t0 = Now();
-    const std::vector<Vec3> vd = direct->Velocity(sources, nodes);
-    const double direct_s = Now() - t0;
+    const std::vector<Vec3> vd = direct->Velocity(sources, sample);
+    const double direct_s = (Now() - t0) * static_cast<double>(nodes.size()) / sample.size();
     t0 = Now();
     const std::vector<Vec3> vt = tree->Velocity(sources, nodes);
     const double tree_s = Now() - t0;
     double err = 0.0, scale = 0.0;
     for (size_t i = 0; i < vd.size(); ++i) {
-      err = std::max(err, (vt[i] - vd[i]).norm());
+      err = std::max(err, (vt[i * every] - vd[i]).norm());
       scale = std::max(scale, vd[i].norm());
     }
     const double n = static_cast<double>(rows) * spans;
@@ -166,6 +172,7 @@ struct CaseRun {
   bool ok = false;
   std::string message;
   double wall = 0.0;
+  double cpu = 0.0;    // the process's CPU time, all threads: steadier than wall on a busy machine
   StepTimings phases;  // summed over the steps
   double cl = 0.0;
   int wake_panels = 0;
@@ -177,6 +184,7 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
   so.influence.method = method;
   CaseRun run;
   const double t0 = Now();
+  const std::clock_t c0 = std::clock();
   Simulation sim(c.mesh, Motion(c.motion_options), so);
   for (int i = 0; i < so.steps; ++i) {
     const StepResult r = sim.Step();
@@ -193,6 +201,7 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
     run.cl_history.push_back(r.total.CL);
   }
   run.wall = Now() - t0;  // with the body matrix's assembly and factorisation
+  run.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   run.ok = true;
   return run;
 }
@@ -213,8 +222,8 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
               c.mesh.PanelCount(), c.simulation_options.steps, c.simulation_options.time_step,
               c.simulation_options.wake.rollup ? "on" : "off",
               c.simulation_options.influence.tree_theta);
-  std::printf("%8s %10s %10s %10s %10s %10s %12s %12s\n", "solver", "wall_s", "rhs_s", "solve_s",
-              "loads_s", "rollup_s", "wake_panels", "CL");
+  std::printf("%8s %10s %10s %10s %10s %10s %10s %12s %12s\n", "solver", "wall_s", "cpu_s",
+              "rhs_s", "solve_s", "loads_s", "rollup_s", "wake_panels", "CL");
   std::vector<std::pair<std::string, InfluenceOptions::Method>> methods;
   if (solver != "tree") methods.push_back({"direct", InfluenceOptions::Method::kDirect});
   if (solver != "direct") methods.push_back({"tree", InfluenceOptions::Method::kTree});
@@ -226,8 +235,9 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
       std::fprintf(stderr, "upanel-bench: %s: %s\n", name.c_str(), r.message.c_str());
       return 1;
     }
-    std::printf("%8s %10.3f %10.3f %10.3f %10.3f %10.3f %12d %12.6f\n", name.c_str(), r.wall,
-                r.phases.rhs, r.phases.solve, r.phases.loads, r.phases.rollup, r.wake_panels, r.cl);
+    std::printf("%8s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %12d %12.6f\n", name.c_str(), r.wall,
+                r.cpu, r.phases.rhs, r.phases.solve, r.phases.loads, r.phases.rollup, r.wake_panels,
+                r.cl);
   }
   if (runs.size() == 2) {
     const CaseRun &d = runs[0], &t = runs[1];
@@ -235,8 +245,8 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
     for (size_t i = 0; i < d.cl_history.size(); ++i)
       dcl = std::max(dcl, std::abs(t.cl_history[i] - d.cl_history[i]));
     auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
-    std::printf("%8s %10.1f %10.1f %10.1f %10.1f %10.1f %12s %12.1e\n", "ratio",
-                ratio(d.wall, t.wall), ratio(d.phases.rhs, t.phases.rhs),
+    std::printf("%8s %10.1f %10.1f %10.1f %10.1f %10.1f %10.1f %12s %12.1e\n", "ratio",
+                ratio(d.wall, t.wall), ratio(d.cpu, t.cpu), ratio(d.phases.rhs, t.phases.rhs),
                 ratio(d.phases.solve, t.phases.solve), ratio(d.phases.loads, t.phases.loads),
                 ratio(d.phases.rollup, t.phases.rollup), "max|dCL|", dcl);
   }
