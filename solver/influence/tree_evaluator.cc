@@ -214,7 +214,7 @@ struct TreeEvaluator::Tree {
     std::array<int, 8> child;
     bool leaf = true;
   };
-  Kind kind;
+  Kind kind = Kind::kSegment;
   const PanelBatch* panels = nullptr;            // source or doublet panels
   const VortexSegmentBatch* segments = nullptr;  // segments
   std::vector<Element> elements;
@@ -223,10 +223,20 @@ struct TreeEvaluator::Tree {
   // kCoefficients x 3 for velocities, kCoefficients for potentials.
   std::vector<double> far;
   VortexSegmentArrays segment_arrays;  // the segments in element order (segment trees)
+  // Working storage of Build, kept with the tree so that a reused tree allocates nothing.
+  std::vector<Element> scratch;
+  std::vector<double> moments;
 
-  Tree(Kind k, const PanelBatch* p, const VortexSegmentBatch* s) : kind(k), panels(p), segments(s) {}
-
-  void Build(bool velocity, double far_factor) {
+  // Builds the tree of `p` (source or doublet panels) or `s` (segments) anew, keeping the
+  // storage of the previous build.
+  void Build(Kind k, const PanelBatch* p, const VortexSegmentBatch* s, bool velocity,
+             double far_factor) {
+    kind = k;
+    panels = p;
+    segments = s;
+    elements.clear();
+    cells.clear();
+    segment_arrays.Clear();
     if (kind == Kind::kSegment) {
       for (int j = 0; j < static_cast<int>(segments->segments.size()); ++j) {
         const VortexSegment& s = segments->segments[j];
@@ -251,7 +261,7 @@ struct TreeEvaluator::Tree {
       hi = hi.cwiseMax(e.centre);
     }
     const double half = 0.5 * (hi - lo).maxCoeff() * (1.0 + 1e-12) + 1e-300;
-    std::vector<Element> scratch(elements.size());
+    scratch.resize(elements.size());
     Split(0.5 * (lo + hi), half, 0, static_cast<int>(elements.size()), 0, scratch);
     if (kind == Kind::kSegment) {
       segment_arrays.Reserve(static_cast<int>(elements.size()));
@@ -316,7 +326,7 @@ struct TreeEvaluator::Tree {
     const int n_cells = static_cast<int>(cells.size());
     // Per cell: q (kMoments), then p_x, p_y, p_z.
     constexpr int kAll = 4 * kMoments;
-    std::vector<double> moments(static_cast<size_t>(n_cells) * kAll, 0.0);
+    moments.assign(static_cast<size_t>(n_cells) * kAll, 0.0);
     const double g = 0.5 * std::sqrt(0.6);
     const std::array<double, 3> t = {0.5 - g, 0.5, 0.5 + g};
     const std::array<double, 3> w = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
@@ -520,11 +530,14 @@ void ForEachLaneBlock(std::span<const Vec3> targets, const Trees& trees, double 
 std::vector<Vec3> TreeEvaluator::Velocity(const VelocitySources& sources,
                                           std::span<const Vec3> targets) const {
   const double far = far_field_factor_;
-  // The panels before the segments, as DirectEvaluator sums them.
-  std::vector<Tree> trees;
-  trees.emplace_back(Kind::kSourcePanel, &sources.source_panels, nullptr);
-  trees.emplace_back(Kind::kSegment, nullptr, &sources.vortices);
-  for (Tree& t : trees) t.Build(true, far);
+  // The panels before the segments, as DirectEvaluator sums them. The trees are the calling
+  // thread's, rebuilt each call: reusing their storage saves the page faults of allocating it
+  // afresh, a tenth of a call at 4e3 wake panels.
+  // (A reference, since inside the parallel region the name would mean each thread's own.)
+  thread_local std::array<Tree, 2> thread_trees;
+  std::array<Tree, 2>& trees = thread_trees;
+  trees[0].Build(Kind::kSourcePanel, &sources.source_panels, nullptr, true, far);
+  trees[1].Build(Kind::kSegment, nullptr, &sources.vortices, true, far);
   const TaylorCoefficients& tc = Coefficients();
   std::vector<Vec3> v(targets.size());
   ForEachLaneBlock(targets, trees, theta_, [&](const auto& lists, const TargetLanes& x, double* a,
@@ -555,10 +568,10 @@ std::vector<Vec3> TreeEvaluator::Velocity(const VelocitySources& sources,
 std::vector<double> TreeEvaluator::Potential(const PotentialSources& sources,
                                              std::span<const Vec3> targets) const {
   const double far = far_field_factor_;
-  std::vector<Tree> trees;
-  trees.emplace_back(Kind::kDoubletPanel, &sources.doublet_panels, nullptr);
-  trees.emplace_back(Kind::kSourcePanel, &sources.source_panels, nullptr);
-  for (Tree& t : trees) t.Build(false, far);
+  thread_local std::array<Tree, 2> thread_trees;  // as Velocity's
+  std::array<Tree, 2>& trees = thread_trees;
+  trees[0].Build(Kind::kDoubletPanel, &sources.doublet_panels, nullptr, false, far);
+  trees[1].Build(Kind::kSourcePanel, &sources.source_panels, nullptr, false, far);
   const TaylorCoefficients& tc = Coefficients();
   std::vector<double> phi(targets.size());
   ForEachLaneBlock(targets, trees, theta_, [&](const auto& lists, const TargetLanes& x, double* a,

@@ -64,6 +64,10 @@ void VortexSegmentArrays::Reserve(int n) {
   for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_}) v->reserve(n);
 }
 
+void VortexSegmentArrays::Clear() {
+  for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_}) v->clear();
+}
+
 void VortexSegmentArrays::Add(const Vec3& a, const Vec3& b, double gamma) {
   ax_.push_back(a.x());
   ay_.push_back(a.y());

@@ -23,6 +23,7 @@ namespace upanel {
 class VortexSegmentArrays {
  public:
   void Reserve(int n);
+  void Clear();  // keeps the storage
   void Add(const Vec3& a, const Vec3& b, double gamma);
   int size() const { return static_cast<int>(gamma_.size()); }
 
