@@ -3,6 +3,7 @@
 //
 //   upanel-bench [--quick] [--wake] [--kernel]
 //   upanel-bench --case FILE [--steps N] [--solver direct|tree|both] [--accuracy THETA]
+//                [--repeat N]
 //
 // For rectangular AR 6 wings of increasing panel count it runs an impulsive start with rollup
 // and reports the mean per-step seconds of the four phases (wake influence on the right-hand
@@ -15,7 +16,8 @@
 // scalar and SIMD, on one and two threads.
 // With --case, a case file (tools/bench/vortexje_reference.yaml is issue 8's reference case) run
 // through Simulation with the direct and the tree wake in turn (or one of them): wall time, the
-// phases of StepResult::timings summed over the run, and the final CL, with the ratios.
+// phases of StepResult::timings summed over the run, and the final CL, with the ratios; with
+// --repeat N the fastest of N runs of each.
 // Speeds are ratios; absolute seconds depend on the machine.
 #include <chrono>
 #include <cmath>
@@ -207,7 +209,7 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
 }
 
 int CaseBench(const std::string& path, int steps, const std::string& solver,
-              const std::string& accuracy) {
+              const std::string& accuracy, int repeat) {
   Case c;
   try {
     std::vector<std::string> overrides;
@@ -227,14 +229,22 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
   std::vector<std::pair<std::string, InfluenceOptions::Method>> methods;
   if (solver != "tree") methods.push_back({"direct", InfluenceOptions::Method::kDirect});
   if (solver != "direct") methods.push_back({"tree", InfluenceOptions::Method::kTree});
-  std::vector<CaseRun> runs;
-  for (const auto& [name, method] : methods) {
-    runs.push_back(RunCaseWith(c, method));
-    const CaseRun& r = runs.back();
-    if (!r.ok) {
-      std::fprintf(stderr, "upanel-bench: %s: %s\n", name.c_str(), r.message.c_str());
-      return 1;
+  // Each solver `repeat` times, in turn; the fastest run of each is kept (the machine's other
+  // jobs only ever add time).
+  std::vector<CaseRun> runs(methods.size());
+  for (int rep = 0; rep < repeat; ++rep) {
+    for (size_t m = 0; m < methods.size(); ++m) {
+      CaseRun r = RunCaseWith(c, methods[m].second);
+      if (!r.ok) {
+        std::fprintf(stderr, "upanel-bench: %s: %s\n", methods[m].first.c_str(), r.message.c_str());
+        return 1;
+      }
+      if (rep == 0 || r.wall < runs[m].wall) runs[m] = std::move(r);
     }
+  }
+  for (size_t m = 0; m < methods.size(); ++m) {
+    const CaseRun& r = runs[m];
+    const std::string& name = methods[m].first;
     std::printf("%8s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %12d %12.6f\n", name.c_str(), r.wall,
                 r.cpu, r.phases.rhs, r.phases.solve, r.phases.loads, r.phases.rollup, r.wake_panels,
                 r.cl);
@@ -258,7 +268,7 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
 int main(int argc, char** argv) {
   bool quick = false, wake_only = false, kernel_only = false;
   std::string case_path, solver = "both", accuracy;
-  int case_steps = 0;
+  int case_steps = 0, repeat = 1;
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if (std::strcmp(argv[i], "--quick") == 0) {
@@ -271,6 +281,8 @@ int main(int argc, char** argv) {
       case_path = argv[++i];
     } else if (std::strcmp(argv[i], "--steps") == 0 && has_value) {
       case_steps = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--repeat") == 0 && has_value) {
+      repeat = std::max(1, std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--accuracy") == 0 && has_value) {
       accuracy = argv[++i];
     } else if (std::strcmp(argv[i], "--solver") == 0 && has_value) {
@@ -278,7 +290,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: upanel-bench [--quick] [--wake] [--kernel] | --case FILE [--steps N] "
-                   "[--solver direct|tree|both] [--accuracy THETA]\n");
+                   "[--solver direct|tree|both] [--accuracy THETA] [--repeat N]\n");
       return 2;
     }
   }
@@ -287,7 +299,7 @@ int main(int argc, char** argv) {
                  solver.c_str());
     return 2;
   }
-  if (!case_path.empty()) return CaseBench(case_path, case_steps, solver, accuracy);
+  if (!case_path.empty()) return CaseBench(case_path, case_steps, solver, accuracy, repeat);
   if (kernel_only) {
     KernelBench();
     return 0;
