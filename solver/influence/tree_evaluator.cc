@@ -15,7 +15,6 @@ namespace {
 
 constexpr double kInv4Pi = 1.0 / (4.0 * kPi);
 constexpr int kMaxDepth = 40;  // coincident centres stop splitting here
-// An accepted cell with this few sources is summed exactly: cheaper than its expansion.
 // An accepted cell with this few sources is summed exactly: with the SIMD kernels an expansion
 // (its coefficients and their contraction) costs about as much as 30 segment evaluations.
 constexpr int kExactBelow = 32;
