@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "solver/case_io/case_file.h"
 #include "solver/influence/influence_evaluator.h"
 #include "solver/influence/taylor_coefficients.h"
 #include "solver/simulation/simulation.h"
@@ -202,6 +203,44 @@ TEST(TreeEvaluator, ARolledUpWakeSheetMatchesTheDirectSumsAtTheDefaultAccuracy) 
   EXPECT_LT(ev, 1e-4);
   EXPECT_LT(ep, 1e-5);
   EXPECT_GT(ev, 0.0);
+}
+
+TEST(TreeEvaluator, TheReferenceCasesWakeMatchesTheDirectSumsAtTheDefaultAccuracy) {
+  // Issue 8's reference case (tools/bench/vortexje_reference.yaml) after 60 steps of a direct
+  // run: 1,200 wake panels rolled up behind the AR 6 wing, with the starting vortex. The frozen
+  // wake's potential at the collocation points (the right-hand side, where differences across
+  // the trailing edge count) and the velocity of the wake and the body's sources at the wake
+  // nodes (rollup).
+  Case c = LoadCase(std::string(UPANEL_SOURCE_DIR) + "/tools/bench/vortexje_reference.yaml",
+                    {"simulation.steps=60"});
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  for (int i = 0; i < c.simulation_options.steps; ++i) ASSERT_TRUE(sim.Step().ok);
+  std::vector<Panel> frozen, body;
+  std::vector<double> mu;
+  sim.wake().FrozenPanels(&frozen, &mu);
+  std::vector<Vec3> collocation;
+  for (const Panel& p : sim.panels_body()) {
+    std::array<Vec3, 4> corners;
+    for (int k = 0; k < 4; ++k) corners[k] = sim.motion_state().ToInertial(p.corners[k]);
+    body.push_back(Panel::FromCorners(corners));
+    collocation.push_back(sim.motion_state().ToInertial(p.centroid));
+  }
+  PotentialSources pot;
+  pot.doublet_panels = {frozen, mu};
+  const std::vector<VortexSegment> segments = sim.wake().Segments();
+  const std::vector<double> sigma(sim.sigma().data(), sim.sigma().data() + sim.sigma().size());
+  VelocitySources vel;
+  vel.uniform = c.motion_options.freestream_inertial;
+  vel.vortices = {segments, sim.options().wake.core_radius};
+  vel.source_panels = {body, sigma};
+  const std::vector<Vec3> nodes = sim.wake().Nodes();
+  const double ep = RelativeError(Tree()->Potential(pot, collocation), Direct()->Potential(pot, collocation));
+  const double ev = RelativeError(Tree()->Velocity(vel, nodes), Direct()->Velocity(vel, nodes));
+  RecordProperty("velocity_error", Sci(ev));
+  RecordProperty("potential_error", Sci(ep));
+  EXPECT_LT(ev, 1e-4);
+  EXPECT_LT(ep, 1e-5);
+  EXPECT_GT(ep, 0.0);
 }
 
 TEST(TreeEvaluator, ThePotentialErrorFallsAsTheOpeningAngleShrinks) {
