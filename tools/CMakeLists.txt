@@ -20,3 +20,11 @@ endif()
 
 add_executable(upanel-bench bench/upanel_bench.cc)
 target_link_libraries(upanel-bench PRIVATE upanel::solver upanel_build_options OpenMP::OpenMP_CXX)
+if(UPANEL_BUILD_TESTS)
+  # The reference case's bench runs in CTest for a few steps, so the case file and the --case
+  # mode keep working; the timings themselves are read by hand (README, Performance).
+  add_test(NAME UpanelBench.ReferenceCaseRunsWithBothSolvers
+    COMMAND upanel-bench --case ${PROJECT_SOURCE_DIR}/tools/bench/vortexje_reference.yaml --steps 5)
+  set_tests_properties(UpanelBench.ReferenceCaseRunsWithBothSolvers PROPERTIES LABELS bench
+    PASS_REGULAR_EXPRESSION "ratio")
+endif()
