@@ -11,6 +11,7 @@
 #include <functional>
 #include <initializer_list>
 #include <random>
+#include <utility>
 #include <stdexcept>
 
 #include "solver/case_io/case_file.h"
@@ -127,6 +128,24 @@ double RelativeError(const std::vector<double>& a, const std::vector<double>& b)
   return err / scale;
 }
 
+// The tree against the direct sums for one set of sources at the default accuracy: velocities
+// at `velocity_at` within 1e-4 and potentials at `potential_at` within 1e-5 of the largest
+// direct value, both errors recorded. Returns {velocity error, potential error}.
+std::pair<double, double> ExpectTheDefaultAccuracy(const VelocitySources& vel,
+                                                   const std::vector<Vec3>& velocity_at,
+                                                   const PotentialSources& pot,
+                                                   const std::vector<Vec3>& potential_at) {
+  const double ev =
+      RelativeError(Tree()->Velocity(vel, velocity_at), Direct()->Velocity(vel, velocity_at));
+  const double ep =
+      RelativeError(Tree()->Potential(pot, potential_at), Direct()->Potential(pot, potential_at));
+  ::testing::Test::RecordProperty("velocity_error", Sci(ev));
+  ::testing::Test::RecordProperty("potential_error", Sci(ep));
+  EXPECT_LT(ev, 1e-4);
+  EXPECT_LT(ep, 1e-5);
+  return {ev, ep};
+}
+
 // error(theta) at each angle in turn is below half the one before.
 void ExpectTheErrorHalvesAtEachAngle(std::initializer_list<double> thetas,
                                      const std::function<double(double)>& error) {
@@ -176,12 +195,7 @@ TEST(TreeEvaluator, RandomSourcesMatchTheDirectSumsAtTheDefaultAccuracy) {
   PotentialSources pot;
   pot.doublet_panels = {r.panels, r.mu};
   pot.source_panels = {r.panels, r.sigma};
-  const double ev = RelativeError(Tree()->Velocity(vel, r.targets), Direct()->Velocity(vel, r.targets));
-  const double ep = RelativeError(Tree()->Potential(pot, r.targets), Direct()->Potential(pot, r.targets));
-  RecordProperty("velocity_error", Sci(ev));
-  RecordProperty("potential_error", Sci(ep));
-  EXPECT_LT(ev, 1e-4);
-  EXPECT_LT(ep, 1e-5);
+  const auto [ev, ep] = ExpectTheDefaultAccuracy(vel, r.targets, pot, r.targets);
   EXPECT_GT(ev, 0.0);  // the expansions were used
 }
 
@@ -196,12 +210,7 @@ TEST(TreeEvaluator, ARolledUpWakeSheetMatchesTheDirectSumsAtTheDefaultAccuracy) 
   vel.vortices = {s.rings, 0.01};
   PotentialSources pot;
   pot.doublet_panels = {s.panels, s.mu};
-  const double ev = RelativeError(Tree()->Velocity(vel, nodes), Direct()->Velocity(vel, nodes));
-  const double ep = RelativeError(Tree()->Potential(pot, near), Direct()->Potential(pot, near));
-  RecordProperty("velocity_error", Sci(ev));
-  RecordProperty("potential_error", Sci(ep));
-  EXPECT_LT(ev, 1e-4);
-  EXPECT_LT(ep, 1e-5);
+  const auto [ev, ep] = ExpectTheDefaultAccuracy(vel, nodes, pot, near);
   EXPECT_GT(ev, 0.0);
 }
 
@@ -234,12 +243,7 @@ TEST(TreeEvaluator, TheReferenceCasesWakeMatchesTheDirectSumsAtTheDefaultAccurac
   vel.vortices = {segments, sim.options().wake.core_radius};
   vel.source_panels = {body, sigma};
   const std::vector<Vec3> nodes = sim.wake().Nodes();
-  const double ep = RelativeError(Tree()->Potential(pot, collocation), Direct()->Potential(pot, collocation));
-  const double ev = RelativeError(Tree()->Velocity(vel, nodes), Direct()->Velocity(vel, nodes));
-  RecordProperty("velocity_error", Sci(ev));
-  RecordProperty("potential_error", Sci(ep));
-  EXPECT_LT(ev, 1e-4);
-  EXPECT_LT(ep, 1e-5);
+  const auto [ev, ep] = ExpectTheDefaultAccuracy(vel, nodes, pot, collocation);
   EXPECT_GT(ep, 0.0);
 }
 
