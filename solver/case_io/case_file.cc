@@ -52,7 +52,7 @@
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
 //               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
 //               shed vorticity is lumped once solved, as a fraction of the step's travel),
-//               solver (direct: pairwise sums | tree: Barnes-Hut, solver/influence),
+//               solver (tree: Barnes-Hut, solver/influence, the default | direct: pairwise sums),
 //               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
 //               momentum-theory vortex cylinder under a hovering rotor's wake | off),
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:

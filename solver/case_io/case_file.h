@@ -163,7 +163,9 @@ struct CaseSimulation {
   int max_rows = 0;                  // 3-D
   double core_radius = 0.0;          // [m], 0 -> derived
   double newest_row_fraction = WakeOptions().newest_row_fraction;  // 3-D, in (0, 1]
-  std::string wake_solver = "direct";  // 3-D: direct | tree (InfluenceEvaluator's method)
+  // 3-D: direct | tree (InfluenceEvaluator's method). The tree is the default: on the gallery
+  // cases and the issue 8 reference case its CL stays within 1e-5 of the direct run at every step.
+  std::string wake_solver = "tree";
   double wake_accuracy = InfluenceOptions().tree_theta;  // 3-D, tree: opening angle in (0, 1)
   std::string far_wake = "auto";     // 3-D: auto | off (WakeOptions::far_wake)
   double max_revolutions = WakeOptions().max_revolutions;    // 3-D, >= 0

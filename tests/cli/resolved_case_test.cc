@@ -211,8 +211,9 @@ TEST(ResolvedCase, WakeSolverTreeRunsAndMatchesTheDirectSums) {
   };
   const double direct = run("direct"), tree = run("tree");
   EXPECT_NEAR(tree, direct, 1e-5 * std::abs(direct));
+  // The tree is the case files' default (validated on the gallery, README "Performance").
   EXPECT_EQ(LoadCase(CaseData("coarse_wing.yaml")).simulation_options.influence.method,
-            InfluenceOptions::Method::kDirect);
+            InfluenceOptions::Method::kTree);
 }
 
 }  // namespace
