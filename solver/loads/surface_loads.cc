@@ -26,7 +26,8 @@ void SurfaceLoads::Compute(const std::vector<Vec3>& onset_at_centroids, const Ei
                            const std::vector<Eigen::VectorXd>& hist, double dt, double v_ref,
                            const std::vector<double>& vn,
                            const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
-                           std::vector<double>* cp, std::vector<double>* dmu_dt) const {
+                           std::vector<double>* cp, std::vector<double>* dmu_dt,
+                           const std::vector<Vec3>& external) const {
   const int n = static_cast<int>(panels_.size());
   velocity->resize(n);
   cp->resize(n);
@@ -36,7 +37,8 @@ void SurfaceLoads::Compute(const std::vector<Vec3>& onset_at_centroids, const Ei
     const Vec3& onset = onset_at_centroids[i];
     const double v_normal = vn.empty() ? 0.0 : vn[i];
     const Vec3 grad = gradient_.At(i, mu);
-    const Vec3 outside = sheet_[i] ? sheet_velocity.at(i) : onset;
+    Vec3 outside = sheet_[i] ? sheet_velocity.at(i) : onset;
+    if (!external.empty()) outside += external[i];
     const Vec3 v = outside - outside.dot(p.normal) * p.normal + (sheet_[i] ? Vec3::Zero() : grad) +
                    v_normal * p.normal;
     double dmu = 0.0;

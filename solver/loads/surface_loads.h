@@ -71,11 +71,15 @@ class SurfaceLoads {
   // last), for dmu/dt, taken at the panel fixed in its frame. sheet_velocity: per panel, the mean
   // velocity of a sheet's two sides [same axes, m/s], read on thin panels only (may be empty
   // without sheets). On a sheet, velocity is that mean and cp the jump dCp.
+  // external: per panel (may be empty), a velocity of a flow outside the panels and their wake
+  // (a rotor's far-wake cylinder) in the same axes: it adds to the surface velocity but not to
+  // the |v_onset|^2 of Bernoulli, which is the kinematic part; its own time derivative is left out.
   void Compute(const std::vector<Vec3>& onset, const Eigen::VectorXd& mu,
                const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
                const std::vector<double>& transpiration,
                const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
-               std::vector<double>* cp, std::vector<double>* dmu_dt = nullptr) const;
+               std::vector<double>* cp, std::vector<double>* dmu_dt = nullptr,
+               const std::vector<Vec3>& external = {}) const;
   // The force of panel i per unit dynamic pressure [m^2]: -Cp n A, or dCp n A on a sheet.
   Vec3 PanelForce(int panel, const std::vector<double>& cp) const;
   bool Sheet(int panel) const { return sheet_[panel]; }

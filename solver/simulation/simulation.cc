@@ -339,20 +339,28 @@ void Simulation::FindRotatingGroups() {
                  g.radius > 0.0 && hub_onset < 0.05 * tip_speed;
     rotating_.push_back(std::move(g));
   }
+  far_wake_gamma_.assign(rotating_.size(), 0.0);
 }
 
-VortexCylinder Simulation::FarWakeCylinder(const RotatingGroup& g, const StepResult& r) const {
+double Simulation::FarWakeGamma(const RotatingGroup& g, const StepResult& r) const {
   const ComponentFrame& frame = frames_[g.frame];
   const ReferenceValues& ref = options_.reference;
-  // Thrust along the axis per unit dynamic pressure [m^2]; the wake leaves against it.
+  // Thrust along the axis per unit dynamic pressure [m^2]; the wake leaves against it, which
+  // the sign of gamma carries (negative: the wake goes along +axis).
   double thrust = 0.0;
   for (int c : g.components) thrust += r.components[c].force_body.dot(frame.axis_body) * ref.area;
   const double disk = kPi * g.radius * g.radius;
-  VortexCylinder cyl;
-  cyl.axis = state_.body_to_inertial * (thrust >= 0.0 ? -frame.axis_body : frame.axis_body);
   // Momentum theory: T = 2 rho A v_i^2 and T = thrust q = thrust rho V^2 / 2, so
   // v_i = V sqrt(thrust / (4 A)); the far slipstream moves at 2 v_i, the cylinder's gamma.
-  cyl.gamma = 2.0 * ref.speed * std::sqrt(std::abs(thrust) / (4.0 * disk));
+  const double gamma = 2.0 * ref.speed * std::sqrt(std::abs(thrust) / (4.0 * disk));
+  return thrust >= 0.0 ? gamma : -gamma;
+}
+
+VortexCylinder Simulation::FarWakeCylinder(const RotatingGroup& g, double gamma) const {
+  const ComponentFrame& frame = frames_[g.frame];
+  VortexCylinder cyl;
+  cyl.axis = state_.body_to_inertial * (gamma >= 0.0 ? -frame.axis_body : frame.axis_body);
+  cyl.gamma = std::abs(gamma);
   const Vec3 hub = state_.ToInertial(frame.hub_body);
   double depth = 0.0, radius = 0.0;
   int rows = 0;
@@ -376,6 +384,30 @@ VortexCylinder Simulation::FarWakeCylinder(const RotatingGroup& g, const StepRes
   // on the cylinder's start edge, where the field is singular and its side a matter of round-off.
   cyl.start = hub + (std::max(depth, 0.0) + cyl.edge_core) * cyl.axis;
   return cyl;
+}
+
+std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
+  // Only once truncation has dropped rows does the cylinder stand for wake that was shed: before
+  // that the whole wake is modelled (at an impulsive start there is no far wake to feel).
+  std::vector<VortexCylinder> cylinders;
+  const std::vector<int> max_rows = MaxRowsPerLine();
+  for (size_t g = 0; g < rotating_.size(); ++g) {
+    const RotatingGroup& group = rotating_[g];
+    if (!group.far_wake || far_wake_gamma_[g] == 0.0) continue;
+    const int line = group.lines.front();
+    if (max_rows[line] <= 0 || wake_.sheets()[line].PanelRows() < max_rows[line]) continue;
+    cylinders.push_back(FarWakeCylinder(group, far_wake_gamma_[g]));
+  }
+  if (cylinders.empty()) return {};
+  const std::vector<Vec3> x = at_collocation ? CollocationPoints(true) : std::vector<Vec3>();
+  std::vector<Vec3> out(mesh_.PanelCount(), Vec3::Zero());
+  for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    const Vec3& at = at_collocation ? x[i] : panels_inertial_[i].centroid;
+    Vec3 v = Vec3::Zero();
+    for (const VortexCylinder& c : cylinders) v += c.Velocity(at);
+    out[i] = PanelState(i).body_to_inertial.transpose() * v;
+  }
+  return out;
 }
 
 std::vector<int> Simulation::MaxRowsPerLine() const {
@@ -472,9 +504,11 @@ StepResult Simulation::Step() {
   // 3. Right-hand side.
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
-  sigma_ = Sources(frame_states_);
+  // A rotor's far-wake cylinder (strength from the latest step) is felt by the body as an onset.
+  const std::vector<Vec3> far_at_centroids = FarWakeOnBody(false);
+  sigma_ = Sources(frame_states_, far_at_centroids);
   Eigen::VectorXd b = -(system_.SourceProduct(sigma_));
-  AddSheetOnset(frame_states_, &b);
+  AddSheetOnset(frame_states_, &b, neumann_.empty() ? std::vector<Vec3>() : FarWakeOnBody(true));
   const std::vector<Vec3> collocation = CollocationPoints(true);
   AddFrozenWake(collocation, &b);
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
@@ -567,7 +601,8 @@ StepResult Simulation::Step() {
   const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
   const double field_seconds = Seconds(t_field, Clock::now());
   loads_.Compute(OnsetAtCentroids(), mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
-                 SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_);
+                 SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_, nullptr,
+                 far_at_centroids);
   mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
   IntegrateLoads(&r);
@@ -588,9 +623,14 @@ StepResult Simulation::Step() {
   } else {
     vel.assign(nodes.size(), motion_.options().freestream_inertial);
   }
-  for (const RotatingGroup& g : rotating_) {
-    if (!g.far_wake) continue;
-    const VortexCylinder far = FarWakeCylinder(g, r);
+  for (size_t g = 0; g < rotating_.size(); ++g) {
+    if (!rotating_[g].far_wake) continue;
+    const double now = FarWakeGamma(rotating_[g], r);
+    // What the body feels is relaxed over a revolution: fed back a step late at full strength,
+    // the thrust-inflow loop oscillated (Caradonna-Tung, 1 revolution kept: CT changed sign).
+    const double revolution = 2.0 * kPi / std::abs(frames_[rotating_[g].frame].omega);
+    far_wake_gamma_[g] += std::min(1.0, dt / revolution) * (now - far_wake_gamma_[g]);
+    const VortexCylinder far = FarWakeCylinder(rotating_[g], now);
     for (size_t i = 0; i < nodes.size(); ++i) vel[i] += far.Velocity(nodes[i]);
   }
   const double limit = options_.max_node_step_chords *
@@ -705,26 +745,30 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   return r;
 }
 
-Eigen::VectorXd Simulation::Sources(const std::vector<MotionState>& frames) const {
+Eigen::VectorXd Simulation::Sources(const std::vector<MotionState>& frames,
+                                    const std::vector<Vec3>& external) const {
   // Eq. 14 with transpiration (Eq. 11b): sigma = n.v_onset - v_N, v_N outward. A sheet carries
   // none: its tangency (and transpiration) is its Neumann row (AddSheetOnset).
   Eigen::VectorXd sigma(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
-    sigma(i) = system_.Neumann(i)
-                   ? 0.0
-                   : p.normal.dot(frames[panel_frame_[i]].OnsetVelocity(p.centroid)) - vn;
+    Vec3 onset = frames[panel_frame_[i]].OnsetVelocity(p.centroid);
+    if (!external.empty()) onset += external[i];
+    sigma(i) = system_.Neumann(i) ? 0.0 : p.normal.dot(onset) - vn;
   }
   return sigma;
 }
 
-void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b) const {
+void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b,
+                               const std::vector<Vec3>& external) const {
   for (int i : neumann_) {
     const Panel& p = panels_body_[i];
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
     const MotionState& state = frames[panel_frame_[i]];
-    (*b)(i) += vn - p.normal.dot(state.OnsetVelocity(lattice_.collocation_body(i)));
+    Vec3 onset = state.OnsetVelocity(lattice_.collocation_body(i));
+    if (!external.empty()) onset += external[i];
+    (*b)(i) += vn - p.normal.dot(onset);
   }
 }
 
@@ -831,6 +875,7 @@ SimulationState Simulation::State() const {
   s.velocity_body = velocity_;
   s.total = total_;
   if (steady_) s.steady_wake = steady_wake_.sheets();
+  s.far_wake_gamma = far_wake_gamma_;
   return s;
 }
 
@@ -849,6 +894,8 @@ void Simulation::Restore(const SimulationState& s) {
   if (!s.cp.empty() && static_cast<long>(s.cp.size()) != n) fail("cp needs one value per panel");
   if (!s.velocity_body.empty() && static_cast<long>(s.velocity_body.size()) != n)
     fail("velocity_body needs one value per panel");
+  if (!s.far_wake_gamma.empty() && s.far_wake_gamma.size() != rotating_.size())
+    fail("far_wake_gamma needs one value per rotor");
   // Sheets that do not fit the mesh throw here, before anything is changed.
   const int lines = static_cast<int>(mesh_.shedding_lines.size());
   Wake wake(lines), steady_wake(lines);
@@ -865,6 +912,8 @@ void Simulation::Restore(const SimulationState& s) {
   cp_ = s.cp;
   velocity_ = s.velocity_body;
   total_ = s.total;
+  far_wake_gamma_ = s.far_wake_gamma.empty() ? std::vector<double>(rotating_.size(), 0.0)
+                                             : s.far_wake_gamma;
 }
 
 SimulationSummary Simulation::Run(const std::function<void(const StepResult&)>& on_step) {

@@ -79,10 +79,13 @@ struct WakeOptions {
   // outermost nodes (the contracted tip vortex), with the
   // strength momentum theory gives the rotor's present thrust: inner velocity 2 v_i,
   // v_i = sqrt(T / (2 rho A)), A the disk. Its velocity is added to the convection of the wake's
-  // nodes only, the paper's prescribed far-wake downwash on the wake: it carries the starting
-  // vortex out of the rotor plane before the next blade arrives, and lets a truncated wake
-  // descend as a long one. kAuto: for each rotor whose hub sees an onset (flight, wind) below
-  // 5 % of its tip speed (hover); an axial cylinder is not a forward-flight wake.
+  // nodes (the paper's prescribed far-wake downwash on the wake): it carries the starting vortex
+  // out of the rotor plane before the next blade arrives, and lets a truncated wake descend as a
+  // long one. Once max_revolutions has truncated the wake, the cylinder (its strength relaxed
+  // over a revolution of steps) is also the body's onset (sources, tangency, surface velocity; not its time
+  // derivative), so the blades feel the inflow of the dropped rows. kAuto: for
+  // each rotor whose hub sees an onset (flight, wind) below 5 % of its tip speed (hover); an
+  // axial cylinder is not a forward-flight wake.
   enum class FarWake { kAuto, kOff };
   FarWake far_wake = FarWake::kAuto;
   // Rotors: keep at most this many revolutions of each rotor's wake rows (0: no limit); the
@@ -208,9 +211,12 @@ class Simulation {
   // wake row, the steady trailing wake and the Trefftz trace.
   std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
   // sigma of every panel for the frames' states (FrameStates).
-  Eigen::VectorXd Sources(const std::vector<MotionState>& frames) const;
+  // `external` (may be empty): per panel, a velocity added to the onset (FarWakeOnBody).
+  Eigen::VectorXd Sources(const std::vector<MotionState>& frames,
+                          const std::vector<Vec3>& external = {}) const;
   // b_i += v_N - n_i . v_onset on the Neumann rows (thin sheets), for the frames' states.
-  void AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b) const;
+  void AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b,
+                     const std::vector<Vec3>& external = {}) const;
   // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
   // Neumann rows (collocation points inertial).
   void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
@@ -249,8 +255,13 @@ class Simulation {
     bool far_wake = false;
   };
   void FindRotatingGroups();
-  // The far-wake cylinder of a rotating group for the loads of step r (inertial).
-  VortexCylinder FarWakeCylinder(const RotatingGroup& group, const StepResult& r) const;
+  // The far-wake cylinder's strength for a rotating group's thrust in step r (momentum theory),
+  // and the cylinder of that strength under the group's oldest wake rows now (inertial).
+  double FarWakeGamma(const RotatingGroup& group, const StepResult& r) const;
+  VortexCylinder FarWakeCylinder(const RotatingGroup& group, double gamma) const;
+  // Per panel, in its frame's axes: the far-wake cylinders' velocity (strengths of the latest
+  // step) at its centroid, or at its collocation point; empty when no cylinder acts.
+  std::vector<Vec3> FarWakeOnBody(bool at_collocation) const;
   std::vector<int> MaxRowsPerLine() const;
 
   Mesh mesh_;
@@ -279,6 +290,7 @@ class Simulation {
   bool moving_frames_ = false;    // some panels move relative to the body
   bool relative_motion_ = false;  // panels in more than one frame
   std::vector<RotatingGroup> rotating_;
+  std::vector<double> far_wake_gamma_;  // per rotating group, as the body sees it (state)
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.

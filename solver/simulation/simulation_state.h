@@ -34,6 +34,9 @@ struct SimulationState {
   // When the latest solution is SolveSteady's: its straight trailing wake (one panel row per
   // line, inertial), which the field queries use instead of `wake`; empty after a Step().
   std::vector<WakeSheet> steady_wake;
+  // Per rotor with a far-wake closure (WakeOptions::far_wake): its cylinder's strength as the
+  // body sees it, relaxed over a revolution of steps' thrusts [m/s].
+  std::vector<double> far_wake_gamma;
 };
 
 }  // namespace upanel

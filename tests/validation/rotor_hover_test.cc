@@ -9,6 +9,7 @@
 //   before one revolution (the behaviour the rotor issue reported).
 // - CT after two revolutions is within 20 % of the measurement: the wake is not developed yet
 //   (CT still falls), so this bounds the start-up, it does not validate the hover thrust.
+// - Ten revolutions with a truncated wake (see that test).
 // - The two blades carry equal thrust at every step (images under a half turn): to 1e-13 over the
 //   first 20 steps, and then round-off (the two blades' influence sums run in different orders)
 //   grows in the free wake to 1.1e-8 relative at step 71; asserted at 1e-7, not the rotor
@@ -17,6 +18,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "solver/case_io/csv_table.h"
 #include "solver/geometry/wing_builder.h"
@@ -88,6 +90,37 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
   std::printf("Caradonna-Tung hover, 2 revolutions: CT %.5f (measured %.5f, %+.1f %%)\n", ct,
               measured, 100.0 * (ct / measured - 1.0));
   EXPECT_NEAR(ct, measured, 0.2 * measured);
+}
+
+// Ten revolutions with 1.5 revolutions of free wake kept (wake.max_revolutions) and the cylinder
+// standing for the rest, felt by the blades once rows are dropped: the run goes on (without the
+// truncation the wake tangles near the blade roots after about three revolutions and the run
+// stops), and the thrust settles: its mean over the last revolution changes by less than 3 %
+// from the one before (measured -2.1 %; the rotor issue asks 1 %, not met: the kept wake's
+// vortices still wander from revolution to revolution) and lies within 20 % of the measurement
+// (this coarse mesh, 8 x 10 panels a blade and 10 deg steps: +10.0 %).
+TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
+  SimulationOptions so = Hover(10);
+  so.wake.max_revolutions = 1.5;
+  so.influence.method = InfluenceOptions::Method::kTree;
+  Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
+  std::vector<double> ct;
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    ct.push_back(0.5 * r.total.force_body.z());
+  }
+  auto revolution_mean = [&](int from_end) {
+    double sum = 0.0;
+    for (int k = 0; k < 36; ++k) sum += ct[ct.size() - 1 - k - 36 * from_end];
+    return sum / 36.0;
+  };
+  const double last = revolution_mean(0), before = revolution_mean(1), measured = MeasuredCT();
+  std::printf("Caradonna-Tung hover, 10 revolutions, 1.5 kept: CT %.5f over the last revolution, "
+              "%.5f over the one before (%+.2f %%); measured %.5f (%+.1f %%)\n",
+              last, before, 100.0 * (last / before - 1.0), measured, 100.0 * (last / measured - 1.0));
+  EXPECT_NEAR(last, before, 0.03 * before);
+  EXPECT_NEAR(last, measured, 0.2 * measured);
 }
 
 TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {
