@@ -134,5 +134,28 @@ TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {
   EXPECT_LT(s.steps, 36);
 }
 
+TEST(RotorHover, AStateCopiedMidRunContinuesBitIdenticallyWithTheFarWakeClosure) {
+  // The body-side cylinder strength is part of the state: with half a revolution kept the wake
+  // is truncated from step 18 on, so steps 26-40 read it.
+  SimulationOptions so = Hover(1);
+  so.steps = 40;
+  so.wake.max_revolutions = 0.5;
+  Simulation whole(CaradonnaTung(), Motion(MotionOptions()), so);
+  Simulation first(CaradonnaTung(), Motion(MotionOptions()), so);
+  for (int i = 0; i < 25; ++i) {
+    ASSERT_TRUE(whole.Step().ok);
+    ASSERT_TRUE(first.Step().ok);
+  }
+  ASSERT_FALSE(first.State().far_wake_gamma.empty());
+  EXPECT_NE(first.State().far_wake_gamma[0], 0.0);
+  Simulation resumed(CaradonnaTung(), Motion(MotionOptions()), so, first.State());
+  for (int i = 25; i < so.steps; ++i) {
+    const StepResult a = whole.Step(), b = resumed.Step();
+    ASSERT_TRUE(a.ok && b.ok);
+    EXPECT_EQ(a.total.force_body, b.total.force_body) << "step " << a.step;
+  }
+  EXPECT_EQ(whole.mu(), resumed.mu());
+}
+
 }  // namespace
 }  // namespace upanel
