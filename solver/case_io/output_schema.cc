@@ -12,9 +12,21 @@ std::string ComponentCLColumn(const std::string& component) {
   return std::string(kComponentCLPrefix) + component + "]";
 }
 
+namespace {
+std::string_view RotorPrefix(const OutputColumn& column) {  // "CT[" of "CT[NAME]"
+  const std::string_view pattern = column.name;
+  return pattern.substr(0, pattern.find('[') + 1);
+}
+}  // namespace
+
 std::string RotorColumn(const OutputColumn& column, const std::string& name) {
-  const std::string_view pattern = column.name;  // "CT[NAME]"
-  return std::string(pattern.substr(0, pattern.find('[') + 1)) + name + "]";
+  return std::string(RotorPrefix(column)) + name + "]";
+}
+
+std::string RotorOfColumn(const OutputColumn& column, std::string_view name) {
+  const std::string_view prefix = RotorPrefix(column);
+  if (name.size() <= prefix.size() + 1 || !name.starts_with(prefix) || name.back() != ']') return "";
+  return std::string(name.substr(prefix.size(), name.size() - prefix.size() - 1));
 }
 
 bool IsComponentCLColumn(std::string_view name) {
@@ -25,11 +37,8 @@ bool IsComponentCLColumn(std::string_view name) {
 const OutputColumn* FindOutputColumn(std::string_view name) {
   if (IsComponentCLColumn(name)) return &columns::kComponentCL;
   if (name == columns::kRevolutions.name) return &columns::kRevolutions;
-  for (const OutputColumn* c : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM}) {
-    const std::string_view pattern = c->name;
-    const std::string_view prefix = pattern.substr(0, pattern.find('[') + 1);
-    if (name.size() > prefix.size() + 1 && name.starts_with(prefix) && name.back() == ']') return c;
-  }
+  for (const OutputColumn* c : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM})
+    if (!RotorOfColumn(*c, name).empty()) return c;
   for (std::span<const OutputColumn> table :
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),

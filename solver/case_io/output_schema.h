@@ -166,8 +166,10 @@ inline constexpr std::array kWakeVortexColumns{
 
 // "CL_wind[NAME]" of one component, and whether a header cell is one.
 std::string ComponentCLColumn(const std::string& component);
-// A rotor column for rotor (or blade) NAME: RotorColumn(kRotorCT, "main") is "CT[main]".
+// A rotor column for rotor (or blade) NAME: RotorColumn(kRotorCT, "main") is "CT[main]"; and
+// back, the NAME of a column of that kind ("CT[main]" gives "main"), empty for other columns.
 std::string RotorColumn(const OutputColumn& column, const std::string& name);
+std::string RotorOfColumn(const OutputColumn& column, std::string_view name);
 bool IsComponentCLColumn(std::string_view name);
 
 // The column of any table above called `name` (a component's CL_wind[NAME] gives kComponentCL),

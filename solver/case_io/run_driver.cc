@@ -193,9 +193,9 @@ std::vector<RotorBlades> Rotors(const Case& c) {
 // then per rotor CT, CQ, CP and FM and per blade CT (rotor_loads.h).
 CsvRow HistoryRow3D(const Case& c) {
   std::vector<std::string> extra;
-  for (const std::string& name : c.ComponentNames()) extra.push_back(ComponentCLColumn(name));
-  if (c.RotationDominated()) extra.push_back(columns::kRevolutions.name);
   const std::vector<std::string> names = c.ComponentNames();
+  for (const std::string& name : names) extra.push_back(ComponentCLColumn(name));
+  if (c.RotationDominated()) extra.push_back(columns::kRevolutions.name);
   for (const RotorBlades& r : Rotors(c)) {
     for (const OutputColumn* col : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM})
       extra.push_back(RotorColumn(*col, r.name));
@@ -227,8 +227,10 @@ void WriteHistoryHeader3D(std::ostream& out, const CsvRow& row, const Case& c,
        "point does not move relative to the air (hover)"});
 }
 
+// `rotors`: Rotors(c), found once per run rather than per row.
 void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const ReferenceValues& ref,
-                       const std::vector<std::string>& names, const StepResult& r) {
+                       const std::vector<std::string>& names,
+                       const std::vector<RotorBlades>& rotors, const StepResult& r) {
   using namespace columns;
   const MotionState& s = r.state;
   const Coefficients& k = r.total;
@@ -261,7 +263,7 @@ void WriteHistoryRow3D(std::ostream& out, CsvRow& row, const Case& c, const Refe
   row.Set(kLinearResidual, r.linear_residual);
   for (size_t i = 0; i < names.size(); ++i) row.Set(ComponentCLColumn(names[i]), r.components.at(i).CL);
   if (c.RotationDominated()) row.Set(kRevolutions, c.RevolutionRate() * r.time / (2.0 * kPi));
-  for (const RotorBlades& rotor : Rotors(c)) {
+  for (const RotorBlades& rotor : rotors) {
     std::vector<Coefficients> blades;
     for (int b : rotor.blades) blades.push_back(r.components.at(b));
     const RotorCoefficients k = RotorLoads(blades, ref, rotor.geometry);
@@ -338,6 +340,7 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   folder.WriteCase(resolved);
   auto history = folder.Open(output_files::kHistory);
   CsvRow history_row = HistoryRow3D(c);
+  const std::vector<RotorBlades> rotors = Rotors(c);
   WriteHistoryHeader3D(history->stream(), history_row, c, so);
   history->stream().flush();
   CsvRow section_row(kSectionColumns);
@@ -353,7 +356,7 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   bool any_step = false;
   const Clock::time_point stepping = Clock::now();
   const SimulationSummary ss = sim->Run([&](const StepResult& r) {
-    WriteHistoryRow3D(history->stream(), history_row, c, so.reference, names, r);
+    WriteHistoryRow3D(history->stream(), history_row, c, so.reference, names, rotors, r);
     history->stream().flush();
     if (every > 0 && r.step % every == 0) {
       WriteSectionRows(sections_history->stream(), section_row, r.step, r.time, sim->SectionLoads(),

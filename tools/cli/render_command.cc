@@ -370,9 +370,8 @@ int RenderCommand(const RenderCommandOptions& options) {
   // 1b. Rotors (FM[NAME] marks one): thrust (the rotor's and its blades'), torque and figure of
   // merit against revolutions.
   for (const std::string& col : history.columns()) {
-    const std::string fm_prefix = RotorColumn(schema::kRotorFM, "");  // "FM[]"
-    if (!col.starts_with(fm_prefix.substr(0, fm_prefix.size() - 1)) || col.back() != ']') continue;
-    const std::string rotor = col.substr(fm_prefix.size() - 1, col.size() - fm_prefix.size());
+    const std::string rotor = RotorOfColumn(schema::kRotorFM, col);
+    if (rotor.empty()) continue;
     struct RotorChart {
       const OutputColumn& column;
       const char* what;
