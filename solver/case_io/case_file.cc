@@ -50,7 +50,8 @@
 //              given comes from the first rotor: area pi R^2, chord the blade's mean chord,
 //              span R, speed omega R, point the hub
 //   simulation: steps (required), time_step (derived), wake: {rollup (true), max_rows (0),
-//               core_radius (derived), newest_row_fraction (0.5, in (0, 1]: where a step's
+//               core_radius (derived), core_growth_viscosity (0 [m^2/s]: the cores grow as
+//               rc^2 = rc0^2 + 4 x 1.25643 x nu_t x age), newest_row_fraction (0.5, in (0, 1]: where a step's
 //               shed vorticity is lumped once solved, as a fraction of the step's travel),
 //               solver (tree: Barnes-Hut, solver/influence, the default | direct: pairwise sums),
 //               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
@@ -287,8 +288,9 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     const CaseNode w = n["wake"];
     w.RequireMap("a map of wake settings");
     if (three_d) {
-      w.CheckKeys({"rollup", "max_rows", "core_radius", "newest_row_fraction", "solver",
-                   "accuracy", "far_wake", "max_revolutions", "surface_standoff"});
+      w.CheckKeys({"rollup", "max_rows", "core_radius", "core_growth_viscosity",
+                   "newest_row_fraction", "solver", "accuracy", "far_wake", "max_revolutions",
+                   "surface_standoff"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -300,6 +302,10 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     s->core_radius = w.NumberOr("core_radius", 0.0, "a number >= 0 [m] (0 derives it)",
                                 NonNegative);
     if (three_d) {
+      s->core_growth_viscosity = w.NumberOr(
+          "core_growth_viscosity", s->core_growth_viscosity,
+          "a number >= 0 [m^2/s] (the apparent viscosity the filaments' cores grow with; 0: none)",
+          NonNegative);
       // The fallback is the solver's own default (CaseSimulation takes it from WakeOptions).
       s->newest_row_fraction = w.NumberOr(
           "newest_row_fraction", s->newest_row_fraction,
@@ -536,6 +542,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.wake.rollup = c->simulation.rollup;
   so.wake.max_rows = c->simulation.max_rows;
   so.wake.core_radius = c->simulation.core_radius;
+  so.wake.core_growth_viscosity = c->simulation.core_growth_viscosity;
   so.wake.newest_row_fraction = c->simulation.newest_row_fraction;
   so.wake.far_wake = c->simulation.far_wake == "off" ? WakeOptions::FarWake::kOff
                                                      : WakeOptions::FarWake::kAuto;

@@ -162,6 +162,7 @@ struct CaseSimulation {
   bool rollup = true;
   int max_rows = 0;                  // 3-D
   double core_radius = 0.0;          // [m], 0 -> derived
+  double core_growth_viscosity = WakeOptions().core_growth_viscosity;  // 3-D [m^2/s]
   double newest_row_fraction = WakeOptions().newest_row_fraction;  // 3-D, in (0, 1]
   // 3-D: direct | tree (InfluenceEvaluator's method). The tree is the default: on the gallery
   // cases and the issue 8 reference case its CL stays within 1e-5 of the direct run at every step.

@@ -191,6 +191,7 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
   if (three_d) e.Integer("max_rows", s.max_rows);
   e.Number("core_radius", s.core_radius);
   if (three_d) {
+    e.Number("core_growth_viscosity", s.core_growth_viscosity);
     e.Number("newest_row_fraction", s.newest_row_fraction);
     e.Text("solver", s.wake_solver);
     e.Number("accuracy", s.wake_accuracy);

@@ -18,7 +18,7 @@ std::vector<Vec3> DirectEvaluator::Velocity(const VelocitySources& sources,
   const double far = far_field_factor_;
   VortexSegmentArrays segments;
   segments.Reserve(static_cast<int>(vs.segments.size()));
-  for (const VortexSegment& s : vs.segments) segments.Add(s.a, s.b, s.gamma);
+  for (const VortexSegment& s : vs.segments) segments.Add(s.a, s.b, s.gamma, EffectiveCore(s, vs.core_radius));
   const int blocks = (n + kLanes - 1) / kLanes;
 #pragma omp parallel for schedule(dynamic, 2)
   for (int block = 0; block < blocks; ++block) {
@@ -41,7 +41,7 @@ std::vector<Vec3> DirectEvaluator::Velocity(const VelocitySources& sources,
       u.y[l] = ul.y();
       u.z[l] = ul.z();
     }
-    segments.AddVelocities(0, segments.size(), vs.core_radius, x, &u);
+    segments.AddVelocities(0, segments.size(), x, &u);
     for (int l = 0; l < kLanes && first + l < n; ++l) v[first + l] = Vec3(u.x[l], u.y[l], u.z[l]);
   }
   return v;

@@ -32,7 +32,9 @@ struct PanelBatch {
 
 struct VortexSegmentBatch {
   std::span<const VortexSegment> segments;
-  double core_radius = 0.0;  // Vatistas n = 2 core [m]
+  // Vatistas n = 2 core [m], the smallest any segment is evaluated with: segment s has
+  // max(s.core, core_radius) (EffectiveCore).
+  double core_radius = 0.0;
 };
 
 struct VelocitySources {

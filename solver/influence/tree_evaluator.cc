@@ -18,6 +18,8 @@ constexpr int kMaxDepth = 40;  // coincident centres stop splitting here
 // An accepted cell with this few sources is summed exactly: with the SIMD kernels an expansion
 // (its coefficients and their contraction) costs about as much as 30 segment evaluations.
 constexpr int kExactBelow = 32;
+// A segment's expansion serves only targets this many of its cores away (Tree::Build).
+constexpr double kCoreReach = 10.0;
 constexpr int kMoments = TaylorCoefficients::Count(TreeEvaluator::kOrder);
 // The far field's coefficients: one order above the moments, since velocities are gradients of
 // the expansion and a doublet is a derivative of a point source.
@@ -241,7 +243,11 @@ struct TreeEvaluator::Tree {
         const VortexSegment& s = segments->segments[j];
         if (s.gamma == 0.0) continue;
         const double half = 0.5 * (s.b - s.a).norm();
-        elements.push_back({j, 0.5 * (s.a + s.b), half, half});
+        // The expansion is the coreless filament's: a target is only served by it when it is
+        // kCoreReach cores off every member segment, where the core's factor differs from 1 by
+        // less than 1 / (2 kCoreReach^4) (5e-5).
+        const double core = EffectiveCore(s, segments->core_radius);
+        elements.push_back({j, 0.5 * (s.a + s.b), half, half + kCoreReach * core});
       }
     } else {
       for (int j = 0; j < static_cast<int>(panels->panels.size()); ++j) {
@@ -266,7 +272,7 @@ struct TreeEvaluator::Tree {
       segment_arrays.Reserve(static_cast<int>(elements.size()));
       for (const Element& e : elements) {
         const VortexSegment& s = segments->segments[e.index];
-        segment_arrays.Add(s.a, s.b, s.gamma);
+        segment_arrays.Add(s.a, s.b, s.gamma, EffectiveCore(s, segments->core_radius));
       }
     }
     ComputeFarField(velocity);
@@ -446,7 +452,7 @@ struct TreeEvaluator::Tree {
                        VelocityLanes* u) const {
     const Cell& c = cells[id];
     if (kind == Kind::kSegment) {
-      segment_arrays.AddVelocities(c.begin, c.end, segments->core_radius, x, u);
+      segment_arrays.AddVelocities(c.begin, c.end, x, u);
       return;
     }
     for (int l = 0; l < kLanes; ++l) {

@@ -14,9 +14,8 @@ UPANEL_SIMD_CLONES
 void AddSegmentVelocities(const double* __restrict ax, const double* __restrict ay,
                           const double* __restrict az, const double* __restrict bx,
                           const double* __restrict by, const double* __restrict bz,
-                          const double* __restrict gamma, int begin, int end, double core,
-                          const TargetLanes& x, VelocityLanes* u) {
-  const double rc4 = core * core * core * core;
+                          const double* __restrict gamma, const double* __restrict rc4,
+                          int begin, int end, const TargetLanes& x, VelocityLanes* u) {
   double ux[kLanes], uy[kLanes], uz[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     ux[l] = u->x[l];
@@ -27,7 +26,7 @@ void AddSegmentVelocities(const double* __restrict ax, const double* __restrict 
     const double r0x = bx[j] - ax[j], r0y = by[j] - ay[j], r0z = bz[j] - az[j];
     const double l0sq = r0x * r0x + r0y * r0y + r0z * r0z;
     if (l0sq < 1e-28) continue;  // as the scalar kernel: a degenerate segment induces nothing
-    const double core_term = rc4 * l0sq * l0sq;
+    const double core_term = rc4[j] * l0sq * l0sq;
     const double g = gamma[j] * kInv4Pi;
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
@@ -61,14 +60,14 @@ void AddSegmentVelocities(const double* __restrict ax, const double* __restrict 
 }  // namespace
 
 void VortexSegmentArrays::Reserve(int n) {
-  for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_}) v->reserve(n);
+  for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_, &rc4_}) v->reserve(n);
 }
 
 void VortexSegmentArrays::Clear() {
-  for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_}) v->clear();
+  for (std::vector<double>* v : {&ax_, &ay_, &az_, &bx_, &by_, &bz_, &gamma_, &rc4_}) v->clear();
 }
 
-void VortexSegmentArrays::Add(const Vec3& a, const Vec3& b, double gamma) {
+void VortexSegmentArrays::Add(const Vec3& a, const Vec3& b, double gamma, double core) {
   ax_.push_back(a.x());
   ay_.push_back(a.y());
   az_.push_back(a.z());
@@ -76,12 +75,13 @@ void VortexSegmentArrays::Add(const Vec3& a, const Vec3& b, double gamma) {
   by_.push_back(b.y());
   bz_.push_back(b.z());
   gamma_.push_back(gamma);
+  rc4_.push_back(core * core * core * core);
 }
 
-void VortexSegmentArrays::AddVelocities(int begin, int end, double core, const TargetLanes& x,
+void VortexSegmentArrays::AddVelocities(int begin, int end, const TargetLanes& x,
                                         VelocityLanes* u) const {
   AddSegmentVelocities(ax_.data(), ay_.data(), az_.data(), bx_.data(), by_.data(), bz_.data(),
-                       gamma_.data(), begin, end, core, x, u);
+                       gamma_.data(), rc4_.data(), begin, end, x, u);
 }
 
 }  // namespace upanel

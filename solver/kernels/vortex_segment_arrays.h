@@ -24,16 +24,16 @@ class VortexSegmentArrays {
  public:
   void Reserve(int n);
   void Clear();  // keeps the storage
-  void Add(const Vec3& a, const Vec3& b, double gamma);
+  // A segment with its own Vatistas core radius `core` [m].
+  void Add(const Vec3& a, const Vec3& b, double gamma, double core);
   int size() const { return static_cast<int>(gamma_.size()); }
 
-  // u_l += sum over j in [begin, end) of gamma_j VortexSegmentVelocity(a_j, b_j, x_l, core),
+  // u_l += sum over j in [begin, end) of gamma_j VortexSegmentVelocity(a_j, b_j, x_l, core_j),
   // for each of the eight lanes l.
-  void AddVelocities(int begin, int end, double core, const TargetLanes& x,
-                     VelocityLanes* u) const;
+  void AddVelocities(int begin, int end, const TargetLanes& x, VelocityLanes* u) const;
 
  private:
-  std::vector<double> ax_, ay_, az_, bx_, by_, bz_, gamma_;
+  std::vector<double> ax_, ay_, az_, bx_, by_, bz_, gamma_, rc4_;  // rc4_: core^4
 };
 
 }  // namespace upanel

@@ -66,6 +66,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("reference area, chord, span and speed must be >= 0 (0 derives them)");
   if (wake.max_rows < 0) return fail("wake.max_rows must be >= 0 (0: no truncation)");
   if (wake.core_radius < 0.0) return fail("wake.core_radius must be >= 0 (0 derives it)");
+  if (!(wake.core_growth_viscosity >= 0.0)) return fail("wake.core_growth_viscosity must be >= 0");
   if (!(wake.newest_row_fraction > 0.0 && wake.newest_row_fraction <= 1.0))
     return fail("wake.newest_row_fraction must be in (0, 1]");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
@@ -386,7 +387,7 @@ VortexCylinder Simulation::FarWakeCylinder(const RotatingGroup& g, double gamma)
   return cyl;
 }
 
-std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
+std::vector<VortexCylinder> Simulation::FeltFarWakes() const {
   // Only once truncation has dropped rows does the cylinder stand for wake that was shed: before
   // that the whole wake is modelled (at an impulsive start there is no far wake to feel).
   std::vector<VortexCylinder> cylinders;
@@ -398,6 +399,11 @@ std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
     if (max_rows[line] <= 0 || wake_.sheets()[line].PanelRows() < max_rows[line]) continue;
     cylinders.push_back(FarWakeCylinder(group, far_wake_gamma_[g]));
   }
+  return cylinders;
+}
+
+std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
+  const std::vector<VortexCylinder> cylinders = FeltFarWakes();
   if (cylinders.empty()) return {};
   const std::vector<Vec3> x = at_collocation ? CollocationPoints(true) : std::vector<Vec3>();
   std::vector<Vec3> out(mesh_.PanelCount(), Vec3::Zero());
@@ -407,6 +413,14 @@ std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
     for (const VortexCylinder& c : cylinders) v += c.Velocity(at);
     out[i] = PanelState(i).body_to_inertial.transpose() * v;
   }
+  return out;
+}
+
+std::vector<Vec3> Simulation::FarWakeVelocity(const std::vector<Vec3>& x_inertial) const {
+  const std::vector<VortexCylinder> cylinders = FeltFarWakes();
+  std::vector<Vec3> out(x_inertial.size(), Vec3::Zero());
+  for (size_t i = 0; i < x_inertial.size(); ++i)
+    for (const VortexCylinder& c : cylinders) out[i] += c.Velocity(x_inertial[i]);
   return out;
 }
 
@@ -434,10 +448,14 @@ std::vector<Vec3> Simulation::EdgeNodes(int line) const {
   return out;
 }
 
+VortexCore Simulation::WakeCore() const {
+  return {options_.wake.core_radius, options_.wake.core_growth_viscosity};
+}
+
 std::vector<Vec3> Simulation::InducedVelocity(const std::vector<Vec3>& x) const {
   // Body doublets as vortex segments on the mesh edges, net circulation mu_right - mu_left,
   // after the wake's segments.
-  std::vector<VortexSegment> segments = field_wake().Segments();
+  std::vector<VortexSegment> segments = field_wake().Segments(0, WakeCore());
   for (const MeshEdge& e : topology_.edges()) {
     double g = -mu_(e.panel_left);
     if (e.panel_right >= 0) g += mu_(e.panel_right);
@@ -482,6 +500,19 @@ int Simulation::NewestRowPieces() const {
     offset += static_cast<int>(line.upper_panels.size());
   }
   return std::clamp(static_cast<int>(std::ceil(ratio)), 4, 32);
+}
+
+std::unique_ptr<SurfaceProximity> Simulation::Proximity(std::vector<char>* treated) const {
+  // A frozen wake is prescribed: it is left where the freestream takes it.
+  if (!(options_.wake.surface_standoff > 0.0 && options_.wake.rollup)) return nullptr;
+  treated->clear();
+  for (const WakeSheet& sheet : wake_.sheets())
+    for (size_t row = 0; row < sheet.node_rows.size(); ++row)
+      treated->insert(treated->end(), sheet.node_rows[row].size(), row >= 2);
+  std::vector<bool> thick(mesh_.PanelCount());
+  for (int i = 0; i < mesh_.PanelCount(); ++i) thick[i] = !system_.Neumann(i);
+  return std::make_unique<SurfaceProximity>(panels_inertial_, thick,
+                                            options_.wake.surface_standoff);
 }
 
 StepResult Simulation::Step() {
@@ -577,17 +608,7 @@ StepResult Simulation::Step() {
   const size_t sheet_points = targets.size();
   // Nodes of rows 2 and older near the surface take their velocity off it (SurfaceProximity).
   std::vector<char> near_surface_rows;
-  std::unique_ptr<SurfaceProximity> proximity;
-  // A frozen wake is prescribed: it is left where the freestream takes it.
-  if (options_.wake.surface_standoff > 0.0 && options_.wake.rollup) {
-    for (const WakeSheet& sheet : wake_.sheets())
-      for (size_t row = 0; row < sheet.node_rows.size(); ++row)
-        near_surface_rows.insert(near_surface_rows.end(), sheet.node_rows[row].size(), row >= 2);
-    std::vector<bool> thick(mesh_.PanelCount());
-    for (int i = 0; i < mesh_.PanelCount(); ++i) thick[i] = !system_.Neumann(i);
-    proximity = std::make_unique<SurfaceProximity>(panels_inertial_, thick,
-                                                   options_.wake.surface_standoff);
-  }
+  const std::unique_ptr<SurfaceProximity> proximity = Proximity(&near_surface_rows);
   if (options_.wake.rollup) {
     const size_t first = targets.size();
     targets.insert(targets.end(), nodes.begin(), nodes.end());
@@ -788,7 +809,7 @@ void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::Vect
   // Neumann rows: the frozen rows' normal velocity. The frozen rows start a row behind the edge,
   // so the cores (which the body rings do not have) only regularise wake passing close by.
   if (neumann_.empty()) return;
-  const std::vector<VortexSegment> segments = wake_.Segments(1);
+  const std::vector<VortexSegment> segments = wake_.Segments(1, WakeCore());
   if (segments.empty()) return;
   std::vector<Vec3> on_sheet;
   for (int i : neumann_) on_sheet.push_back(collocation[i]);

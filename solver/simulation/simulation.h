@@ -65,10 +65,16 @@
 
 namespace upanel {
 
+class SurfaceProximity;
+
 struct WakeOptions {
   bool rollup = true;            // false: frozen wake (nodes move with the freestream only)
   int max_rows = 0;              // keep at most this many panel rows per sheet (0: no limit)
   double core_radius = 0.0;      // Vatistas n=2 core [m]; 0 -> 0.1 x (mean shed row length)
+  // The core's growth with a filament's age (VortexCore): rc^2 = core_radius^2 +
+  // 4 x 1.25643 x core_growth_viscosity x age, the apparent viscosity nu_t = delta nu [m^2/s].
+  // 0: every filament keeps core_radius.
+  double core_growth_viscosity = 0.0;
   // Where the vorticity shed during a step is lumped once the step is solved, as a fraction of
   // the step's travel behind the edge: 0.5 at the middle of the stretch it was shed over; 1.0
   // at its far end (the plain old-edge-to-new-edge row), which is first order in dt.
@@ -185,6 +191,10 @@ class Simulation {
   // The wake the latest solution goes with (InducedVelocity's): wake() after a Step(), the
   // straight trailing wake after SolveSteady.
   const Wake& field_wake() const { return steady_ ? steady_wake_ : wake_; }
+  VortexCore WakeCore() const;
+  // The near-surface treatment of the wake at the body's present placement, null when off;
+  // `treated` flags the nodes it applies to (rows 2 and older), in Wake::Nodes order.
+  std::unique_ptr<SurfaceProximity> Proximity(std::vector<char>* treated) const;  // the wake filaments' core at their age (WakeOptions)
   const std::vector<Panel>& panels_body() const { return panels_body_; }
   const BodySystem& system() const { return system_; }
   int step() const { return step_; }
@@ -202,6 +212,10 @@ class Simulation {
   // Velocity at inertial points [m/s, inertial axes]: the inertial freestream plus what the body
   // and the wake of the latest solution induce (after SolveSteady, its straight trailing wake).
   std::vector<Vec3> InducedVelocity(const std::vector<Vec3>& x_inertial) const;
+  // Velocity at inertial points of the far-wake cylinders the body feels (WakeOptions::far_wake:
+  // a hovering rotor's, once max_revolutions has dropped rows; at the relaxed strength), zero
+  // where there are none [m/s, inertial]. With InducedVelocity, the whole field the blades see.
+  std::vector<Vec3> FarWakeVelocity(const std::vector<Vec3>& x_inertial) const;
 
  private:
   void ResolveDefaults();
@@ -262,6 +276,7 @@ class Simulation {
   // Per panel, in its frame's axes: the far-wake cylinders' velocity (strengths of the latest
   // step) at its centroid, or at its collocation point; empty when no cylinder acts.
   std::vector<Vec3> FarWakeOnBody(bool at_collocation) const;
+  std::vector<VortexCylinder> FeltFarWakes() const;  // the cylinders FarWakeOnBody sums
   std::vector<int> MaxRowsPerLine() const;
 
   Mesh mesh_;

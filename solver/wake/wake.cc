@@ -135,7 +135,7 @@ void Wake::FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) con
   }
 }
 
-std::vector<VortexSegment> Wake::Segments(int first_row) const {
+std::vector<VortexSegment> Wake::Segments(int first_row, const VortexCore& core) const {
   // A panel's ring carries -mu along its corner order (kernels' convention). Streamwise segment
   // N[r][k] -> N[r+1][k]: -mu(r,k) + mu(r,k-1). Spanwise segment N[r][k] -> N[r][k+1]:
   // +mu(r,k) - mu(r-1,k).
@@ -148,7 +148,7 @@ std::vector<VortexSegment> Wake::Segments(int first_row) const {
         double g = 0.0;
         if (k < m) g -= s.mu[r][k];
         if (k > 0) g += s.mu[r][k - 1];
-        out.push_back({s.node_rows[r][k], s.node_rows[r + 1][k], g});
+        out.push_back({s.node_rows[r][k], s.node_rows[r + 1][k], g, core.At(s.age[r])});
       }
     }
     for (int r = first_row; r <= rows; ++r) {
@@ -156,7 +156,10 @@ std::vector<VortexSegment> Wake::Segments(int first_row) const {
         double g = 0.0;
         if (r < rows) g += s.mu[r][k];
         if (r > first_row) g -= s.mu[r - 1][k];
-        out.push_back({s.node_rows[r][k], s.node_rows[r][k + 1], g});
+        const double age = r == rows        ? s.age[r - 1]
+                           : r == first_row ? s.age[r]
+                                            : 0.5 * (s.age[r] + s.age[r - 1]);
+        out.push_back({s.node_rows[r][k], s.node_rows[r][k + 1], g, core.At(age)});
       }
     }
   }

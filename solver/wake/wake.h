@@ -20,6 +20,7 @@
 
 #include "solver/geometry/panel.h"
 #include "solver/influence/vortex_segment.h"
+#include "solver/wake/vortex_core.h"
 
 namespace upanel {
 
@@ -69,7 +70,9 @@ class Wake {
   // velocities. The segments along the shedding edges themselves (row 0) are included too; they
   // cancel the body's trailing-edge segments. With first_row = 1: the frozen rows only (the
   // velocity the known part of the wake induces before the newest row is solved).
-  std::vector<VortexSegment> Segments(int first_row = 0) const;
+  // Each segment's core is `core` at its age: a streamwise segment's that of its panel row, a
+  // spanwise one's the mean of the rows on either side.
+  std::vector<VortexSegment> Segments(int first_row = 0, const VortexCore& core = {}) const;
 
   // All node positions, flattened line by line, row by row; and the inverse.
   std::vector<Vec3> Nodes() const;

@@ -120,7 +120,8 @@ TEST(Run3D, WritesHistorySummaryResolvedCaseAndSections) {
 
   const std::string resolved = ReadFile(out / "case.yaml");
   for (const char* key : {"time_step: ", "core_radius: ", "area: ", "chord: ", "span: ",
-                          "taper: 1\n", "mirror: true\n", "far_field_factor: 5\n"}) {
+                          "taper: 1\n", "mirror: true\n", "far_field_factor: 5\n",
+                          "core_growth_viscosity: 0\n"}) {
     EXPECT_NE(resolved.find(key), std::string::npos) << key;
   }
 }

@@ -17,6 +17,7 @@
 #include "solver/case_io/case_file.h"
 #include "solver/influence/influence_evaluator.h"
 #include "solver/influence/taylor_coefficients.h"
+#include "solver/wake/vortex_core.h"
 #include "solver/simulation/simulation.h"
 #include "support/rectangular_wing.h"
 
@@ -212,6 +213,32 @@ TEST(TreeEvaluator, ARolledUpWakeSheetMatchesTheDirectSumsAtTheDefaultAccuracy) 
   pot.doublet_panels = {s.panels, s.mu};
   const auto [ev, ep] = ExpectTheDefaultAccuracy(vel, nodes, pot, near);
   EXPECT_GT(ev, 0.0);
+}
+
+// Cores that grow with age down the sheet (VortexCore), to a tenth of the sheet's width at its
+// end: the tree's expansions are coreless, so a segment's cell must only serve targets well
+// outside its core (kCoreReach cores). Measured: 8.5e-6 of the largest velocity (4.3e-7 with
+// one common core of 0.01), within the 1e-4 bound.
+TEST(TreeEvaluator, SegmentsWithTheirOwnGrowingCoresMatchTheDirectSums) {
+  Sheet s = MakeRolledSheet(60, 40);
+  const VortexCore core{0.002, 0.05};
+  for (size_t j = 0; j < s.rings.size(); ++j) {
+    const double x = 0.5 * (s.rings[j].a.x() + s.rings[j].b.x());  // the sheet's "age"
+    s.rings[j].core = core.At(x);
+  }
+  ASSERT_GT(s.rings.back().core, 0.1);
+  std::vector<Vec3> nodes;
+  for (const auto& row : s.nodes)
+    for (const Vec3& x : row) nodes.push_back(x);
+  VelocitySources vel;
+  vel.vortices = {s.rings, 0.0};
+  const std::vector<Vec3> direct = Direct()->Velocity(vel, nodes);
+  const double ev = RelativeError(Tree()->Velocity(vel, nodes), direct);
+  RecordProperty("velocity_error", Sci(ev));
+  EXPECT_LT(ev, 1e-4);
+  // The cores are felt: the coreless sum differs by far more than the tree's error.
+  for (VortexSegment& g : s.rings) g.core = 0.0;
+  EXPECT_GT(RelativeError(Direct()->Velocity(vel, nodes), direct), 100.0 * ev);
 }
 
 TEST(TreeEvaluator, TheReferenceCasesWakeMatchesTheDirectSumsAtTheDefaultAccuracy) {
