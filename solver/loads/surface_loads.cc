@@ -132,6 +132,7 @@ std::vector<SectionLoad> SurfaceLoads::Sections(const std::vector<MotionState>& 
       const double per_span = 1.0 / (st.width * st.chord);
       SectionLoad sl;
       sl.component = ci;
+      sl.strip = s;
       sl.span_station = st.span_station;
       sl.chord = st.chord;
       sl.local_speed = u.norm();
@@ -143,6 +144,27 @@ std::vector<SectionLoad> SurfaceLoads::Sections(const std::vector<MotionState>& 
     }
   }
   return out;
+}
+
+ChordwiseCut StripChordwise(const Mesh& mesh, const std::vector<Panel>& panels,
+                            const std::vector<double>& cp, int component, int strip) {
+  const Component& comp = mesh.components.at(component);
+  const Strip& st = comp.strips.at(strip);
+  ChordwiseCut cut;
+  cut.component = component;
+  cut.span_station = st.span_station;
+  const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
+  const size_t half = st.panels.size() / 2;  // a thick strip runs lower TE -> LE -> upper TE
+  for (size_t k = 0; k < st.panels.size(); ++k) {
+    const int id = st.panels[k];
+    ChordwisePoint pt;
+    pt.x_over_c = (panels[id].centroid - st.leading_edge_body).dot(chord) / chord.squaredNorm();
+    pt.sheet = comp.thin;
+    pt.upper = pt.sheet || k >= half;
+    pt.cp = cp[id];
+    cut.points.push_back(pt);
+  }
+  return cut;
 }
 
 std::vector<ChordwiseCut> SurfaceLoads::Chordwise(const std::vector<double>& cp,
@@ -163,22 +185,7 @@ std::vector<ChordwiseCut> SurfaceLoads::Chordwise(const std::vector<double>& cp,
       }
     }
     if (best_c < 0) continue;
-    const Strip& st = mesh_.components[best_c].strips[best_s];
-    ChordwiseCut cut;
-    cut.component = best_c;
-    cut.span_station = st.span_station;
-    const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
-    const size_t half = st.panels.size() / 2;
-    for (size_t k = 0; k < st.panels.size(); ++k) {
-      const int id = st.panels[k];
-      ChordwisePoint pt;
-      pt.x_over_c = (panels_[id].centroid - st.leading_edge_body).dot(chord) / chord.squaredNorm();
-      pt.sheet = sheet_[id];
-      pt.upper = pt.sheet || k >= half;
-      pt.cp = cp[id];
-      cut.points.push_back(pt);
-    }
-    out.push_back(cut);
+    out.push_back(StripChordwise(mesh_, panels_, cp, best_c, best_s));
   }
   return out;
 }

@@ -39,6 +39,7 @@ namespace upanel {
 
 struct SectionLoad {
   int component = 0;
+  int strip = 0;               // its index in the component's strips
   double span_station = 0.0;   // [m]
   double chord = 0.0;          // [m]
   double local_speed = 0.0;    // |onset| at the quarter chord [m/s]
@@ -58,6 +59,13 @@ struct ChordwiseCut {
   double span_station = 0.0;   // of the strip used (nearest to the station asked for)
   std::vector<ChordwisePoint> points;
 };
+
+// The Cp of one strip's panels in its chordwise order (Strip::panels), x/c measured along its
+// chord line from the leading edge, with `panels` placed as the strips' edges are (the mesh's
+// frame); cp per panel, on whatever speed it was computed on. SurfaceLoads::Chordwise's cut and
+// BladeChordwise's strips (blade_chordwise.h).
+ChordwiseCut StripChordwise(const Mesh& mesh, const std::vector<Panel>& panels,
+                            const std::vector<double>& cp, int component, int strip);
 
 class SurfaceLoads {
  public:
