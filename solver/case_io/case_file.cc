@@ -8,6 +8,7 @@
 #include "solver/case_io/body_reader.h"
 #include "solver/case_io/case_loader.h"
 #include "solver/case_io/case_node.h"
+#include "solver/case_io/csv_row.h"
 #include "solver/case_io/rotor_reader.h"
 #include "solver/case_io/wing_reader.h"
 #include "solver/geometry/mesh_check.h"
@@ -60,9 +61,13 @@
 //               the free wake's near-surface treatment, 0 off)},
 //               far_field_factor (5),
 //               max_node_step_chords (1)
-//   outputs: sections (false), chordwise_stations ([]), sections_every (0), view (iso: iso|top|
-//            front|side), camera ([] or 6/9/10 numbers: position, focal point, up, angle_deg),
-//            image_size ([1024, 768]) -- the last three for the frames of `upanel run --images`
+//   outputs: sections (false), chordwise_stations ([], span stations [m]: the nearest strip of
+//            any component, Cp on the reference speed), rotor_stations ([], r/R of each rotor's
+//            own radius, each in [root_cutout, 1] of every rotor: every blade's Cp on the local
+//            section speed, linear between strips; rotor_chordwise.csv), sections_every (0),
+//            view (iso: iso|top|front|side), camera ([] or 6/9/10 numbers: position, focal point,
+//            up, angle_deg), image_size ([1024, 768]) -- the last three for the frames of
+//            `upanel run --images`
 // 2-D
 //   geometry: {airfoil (required), panels (100, even), chord (1)}
 //   motion: speed (1), alpha_deg (0), pivot_x (0.25; also accepted inside pitch), heave, pitch
@@ -370,15 +375,41 @@ void DefaultRotorReference(const RotorOptions& rotor, const CaseNode& n, CaseRef
 }
 
 // `has_strips`: a wing or a rotor, whose blades have strips too.
-void ReadOutputs(const CaseNode& n, bool has_strips, CaseOutputs* o) {
+void ReadOutputs(const CaseNode& n, bool has_strips, const std::vector<CaseComponent>& components,
+                 CaseOutputs* o) {
   if (n.missing()) return;
   n.RequireMap("a map of output settings");
-  n.CheckKeys({"sections", "chordwise_stations", "sections_every", "view", "camera", "image_size"});
+  n.CheckKeys({"sections", "chordwise_stations", "rotor_stations", "sections_every", "view",
+               "camera", "image_size"});
   o->sections = n.BoolOr("sections", false);
   if (n.Has("chordwise_stations")) {
     const CaseNode list = n["chordwise_stations"];
     if (!list.IsList()) list.Fail("a list of span stations [m]");
     for (int i = 0; i < list.size(); ++i) o->chordwise_stations.push_back(list[i].Number(kNumber));
+  }
+  if (n.Has("rotor_stations")) {
+    // r/R of each rotor's own radius, so one list serves every rotor: each station must lie on
+    // the blades of all of them (root cutout to tip), where there are strips to cut.
+    const CaseNode list = n["rotor_stations"];
+    std::vector<const CaseRotor*> rotors;
+    for (const CaseComponent& comp : components)
+      if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) rotors.push_back(r);
+    if (!list.IsList()) list.Fail("a list of radial stations r/R of the rotors' blades");
+    if (rotors.empty() && list.size() > 0) list.Fail("no stations (the case has no rotor)");
+    double lo = 0.0;
+    std::string lo_rotor;
+    for (const CaseRotor* r : rotors) {
+      if (r->root_cutout >= lo) {
+        lo = r->root_cutout;
+        lo_rotor = r->name;
+      }
+    }
+    const std::string expected = "r/R in [" + FormatCsvNumber(lo) + ", 1] (root cutout of rotor '" +
+                                 lo_rotor + "' to the tip)";
+    for (int i = 0; i < list.size(); ++i) {
+      o->rotor_stations.push_back(
+          list[i].Number(expected, [lo](double v) { return v >= lo && v <= 1.0; }));
+    }
   }
   o->sections_every = n.IntegerOr("sections_every", 0, "an integer >= 0 (0: never)",
                                   [](int v) { return v >= 0; });
@@ -483,7 +514,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   for (const CaseComponent& comp : c->components) {
     has_strips |= !std::holds_alternative<CaseBody>(comp);
   }
-  ReadOutputs(root["outputs"], has_strips, &c->outputs);
+  ReadOutputs(root["outputs"], has_strips, c->components, &c->outputs);
   const double chord = c->FrequencyChord();
   ResolveFrequency(&c->motion.heave, c->motion.speed, chord, root["motion"]["heave"]);
   ResolveFrequency(&c->motion.pitch, c->motion.speed, chord, root["motion"]["pitch"]);

@@ -178,6 +178,9 @@ struct CaseSimulation {
 struct CaseOutputs {
   bool sections = false;
   std::vector<double> chordwise_stations;  // [m]
+  // r/R of each rotor's own radius: every blade's chordwise Cp on its local speed
+  // (rotor_chordwise.csv; solver/loads/blade_chordwise.h).
+  std::vector<double> rotor_stations;
   int sections_every = 0;
   // Frames of `upanel run --images` (the command line's --view/--camera/--size win over these).
   std::string view = "iso";                // iso | top | front | side

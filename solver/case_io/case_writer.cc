@@ -286,6 +286,7 @@ void Write3D(CaseEmitter& e, const Case& c) {
   e.BeginMap("outputs");
   e.Bool("sections", o.sections);
   e.Numbers("chordwise_stations", o.chordwise_stations.data(), o.chordwise_stations.size());
+  e.Numbers("rotor_stations", o.rotor_stations.data(), o.rotor_stations.size());
   e.Integer("sections_every", o.sections_every);
   e.Text("view", o.view);
   e.Numbers("camera", o.camera.data(), o.camera.size());

@@ -37,11 +37,13 @@ bool IsComponentCLColumn(std::string_view name) {
 const OutputColumn* FindOutputColumn(std::string_view name) {
   if (IsComponentCLColumn(name)) return &columns::kComponentCL;
   if (name == columns::kRevolutions.name) return &columns::kRevolutions;
+  if (name == columns::kROverR.name) return &columns::kROverR;
   for (const OutputColumn* c : {&columns::kRotorCT, &columns::kRotorCQ, &columns::kRotorCP, &columns::kRotorFM})
     if (!RotorOfColumn(*c, name).empty()) return c;
   for (std::span<const OutputColumn> table :
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),
+        std::span<const OutputColumn>(kRotorChordwiseColumns),
         std::span<const OutputColumn>(kWakeVortexColumns)}) {
     for (const OutputColumn& c : table) {
       if (name == c.name) return &c;

@@ -36,6 +36,7 @@ inline constexpr const char* kSummary = "summary.json";
 inline constexpr const char* kSections = "sections.csv";
 inline constexpr const char* kSectionsHistory = "sections_history.csv";
 inline constexpr const char* kChordwise = "chordwise.csv";
+inline constexpr const char* kRotorChordwise = "rotor_chordwise.csv";
 inline constexpr const char* kWakeVortices = "wake_vortices.csv";
 }  // namespace output_files
 
@@ -128,6 +129,28 @@ inline constexpr OutputColumn kSurface{"surface", "",
                                       "jump Cp_lower - Cp_upper"};
 inline constexpr OutputColumn kXOverC{"x_over_c", "-", "panel centre along the local chord from the LE"};
 inline constexpr OutputColumn kCp{"cp", "-", "pressure coefficient on the reference speed"};
+// sections.csv and sections_history.csv of a case with a rotor (after the columns above), and
+// rotor_chordwise.csv.
+inline constexpr OutputColumn kROverR{"r_over_R", "-",
+                                      "distance from the rotor axis / R: the strip centre's "
+                                      "(sections), the station asked for (rotor_chordwise); nan "
+                                      "off rotor blades"};
+// rotor_chordwise.csv (outputs.rotor_stations; solver/loads/blade_chordwise.h).
+inline constexpr OutputColumn kRadius{"r_m", "m", "r = r_over_R R, distance from the rotor axis"};
+inline constexpr OutputColumn kStripInner{"strip_inner_m", "m",
+                                          "span station of the strip inboard of r (interpolated from)"};
+inline constexpr OutputColumn kStripOuter{"strip_outer_m", "m",
+                                          "span station of the strip outboard of r (equal to "
+                                          "strip_inner_m: that one strip taken)"};
+inline constexpr OutputColumn kOuterWeight{"outer_weight", "-",
+                                           "w, r = (1 - w) strip_inner_m + w strip_outer_m; values "
+                                           "interpolated with the same weights"};
+inline constexpr OutputColumn kStationSpeed{"local_speed_m_s", "m/s",
+                                            "the section's local speed, interpolated (Omega r in "
+                                            "hover)"};
+inline constexpr OutputColumn kCpLocal{"cp_local", "-",
+                                       "pressure coefficient on the local speed local_speed_m_s, "
+                                       "not on V_ref"};
 // wake_vortices.csv (2-D).
 inline constexpr OutputColumn kWakeX{"x_m", "m", "vortex position, inertial X"};
 inline constexpr OutputColumn kWakeZ{"z_m", "m", "vortex position, inertial Z"};
@@ -159,6 +182,11 @@ inline constexpr std::array kSectionColumns{
 inline constexpr std::array kChordwiseColumns{
     columns::kStep,    columns::kTime,    columns::kComponent, columns::kStation,
     columns::kStripStation, columns::kSurface, columns::kXOverC, columns::kCp,
+};
+inline constexpr std::array kRotorChordwiseColumns{
+    columns::kStep,        columns::kTime,        columns::kComponent,   columns::kROverR,
+    columns::kRadius,      columns::kStripInner,  columns::kStripOuter,  columns::kOuterWeight,
+    columns::kStationSpeed, columns::kSurface,    columns::kXOverC,      columns::kCpLocal,
 };
 inline constexpr std::array kWakeVortexColumns{
     columns::kWakeX, columns::kWakeZ, columns::kWakeVortexCirculation,

@@ -13,6 +13,7 @@
 #include "solver/case_io/csv_row.h"
 #include "solver/case_io/json_text.h"
 #include "solver/case_io/output_schema.h"
+#include "solver/loads/blade_chordwise.h"
 #include "solver/loads/rotor_loads.h"
 #include "solver/simulation/circulation_check.h"
 #include "solver/simulation/simulation.h"
@@ -78,10 +79,17 @@ void WriteTableHead(std::ostream& out, const CsvRow& row, const std::string& tit
 }
 
 // One row per spanwise strip, the same columns in sections.csv and sections_history.csv.
+// `rotor_radius`: per component, its rotor's R for a blade, 0 off blades; empty in a case without
+// a rotor, whose tables have no r_over_R column.
 void WriteSectionRows(std::ostream& out, CsvRow& row, int step, double time,
-                      const std::vector<SectionLoad>& s, const std::vector<std::string>& names) {
+                      const std::vector<SectionLoad>& s, const std::vector<std::string>& names,
+                      const std::vector<double>& rotor_radius) {
   using namespace columns;
   for (const SectionLoad& l : s) {
+    if (!rotor_radius.empty()) {
+      const double radius = rotor_radius[l.component];
+      row.Set(kROverR, radius > 0.0 ? l.span_station / radius : std::nan(""));
+    }
     row.Set(kStep, step);
     row.Set(kTime, time);
     row.SetText(kComponent, names[l.component]);
@@ -97,8 +105,15 @@ void WriteSectionRows(std::ostream& out, CsvRow& row, int step, double time,
 }
 
 void WriteSectionHeader(std::ostream& out, const CsvRow& row, const Case& c) {
+  std::vector<OutputColumn> columns(kSectionColumns.begin(), kSectionColumns.end());
+  std::vector<std::string> notes;
+  if (c.FirstRotor()) {
+    columns.push_back(columns::kROverR);
+    notes.push_back("rotor blades: span_station_m is the strip's distance from the rotor axis, "
+                    "cl and cd are on its local speed (Omega r in hover), cl_ref on V_ref");
+  }
   WriteTableHead(out, row, "section loads of case '" + c.name + "', one row per spanwise strip",
-                 kSectionColumns);
+                 columns, notes);
 }
 
 std::string Vec3Text(const Vec3& v) {
@@ -187,6 +202,58 @@ std::vector<RotorBlades> Rotors(const Case& c) {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+// Per component, the R of the rotor it is a blade of, 0 off blades; empty without rotors.
+std::vector<double> BladeRadii(const Case& c, const std::vector<RotorBlades>& rotors) {
+  if (rotors.empty()) return {};
+  std::vector<double> radius(c.ComponentNames().size(), 0.0);
+  for (const RotorBlades& r : rotors)
+    for (int b : r.blades) radius[b] = r.geometry.radius;
+  return radius;
+}
+
+// rotor_chordwise.csv: every blade of every rotor at each of outputs.rotor_stations (r/R of its
+// own rotor), in rotor, station, blade order.
+void WriteRotorChordwise(std::ostream& out, const Case& c, const Simulation& sim,
+                         const std::vector<RotorBlades>& rotors,
+                         const std::vector<std::string>& names, const StepResult& last) {
+  using namespace columns;
+  CsvRow row(kRotorChordwiseColumns);
+  WriteTableHead(
+      out, row,
+      "chordwise Cp of the rotor blades of case '" + c.name + "' at the last step, at r/R asked for",
+      kRotorChordwiseColumns,
+      {"cp_local is on the section's local speed local_speed_m_s (the onset at the quarter chord "
+       "less its spanwise part: Omega r in hover), as rotor experiments tabulate it, not on the "
+       "tip speed V_ref = " + F(sim.options().reference.speed) + " m/s of chordwise.csv",
+       "each station is linear in r between the two strip centres that bracket it (strip_inner_m, "
+       "strip_outer_m), panel by panel; outside the first and last strip centres that strip alone"});
+  const std::vector<SectionLoad> sections = sim.SectionLoads();
+  for (const RotorBlades& rotor : rotors) {
+    for (double station : c.outputs.rotor_stations) {
+      for (int b : rotor.blades) {
+        const BladeStationCut cut = BladeChordwise(sim.mesh(), sim.panels_body(), sim.cp(), sections,
+                                                   sim.options().reference.speed, b,
+                                                   rotor.geometry.radius, station);
+        for (const ChordwisePoint& p : cut.points) {
+          row.Set(kStep, last.step);
+          row.Set(kTime, last.time);
+          row.SetText(kComponent, names[b]);
+          row.Set(kROverR, station);
+          row.Set(kRadius, cut.radius);
+          row.Set(kStripInner, cut.inner_station);
+          row.Set(kStripOuter, cut.outer_station);
+          row.Set(kOuterWeight, cut.outer_weight);
+          row.Set(kStationSpeed, cut.local_speed);
+          row.SetText(kSurface, p.sheet ? "sheet" : p.upper ? "upper" : "lower");
+          row.Set(kXOverC, p.x_over_c);
+          row.Set(kCpLocal, p.cp);
+          row.Write(out);
+        }
+      }
+    }
+  }
 }
 
 // The history's columns: the schema's, one CL_wind[NAME] per component, revolutions when asked,
@@ -343,7 +410,10 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   const std::vector<RotorBlades> rotors = Rotors(c);
   WriteHistoryHeader3D(history->stream(), history_row, c, so);
   history->stream().flush();
-  CsvRow section_row(kSectionColumns);
+  const std::vector<double> blade_radius = BladeRadii(c, rotors);
+  CsvRow section_row(kSectionColumns,
+                     blade_radius.empty() ? std::vector<std::string>{}
+                                          : std::vector<std::string>{columns::kROverR.name});
   std::unique_ptr<AtomicFile> sections_history;
   const int every = c.outputs.sections_every;
   if (every > 0) {
@@ -360,7 +430,7 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
     history->stream().flush();
     if (every > 0 && r.step % every == 0) {
       WriteSectionRows(sections_history->stream(), section_row, r.step, r.time, sim->SectionLoads(),
-                       names);
+                       names, blade_radius);
     }
     last = r;
     any_step = true;
@@ -381,7 +451,8 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
     if (c.outputs.sections) {
       auto f = folder.Open(output_files::kSections);
       WriteSectionHeader(f->stream(), section_row, c);
-      WriteSectionRows(f->stream(), section_row, last.step, last.time, sim->SectionLoads(), names);
+      WriteSectionRows(f->stream(), section_row, last.step, last.time, sim->SectionLoads(), names,
+                       blade_radius);
       folder.Commit(f.get());
     }
     if (!c.outputs.chordwise_stations.empty()) {
@@ -401,6 +472,11 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
           }
         }
       }
+      folder.Commit(f.get());
+    }
+    if (!c.outputs.rotor_stations.empty()) {
+      auto f = folder.Open(output_files::kRotorChordwise);
+      WriteRotorChordwise(f->stream(), c, *sim, rotors, names, last);
       folder.Commit(f.get());
     }
     const CirculationCheck check = CheckCirculation(*sim);

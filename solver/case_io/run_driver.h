@@ -11,7 +11,8 @@
 //   3. Step; after every completed step a row goes to history.csv (streamed, flushed), section
 //      loads to sections_history.csv every outputs.sections_every steps, and on_progress is
 //      called. A non-physical state ends the run early: the rows so far stay valid.
-//   4. On completion only: sections.csv and chordwise.csv of the last step, when asked for.
+//   4. On completion only: sections.csv, chordwise.csv and rotor_chordwise.csv of the last step,
+//      when asked for.
 //   5. On completion only: CheckCirculation (CheckCirculation2D) on the last step's solution.
 //   6. summary.json: how the run ended and why, sizes, times, final coefficients, residuals and
 //      the circulation check.
@@ -26,8 +27,10 @@
 //   history.csv        one row per completed step: kHistory3DColumns, then CL_wind[NAME] per
 //                      component and revolutions when the motion has a rotation or coning law;
 //                      2-D runs kHistory2DColumns
-//   sections.csv, sections_history.csv   kSectionColumns
+//   sections.csv, sections_history.csv   kSectionColumns, then r_over_R in a case with a rotor
 //   chordwise.csv      kChordwiseColumns (2-D: the airfoil's surface Cp)
+//   rotor_chordwise.csv  kRotorChordwiseColumns: outputs.rotor_stations, every blade, Cp on the
+//                      local section speed (BladeChordwise, solver/loads/blade_chordwise.h)
 //   wake_vortices.csv  kWakeVortexColumns (2-D)
 #pragma once
 

@@ -205,6 +205,19 @@ std::vector<Malformed> MalformedCases() {
             "rpm: 600\n      collective_deg: 60\n      twist_deg: -60\n"),
        ":3:5: geometry.0.rotor: expected a rotor the builder accepts, got collective and twist: "
        "the pitch at r/R = 0.2 is 1.62316 rad; it must be within (-pi/2, pi/2) rad"},
+      // Rotor chordwise stations are r/R on the blades (root cutout to tip) of a case's rotors.
+      {"RotorStationsLieOnTheBlades",
+       Edit(kValidRotor, "  steps: 2\n", "  steps: 2\noutputs:\n  rotor_stations: [0.5, 0.1]\n"),
+       ":14:25: outputs.rotor_stations.1: expected r/R in [0.2, 1] (root cutout of rotor 'rotor' "
+       "to the tip), got 0.1"},
+      {"RotorStationsAreAList",
+       Edit(kValidRotor, "  steps: 2\n", "  steps: 2\noutputs:\n  rotor_stations: 0.5\n"),
+       ":14:19: outputs.rotor_stations: expected a list of radial stations r/R of the rotors' "
+       "blades, got 0.5"},
+      {"RotorStationsNeedARotor",
+       Edit(v, "  steps: 5\n", "  steps: 5\noutputs:\n  rotor_stations: [0.5]\n"),
+       ":15:3: outputs.rotor_stations: expected no stations (the case has no rotor), got a list "
+       "of 1 item"},
       {"PivotNeedsThreeNumbers", Edit(v, "  speed: 10\n", "  speed: 10\n  pivot: [0.25, 0]\n"),
        ":11:3: motion.pivot: expected a list of 3 numbers [x, y, z], got a list of 2 items"},
       {"HeaveAmplitudeNeedsAFrequency",

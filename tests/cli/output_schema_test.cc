@@ -10,6 +10,7 @@
 
 #include "solver/case_io/case_file.h"
 #include "solver/case_io/csv_row.h"
+#include "solver/case_io/csv_table.h"
 #include "solver/case_io/output_schema.h"
 #include "solver/case_io/run_driver.h"
 #include "tests/cli/cli_test_util.h"
@@ -76,6 +77,59 @@ TEST(OutputSchema, EveryTableOfA3DAndA2DRunIsTheSchemasWithItsComments) {
   ExpectSchemaTable(airfoil / output_files::kWakeVortices, kWakeVortexColumns);
 }
 
+// A rotor case's section tables end with r_over_R; rotor_chordwise.csv is its own table, whose
+// cp_local is chordwise.csv's cp (on V_ref) rescaled to the local speed: at r/R 1 (outboard of
+// the last strip centre, so that strip alone) and at the tip strip's span station the two files
+// cut the same strip of blade 1.
+TEST(OutputSchema, ARotorCaseWritesRadialStationsAndCpOnTheLocalSpeed) {
+  ScratchDir scratch;
+  RunOptions options;
+  options.out_dir = (scratch / "rotor").string();
+  const Case c = LoadCase(CaseData("coarse_rotor_hover.yaml"),
+                          {"simulation.steps=3", "outputs.sections=true", "outputs.sections_every=1",
+                           "outputs.rotor_stations=[0.5, 1]"});
+  const double radius = c.FirstRotor()->radius;
+  RunCase(c, options);
+  const fs::path rotor = scratch / "rotor";
+  ExpectSchemaTable(rotor / output_files::kSections, kSectionColumns, {columns::kROverR.name});
+  ExpectSchemaTable(rotor / output_files::kSectionsHistory, kSectionColumns, {columns::kROverR.name});
+  ExpectSchemaTable(rotor / output_files::kRotorChordwise, kRotorChordwiseColumns);
+  EXPECT_NE(ReadFile(rotor / output_files::kRotorChordwise).find("# cp_local is on the section's local speed"),
+            std::string::npos);
+
+  const CsvTable sections = CsvTable::Read((rotor / output_files::kSections).string());
+  const std::vector<double> span = sections.NumericColumn(columns::kSpanStation.name),
+                            r_over_radius = sections.NumericColumn(columns::kROverR.name);
+  ASSERT_EQ(sections.rows(), 12);  // 2 blades x 6 strips
+  for (int i = 0; i < sections.rows(); ++i)
+    EXPECT_NEAR(r_over_radius[i], span[i] / radius, 1e-9);  // ten digits in the table
+
+  const CsvTable cut = CsvTable::Read((rotor / output_files::kRotorChordwise).string());
+  ASSERT_EQ(cut.rows(), 2 * 2 * 12);  // stations x blades x panels a strip
+  const CsvTable tip = cut.Where(columns::kROverR.name, "1").Where(columns::kComponent.name, "rotor.blade1");
+  ASSERT_EQ(tip.rows(), 12);
+  const double tip_strip = tip.NumericColumn(columns::kStripInner.name)[0];
+  EXPECT_EQ(tip.NumericColumn(columns::kStripOuter.name)[0], tip_strip);
+  EXPECT_DOUBLE_EQ(tip_strip, span[5]);
+
+  options.out_dir = (scratch / "tip").string();
+  RunCase(LoadCase(CaseData("coarse_rotor_hover.yaml"),
+                   {"simulation.steps=3", "outputs.chordwise_stations=[" + FormatCsvNumber(tip_strip) + "]"}),
+          options);
+  const CsvTable on_tip_speed = CsvTable::Read((scratch / "tip" / output_files::kChordwise).string());
+  ASSERT_EQ(on_tip_speed.rows(), 12);
+  const double v_ref = c.reference.speed;
+  const std::vector<double> cp = on_tip_speed.NumericColumn(columns::kCp.name),
+                            cp_local = tip.NumericColumn(columns::kCpLocal.name),
+                            speed = tip.NumericColumn(columns::kStationSpeed.name);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(on_tip_speed.Text(k, on_tip_speed.Find(columns::kSurface.name)),
+              tip.Text(k, tip.Find(columns::kSurface.name)));
+    EXPECT_NEAR(cp_local[k] * speed[k] * speed[k], cp[k] * v_ref * v_ref, 1e-8 * v_ref * v_ref) << k;
+  }
+  EXPECT_LT(speed[0], v_ref);  // the tip strip's centre is inboard of the tip
+}
+
 TEST(OutputSchema, ColumnsOfOneNameShareTheUnitTheirNameCarries) {
   const std::vector<std::pair<std::string, std::string>> suffixes = {
       {"_deg_s", "deg/s"}, {"_m2_s", "m^2/s"}, {"_m_s", "m/s"}, {"_deg", "deg"}, {"_m", "m"},
@@ -83,6 +137,7 @@ TEST(OutputSchema, ColumnsOfOneNameShareTheUnitTheirNameCarries) {
   for (std::span<const OutputColumn> table :
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),
+        std::span<const OutputColumn>(kRotorChordwiseColumns),
         std::span<const OutputColumn>(kWakeVortexColumns)}) {
     for (const OutputColumn& c : table) {
       const OutputColumn* found = FindOutputColumn(c.name);
