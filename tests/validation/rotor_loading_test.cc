@@ -2,7 +2,7 @@
 // theta 8 deg, 1250 rpm; tests/data/caradonna_tung_spanwise_cl_theta8_1250rpm.csv and
 // tests/data/caradonna_tung_table17_cp_theta8_1250rpm.csv): the case file
 // tests/data/cases/caradonna_tung_hover.yaml (8 chordwise x 10 spanwise panels a blade, 10 deg
-// steps, ten revolutions with 1.5 kept, as rotor_hover_test.cc), run once for every test here.
+// steps, ten revolutions with 1.5 kept, as rotor_hover_test.cc), run once for all three checks.
 //
 // What is compared, and how:
 // - Section cl on the local speed Omega r (as the experiment's), linear in r/R between the strip
@@ -65,73 +65,63 @@ struct StationLoading {
   std::vector<ChordwisePoint> cp_last;       // blade 1 at the last step (rotor_chordwise.csv)
 };
 
-class CaradonnaTungLoading : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    const Case c = LoadCase(Data("cases/caradonna_tung_hover.yaml"));
-    stations_ = c.outputs.rotor_stations;
-    const CaseRotor& rotor = *c.FirstRotor();
-    const std::vector<std::string> names = c.ComponentNames();
-    std::vector<int> blades;
-    for (int k = 1; k <= rotor.blades; ++k)
-      blades.push_back(static_cast<int>(
-          std::find(names.begin(), names.end(), rotor.name + ".blade" + std::to_string(k)) -
-          names.begin()));
-    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
-    const int steps = sim.options().steps;
-    const double v_ref = sim.options().reference.speed;
-    loading_ = new std::map<double, StationLoading>();
-    int averaged = 0;
-    for (int i = 1; i <= steps; ++i) {
-      const StepResult r = sim.Step();
-      if (!r.ok) {
-        run_error_ = "stopped at step " + std::to_string(r.step) + ": " + r.message;
-        return;
-      }
-      const bool last_revolution = i > steps - kStepsPerRevolution;
-      if (i != kQuarterRevolution && !last_revolution) continue;
-      const std::vector<SectionLoad> sections = sim.SectionLoads();
-      if (last_revolution) ++averaged;
-      for (double station : stations_) {
-        StationLoading& l = (*loading_)[station];
-        for (int b : blades) {
-          const double cl = ClAt(sections, b, rotor.radius, station) / blades.size();
-          if (i == kQuarterRevolution) l.cl_quarter += cl;
-          if (!last_revolution) continue;
-          l.cl_developed += cl;
-          const BladeStationCut cut = BladeChordwise(sim.mesh(), sim.panels_body(), sim.cp(),
-                                                     sections, v_ref, b, rotor.radius, station);
-          if (l.cp_developed.empty()) {
-            l.cp_developed = cut.points;
-            for (ChordwisePoint& p : l.cp_developed) p.cp = 0.0;
-          }
-          for (size_t k = 0; k < cut.points.size(); ++k)
-            l.cp_developed[k].cp += cut.points[k].cp / blades.size();
-          if (i == steps && b == blades.front()) l.cp_last = cut.points;
-        }
-      }
-    }
-    for (auto& [station, l] : *loading_) {
-      l.cl_developed /= averaged;
-      for (ChordwisePoint& p : l.cp_developed) p.cp /= averaged;
-    }
-  }
-  static void TearDownTestSuite() {
-    delete loading_;
-    loading_ = nullptr;
-  }
-  void SetUp() override { ASSERT_TRUE(run_error_.empty()) << run_error_; }
-
-  static const StationLoading& At(double station) { return loading_->at(station); }
-
-  static std::vector<double> stations_;
-  static std::map<double, StationLoading>* loading_;
-  static std::string run_error_;
+// The loading at each of the case's rotor_stations, from one run of the case.
+struct HoverLoading {
+  std::vector<double> stations;
+  std::map<double, StationLoading> at;
+  std::string error;  // why the run stopped, empty when it completed
 };
 
-std::vector<double> CaradonnaTungLoading::stations_;
-std::map<double, StationLoading>* CaradonnaTungLoading::loading_ = nullptr;
-std::string CaradonnaTungLoading::run_error_;
+HoverLoading RunHover() {
+  HoverLoading h;
+  const Case c = LoadCase(Data("cases/caradonna_tung_hover.yaml"));
+  h.stations = c.outputs.rotor_stations;
+  const CaseRotor& rotor = *c.FirstRotor();
+  const std::vector<std::string> names = c.ComponentNames();
+  std::vector<int> blades;
+  for (int k = 1; k <= rotor.blades; ++k)
+    blades.push_back(static_cast<int>(
+        std::find(names.begin(), names.end(), rotor.name + ".blade" + std::to_string(k)) -
+        names.begin()));
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  const int steps = sim.options().steps;
+  const double v_ref = sim.options().reference.speed;
+  int averaged = 0;
+  for (int i = 1; i <= steps; ++i) {
+    const StepResult r = sim.Step();
+    if (!r.ok) {
+      h.error = "stopped at step " + std::to_string(r.step) + ": " + r.message;
+      return h;
+    }
+    const bool last_revolution = i > steps - kStepsPerRevolution;
+    if (i != kQuarterRevolution && !last_revolution) continue;
+    const std::vector<SectionLoad> sections = sim.SectionLoads();
+    if (last_revolution) ++averaged;
+    for (double station : h.stations) {
+      StationLoading& l = h.at[station];
+      for (int b : blades) {
+        const double cl = ClAt(sections, b, rotor.radius, station) / blades.size();
+        if (i == kQuarterRevolution) l.cl_quarter += cl;
+        if (!last_revolution) continue;
+        l.cl_developed += cl;
+        const BladeStationCut cut = BladeChordwise(sim.mesh(), sim.panels_body(), sim.cp(),
+                                                   sections, v_ref, b, rotor.radius, station);
+        if (l.cp_developed.empty()) {
+          l.cp_developed = cut.points;
+          for (ChordwisePoint& p : l.cp_developed) p.cp = 0.0;
+        }
+        for (size_t k = 0; k < cut.points.size(); ++k)
+          l.cp_developed[k].cp += cut.points[k].cp / blades.size();
+        if (i == steps && b == blades.front()) l.cp_last = cut.points;
+      }
+    }
+  }
+  for (auto& [station, l] : h.at) {
+    l.cl_developed /= averaged;
+    for (ChordwisePoint& p : l.cp_developed) p.cp /= averaged;
+  }
+  return h;
+}
 
 double MeasuredCl(double station) {
   const CsvTable t = CsvTable::Read(Data("caradonna_tung_spanwise_cl_theta8_1250rpm.csv"));
@@ -178,9 +168,9 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
 // last step), where the experiment's loading falls from 0.89 to 0.96. With ten spanwise panels a
 // blade and the wake's 1.5 kept revolutions the tip vortex's path below the blade, which sets that
 // upwash, is not resolved; the 10 % there is not met.
-TEST_F(CaradonnaTungLoading, SpanwiseClInDevelopedHoverAgainstTheExperiment) {
-  for (double station : stations_) {
-    const double cl = At(station).cl_developed, measured = MeasuredCl(station);
+void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
+  for (double station : h.stations) {
+    const double cl = h.at.at(station).cl_developed, measured = MeasuredCl(station);
     std::printf("r/R %.2f: cl %.4f (mean of the last revolution), measured %.4f, %+.1f %%\n",
                 station, cl, measured, 100.0 * (cl / measured - 1.0));
     const double tolerance = station < 0.95 ? 0.10 : 0.20;
@@ -192,13 +182,13 @@ TEST_F(CaradonnaTungLoading, SpanwiseClInDevelopedHoverAgainstTheExperiment) {
 // 0.80, 0.89, 0.96 (the last step alone: 0.158, 0.082, 0.121, 0.095, 0.076). Largest at 0.50 and
 // 0.80, where the upper surface's suction peak near x/c 0.03 is sharper than eight cosine panels
 // resolve. Bounds: the measured value plus 0.035.
-TEST_F(CaradonnaTungLoading, ChordwiseCpInDevelopedHoverAgainstTable17) {
+void ExpectChordwiseCpNearTable17(const HoverLoading& h) {
   const std::map<double, double> bound = {{0.50, 0.20}, {0.68, 0.125}, {0.80, 0.16}, {0.89, 0.13},
                                           {0.96, 0.115}};
-  for (double station : stations_) {
+  for (double station : h.stations) {
     int used = 0, used_last = 0;
-    const double rms = CpRms(At(station).cp_developed, station, &used);
-    const double rms_last = CpRms(At(station).cp_last, station, &used_last);
+    const double rms = CpRms(h.at.at(station).cp_developed, station, &used);
+    const double rms_last = CpRms(h.at.at(station).cp_last, station, &used_last);
     std::printf("r/R %.2f: -Cp RMS difference %.4f over %d points of Table 17 (last step alone "
                 "%.4f)\n", station, rms, used, rms_last);
     EXPECT_GE(used, 8) << "r/R " << station;
@@ -212,14 +202,34 @@ TEST_F(CaradonnaTungLoading, ChordwiseCpInDevelopedHoverAgainstTable17) {
 // blade's 8 deg, 2 pi (1 + 0.77 t/c) sin(8 deg) = 0.955 (t/c 0.12), which the Wagner growth (4 to
 // 9 chords travelled), the tip loss and the starting wake's downwash all reduce. Measured after
 // 9 steps: 0.724, 0.641, 0.562, 0.469, 0.358 at r/R 0.50 ... 0.96 (+185 % to +14 % over developed).
-TEST_F(CaradonnaTungLoading, AfterAQuarterRevolutionTheLoadingIsAboveTheDevelopedHover) {
+void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
   const double two_d = 2.0 * kPi * (1.0 + 0.77 * 0.12) * std::sin(8.0 * kPi / 180.0);
-  for (double station : stations_) {
-    const StationLoading& l = At(station);
+  for (double station : h.stations) {
+    const StationLoading& l = h.at.at(station);
     std::printf("r/R %.2f: cl %.4f after a quarter revolution, %.4f developed (%+.1f %%)\n",
                 station, l.cl_quarter, l.cl_developed, 100.0 * (l.cl_quarter / l.cl_developed - 1.0));
     EXPECT_GT(l.cl_quarter, l.cl_developed) << "r/R " << station;
     EXPECT_LT(l.cl_quarter, two_d) << "r/R " << station;
+  }
+}
+
+// One run for the three comparisons (CTest runs each discovered test in a process of its own, so
+// a fixture shared by several tests would run the 25 s hover once for each).
+TEST(CaradonnaTungHover, BladeLoadingAgainstTheExperimentAndAfterAQuarterRevolution) {
+  const HoverLoading h = RunHover();
+  ASSERT_TRUE(h.error.empty()) << h.error;
+  ASSERT_EQ(h.stations.size(), 5u);
+  {
+    SCOPED_TRACE("spanwise cl, developed hover");
+    ExpectSpanwiseClNearTheExperiment(h);
+  }
+  {
+    SCOPED_TRACE("chordwise Cp, developed hover");
+    ExpectChordwiseCpNearTable17(h);
+  }
+  {
+    SCOPED_TRACE("spanwise cl after a quarter revolution");
+    ExpectQuarterRevolutionAboveTheDevelopedHover(h);
   }
 }
 
