@@ -195,6 +195,25 @@ bool WriteChartPng(const ChartSpec& spec, const std::string& path, ChartLayout* 
   return renderer != nullptr && renderer->RenderPng(spec, path, layout, error);
 }
 
+namespace {
+
+// The reference column of -Cp, as rotor experiments tabulate it.
+constexpr const char* kMinusCpColumn = "minus_Cp";
+
+// The first comment line "label: ..." of a reference table, else its file's stem.
+std::string ReferenceLabel(const CsvTable& table) {
+  for (const std::string& c : table.comments()) {
+    if (c.rfind("label:", 0) == 0) {
+      const auto b = c.find_first_not_of(' ', 6);
+      if (b != std::string::npos) return c.substr(b);
+      break;
+    }
+  }
+  return std::filesystem::path(table.source()).stem().string();
+}
+
+}  // namespace
+
 bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
                         const std::string& y_column, ReferenceCurve* curve, std::string* error) {
   CsvTable table;
@@ -210,15 +229,27 @@ bool ReadReferenceCurve(const std::string& path, const std::string& x_column,
   }
   curve->x = table.Numbers(x_column);
   curve->y = table.Numbers(y_column);
-  curve->label = std::filesystem::path(path).stem().string();
-  for (const std::string& c : table.comments()) {
-    if (c.rfind("label:", 0) == 0) {
-      const auto b = c.find_first_not_of(' ', 6);
-      if (b != std::string::npos) curve->label = c.substr(b);
-      break;
-    }
-  }
+  curve->label = ReferenceLabel(table);
   return true;
+}
+
+std::vector<ReferenceCurve> RadialStationReferences(const CsvTable& table, double r_over_R) {
+  std::vector<ReferenceCurve> out;
+  const std::string station = columns::kROverR.name, surface = columns::kSurface.name,
+                    x = columns::kXOverC.name, y = kMinusCpColumn;
+  if (!table.Has(station) || !table.Has(surface) || !table.Has(x) || !table.Has(y)) return out;
+  const std::vector<double> r = table.Numbers(station), xs = table.Numbers(x), ys = table.Numbers(y);
+  for (const std::string& side : table.Distinct(surface)) {
+    ReferenceCurve c;
+    c.label = ReferenceLabel(table) + ", " + side;
+    for (int i = 0; i < table.rows(); ++i) {
+      if (std::abs(r[i] - r_over_R) > 1e-6 || table.Text(i, table.Find(surface)) != side) continue;
+      c.x.push_back(xs[i]);
+      c.y.push_back(ys[i]);
+    }
+    if (!c.x.empty()) out.push_back(std::move(c));
+  }
+  return out;
 }
 
 namespace {
@@ -268,6 +299,8 @@ std::string ColumnTitle(const std::string& column) {
       {kSectionCm.name, "section cm about c/4"},
       {kSectionClRef.name, "section lift on V_ref, L' / (q_ref c)"},
       {kXOverC.name, "x / c"},
+      {kROverR.name, "r / R"},
+      {kCpLocal.name, "Cp on the local speed"},
       {kCp.name, "Cp"},
       {kHeave.name, "heave"},
   };
@@ -344,10 +377,11 @@ ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficien
 }
 
 ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quantity,
-                               const std::vector<ReferenceCurve>& references) {
+                               const std::vector<ReferenceCurve>& references,
+                               const std::string& x_column) {
   using namespace columns;
   ChartSpec spec;
-  spec.options.x_title = ColumnTitle(kSpanStation.name);
+  spec.options.x_title = ColumnTitle(x_column);
   spec.options.y_title = ColumnTitle(quantity);
   const CsvTable last = LastStep(sections);
   spec.options.title = "spanwise loading";
@@ -359,8 +393,9 @@ ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quan
     const CsvTable part = comp.empty() ? last : last.Where(kComponent.name, comp);
     ChartSeries s;
     s.label = quantity + (comp.empty() ? "" : ", component " + comp) + " (upanel)";
-    s.x = part.Numbers(kSpanStation.name);
+    s.x = part.Numbers(x_column);
     s.y = part.Numbers(quantity);
+    if (std::none_of(s.x.begin(), s.x.end(), [](double v) { return std::isfinite(v); })) continue;
     s.style = ChartSeries::Style::kLineAndMarkers;
     s.marker_size = 6.0;
     spec.series.push_back(std::move(s));
@@ -406,6 +441,42 @@ ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
     s.style = ChartSeries::Style::kMarkers;
     spec.series.push_back(std::move(s));
   }
+  return spec;
+}
+
+ChartSpec RotorChordwiseCpChart(const CsvTable& rotor_chordwise, double r_over_R,
+                                const std::vector<ReferenceCurve>& references) {
+  using namespace columns;
+  ChartSpec spec;
+  spec.options.x_title = ColumnTitle(kXOverC.name);
+  spec.options.y_title = "\u2212Cp on the local speed \u03a9r [-]";
+  const CsvTable last = LastStep(rotor_chordwise);
+  std::string station;
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::string& v : last.Distinct(kROverR.name)) {
+    const double d = std::abs(std::strtod(v.c_str(), nullptr) - r_over_R);
+    if (d < best) {
+      best = d;
+      station = v;
+    }
+  }
+  const CsvTable at = station.empty() ? last : last.Where(kROverR.name, station);
+  spec.options.title = "chordwise pressure at r/R " + (station.empty() ? "?" : station);
+  for (const std::string& blade : at.Distinct(kComponent.name)) {
+    const CsvTable part = at.Where(kComponent.name, blade);
+    for (const char* surface : {"upper", "lower", "sheet"}) {
+      const CsvTable side = part.Where(kSurface.name, surface);
+      if (side.rows() == 0) continue;
+      ChartSeries s;
+      s.label = blade + ", " + surface + " (upanel)";
+      s.x = side.Numbers(kXOverC.name);
+      for (double cp : side.Numbers(kCpLocal.name)) s.y.push_back(-cp);
+      s.style = ChartSeries::Style::kLineAndMarkers;
+      s.marker_size = 6.0;
+      spec.series.push_back(std::move(s));
+    }
+  }
+  AddReferences(references, &spec);
   return spec;
 }
 

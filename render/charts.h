@@ -7,6 +7,8 @@
 //   HysteresisChart       CL or Cm against alpha over a pitch/heave cycle
 //   SpanwiseLoadingChart  sections.csv: section cl (or cd, cm) against the span station
 //   ChordwiseCpChart      chordwise.csv at one station: -Cp against x/c, upper and lower
+//   RotorChordwiseCpChart rotor_chordwise.csv at one r/R: -Cp on the local speed against x/c,
+//                         upper and lower of each blade
 // Each takes reference data (published curves, experiments), drawn as markers.
 #pragma once
 
@@ -116,14 +118,26 @@ ChartSpec HysteresisChart(const CsvTable& history, const std::string& coefficien
                           const std::vector<ReferenceCurve>& references = {},
                           double from_time = -std::numeric_limits<double>::infinity(),
                           const std::string& alpha_column = columns::kAlpha.name);
-// `quantity` ("cl", "cd", "cm_c4", "cl_ref") against span_station_m, one line per component,
-// of the table's last step.
+// `quantity` ("cl", "cd", "cm_c4", "cl_ref") against `x_column` (span_station_m, or r_over_R in
+// a case with a rotor), one line per component, of the table's last step; components without a
+// finite x (r_over_R off rotor blades) are left out.
 ChartSpec SpanwiseLoadingChart(const CsvTable& sections,
                                const std::string& quantity = columns::kSectionCl.name,
-                               const std::vector<ReferenceCurve>& references = {});
+                               const std::vector<ReferenceCurve>& references = {},
+                               const std::string& x_column = columns::kSpanStation.name);
 // -Cp against x/c at the station nearest `station_m` (chordwise.csv's station_m), of the last
 // step: the upper and the lower surface as two lines.
 ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
                            const std::vector<ReferenceCurve>& references = {});
+// -cp_local against x/c at the r/R nearest `r_over_R` (rotor_chordwise.csv's r_over_R), of the
+// last step: the upper and the lower surface of each blade. `references` are drawn as they
+// come, as -Cp (RadialStationReferences gives them so).
+ChartSpec RotorChordwiseCpChart(const CsvTable& rotor_chordwise, double r_over_R,
+                                const std::vector<ReferenceCurve>& references = {});
+// Reference -Cp at one radial station, from a table with columns r_over_R, surface, x_over_c and
+// minus_Cp (the way rotor experiments tabulate it, e.g. Caradonna & Tung's Table 17): its rows
+// whose r_over_R is within 1e-6 of `r_over_R`, one curve per surface, labelled "LABEL, SURFACE"
+// (LABEL as ReadReferenceCurve takes it). Empty when a column or the station is missing.
+std::vector<ReferenceCurve> RadialStationReferences(const CsvTable& table, double r_over_R);
 
 }  // namespace upanel::render

@@ -184,6 +184,47 @@ TEST(ChartImage, FigureBuildersMakeTheRightSeries) {
   EXPECT_TRUE(fs::is_regular_file(dir / "history.png"));
 }
 
+TEST(ChartImage, RotorBladesAgainstRadiusWithTheReferenceAtTheirStation) {
+  // sections.csv of a case with a rotor and a wing: the wing's r_over_R is nan, so against r/R
+  // only the blade is drawn.
+  std::istringstream sections_text(
+      "step,time_s,component,span_station_m,cl,r_over_R\n"
+      "5,1,wing,0.5,0.4,nan\n5,1,main.blade1,0.6,0.3,0.5\n5,1,main.blade1,1.08,0.35,0.9\n");
+  const CsvTable sections = CsvTable::Parse(sections_text, "sections.csv");
+  const ChartSpec spanwise = SpanwiseLoadingChart(sections, "cl", {}, "r_over_R");
+  ASSERT_EQ(spanwise.series.size(), 1u);
+  EXPECT_EQ(spanwise.series[0].x, (std::vector<double>{0.5, 0.9}));
+  EXPECT_EQ(spanwise.options.x_title, "r / R [-]");
+
+  std::istringstream cut_text(
+      "step,time_s,component,r_over_R,surface,x_over_c,cp_local\n"
+      "5,1,main.blade1,0.5,lower,0.5,0.1\n5,1,main.blade1,0.5,upper,0.5,-0.7\n"
+      "5,1,main.blade2,0.5,upper,0.5,-0.69\n5,1,main.blade1,0.96,upper,0.5,-0.4\n");
+  const CsvTable cut = CsvTable::Parse(cut_text, "rotor_chordwise.csv");
+  // A table 17 of two stations: only the asked one's points, one curve per surface, as -Cp.
+  std::istringstream table_text(
+      "# label: Table 17\n"
+      "r_over_R,surface,x_over_c,minus_Cp\n"
+      "0.50,upper,0.1,0.8\n0.50,lower,0.2,0.1\n0.96,upper,0.1,0.9\n0.50,upper,0.3,0.5\n");
+  const CsvTable table17 = CsvTable::Parse(table_text, "table17.csv");
+  const std::vector<ReferenceCurve> at_half = RadialStationReferences(table17, 0.5);
+  ASSERT_EQ(at_half.size(), 2u);
+  EXPECT_EQ(at_half[0].label, "Table 17, upper");
+  EXPECT_EQ(at_half[0].x, (std::vector<double>{0.1, 0.3}));
+  EXPECT_EQ(at_half[0].y, (std::vector<double>{0.8, 0.5}));
+  EXPECT_EQ(at_half[1].y, std::vector<double>{0.1});
+  EXPECT_TRUE(RadialStationReferences(table17, 0.68).empty());
+  EXPECT_TRUE(RadialStationReferences(sections, 0.5).empty());  // not a table of -Cp
+
+  const ChartSpec cp = RotorChordwiseCpChart(cut, 0.49, at_half);
+  ASSERT_EQ(cp.series.size(), 3u + 2u);  // blade 1 upper and lower, blade 2 upper; the references
+  EXPECT_EQ(cp.series[0].label, "main.blade1, upper (upanel)");
+  EXPECT_EQ(cp.series[0].y, std::vector<double>{0.7});   // -cp_local
+  EXPECT_EQ(cp.series[1].y, std::vector<double>{-0.1});
+  EXPECT_EQ(cp.series[3].y, (std::vector<double>{0.8, 0.5}));  // references as given, -Cp
+  EXPECT_EQ(cp.options.title, "chordwise pressure at r/R 0.5");
+}
+
 TEST(ChartImage, NoDataIsAnErrorNotABlankPicture) {
   ChartSpec spec;
   ChartSeries empty;

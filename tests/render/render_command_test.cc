@@ -128,6 +128,35 @@ TEST(RenderCommand, DrawsARotorsThrustTorqueAndFigureOfMeritAgainstRevolutions) 
   EXPECT_NE(html.str().find("CT[main] against revolutions"), std::string::npos);
 }
 
+TEST(RenderCommand, DrawsRotorBladesAgainstRadiusWithAReferenceAtEachStation) {
+  // A rotor run's tables as upanel run writes them (values made up) and a reference of -Cp at
+  // radial stations: the spanwise chart against r/R and one chordwise chart per station.
+  const fs::path dir = render::testing::FreshDirectory("render_rotor_stations");
+  std::ofstream(dir / "history.csv") << "step,time_s,Vt_over_c,CL_wind\n1,0.001,0.1,0\n2,0.002,0.2,0\n";
+  std::ofstream(dir / "sections.csv")
+      << "step,time_s,component,span_station_m,cl,r_over_R\n"
+         "2,0.002,main.blade1,0.6,0.3,0.5\n2,0.002,main.blade1,1.08,0.35,0.9\n";
+  std::ofstream(dir / "rotor_chordwise.csv")
+      << "step,time_s,component,r_over_R,surface,x_over_c,cp_local\n"
+         "2,0.002,main.blade1,0.5,lower,0.5,0.1\n2,0.002,main.blade1,0.5,upper,0.5,-0.7\n"
+         "2,0.002,main.blade1,0.9,lower,0.5,0.1\n2,0.002,main.blade1,0.9,upper,0.5,-0.6\n";
+  std::ofstream(dir / "table17.csv") << "# label: Table 17\nr_over_R,surface,x_over_c,minus_Cp\n"
+                                        "0.5,upper,0.4,0.75\n0.9,upper,0.4,0.65\n";
+  std::ofstream(dir / "cl.csv") << "# label: measured cl\nr_over_R,cl\n0.5,0.29\n";
+  std::ofstream(dir / "case.yaml") << TinyWingCase();
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.size = "320x240";
+  o.references = {(dir / "table17.csv").string(), (dir / "cl.csv").string()};
+  ASSERT_EQ(RenderCommand(o), 0);
+  for (const char* f : {"spanwise_cl_r_over_R.png", "rotor_chordwise_cp_0.png", "rotor_chordwise_cp_1.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / "figures" / f)) << f;
+  std::ifstream in(dir / "figures" / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("chordwise pressure at r/R 0.9"), std::string::npos);
+}
+
 TEST(RenderCommand, PlotsEachFitWithItsDataAndGathersAGalleryPage) {
   std::vector<std::string> report;
   const fs::path dir = MakeRunFolder("render_command_fit", &report);

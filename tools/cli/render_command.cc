@@ -108,6 +108,14 @@ struct References {
     }
     return out;
   }
+  // The curves of every table with a radial station column (RadialStationReferences) at r/R.
+  std::vector<render::ReferenceCurve> AtRadialStation(double r_over_R) const {
+    std::vector<render::ReferenceCurve> out;
+    for (const auto& [path, t] : tables)
+      for (render::ReferenceCurve& c : render::RadialStationReferences(t, r_over_R))
+        out.push_back(std::move(c));
+    return out;
+  }
 };
 
 void Chart(render::ChartRenderer& charts, render::ChartSpec spec, const fs::path& out,
@@ -427,6 +435,16 @@ int RenderCommand(const RenderCommandOptions& options) {
           "Section lift coefficient on the local speed and chord against the span station, last step.",
           name, &figures);
   }
+  // A rotor's blades against r/R, where rotor experiments give their loading.
+  if (fs::is_regular_file(dir / output_files::kSections, ec) && table.Has(schema::kROverR.name)) {
+    render::ChartSpec spec = render::SpanwiseLoadingChart(
+        table, schema::kSectionCl.name, refs.For(schema::kROverR.name, schema::kSectionCl.name),
+        schema::kROverR.name);
+    spec.options.title = name + ": " + spec.options.title + ", rotor blades";
+    Chart(*charts, spec, out, "spanwise_cl_r_over_R.png",
+          "Rotor blades: section lift coefficient on the local speed \u03a9r against r/R, last step.",
+          name, &figures);
+  }
   if (optional_table(output_files::kChordwise, &table)) {
     int k = 0;
     for (const std::string& s : table.Distinct(schema::kStation.name)) {
@@ -435,6 +453,19 @@ int RenderCommand(const RenderCommandOptions& options) {
       spec.options.title = name + ": " + spec.options.title;
       Chart(*charts, spec, out, "chordwise_cp_" + std::to_string(k++) + ".png",
             "-Cp against x/c on the upper and lower surface at span station " + s + " m, last step.",
+            name, &figures);
+    }
+  }
+  if (optional_table(output_files::kRotorChordwise, &table)) {
+    int k = 0;
+    for (const std::string& s : table.Distinct(schema::kROverR.name)) {
+      const double station = std::strtod(s.c_str(), nullptr);
+      render::ChartSpec spec =
+          render::RotorChordwiseCpChart(table, station, refs.AtRadialStation(station));
+      spec.options.title = name + ": " + spec.options.title;
+      Chart(*charts, spec, out, "rotor_chordwise_cp_" + std::to_string(k++) + ".png",
+            "-Cp on the local section speed \u03a9r against x/c on the upper and lower surface "
+            "of each blade at r/R " + s + ", last step.",
             name, &figures);
     }
   }
