@@ -67,6 +67,24 @@ if(TARGET upanel)
     COARSE simulation.steps=9 simulation.time_step=0.0013333333333333333
     geometry.0.rotor.chordwise_panels=6 geometry.0.rotor.spanwise_panels=6
     RUN --vtk --every 9)
+  # Figs. 7-9: the Caradonna-Tung rotor in developed hover (ten revolutions, about 25 s each on
+  # two cores); coarse: one revolution on 6 x 6 panels a blade.
+  set(rotor_coarse simulation.steps=36 geometry.0.rotor.chordwise_panels=6
+    geometry.0.rotor.spanwise_panels=6)
+  upanel_gallery_case(07_rotor_spanwise_cl
+    COARSE ${rotor_coarse}
+    REFERENCES reference_caradonna_tung_cl.csv)
+  set(wake_views)
+  if(TARGET upanel::render)
+    set(wake_views --vtk --every 36 --images --view front)  # a front-view frame each revolution
+  endif()
+  upanel_gallery_case(08_rotor_hover_wake
+    COARSE ${rotor_coarse}
+    RUN ${wake_views}
+    REFERENCES reference_caradonna_tung_ct.csv)
+  upanel_gallery_case(09_rotor_chordwise_cp
+    COARSE ${rotor_coarse}
+    REFERENCES reference_caradonna_tung_table17_cp.csv)
   upanel_gallery_case(10_heave_ar4 COARSE simulation.steps=20
     geometry.0.wing.chordwise_panels=6 geometry.0.wing.spanwise_panels=4
     RUN ${vtk}
