@@ -69,8 +69,34 @@ struct StationLoading {
 struct HoverLoading {
   std::vector<double> stations;
   std::map<double, StationLoading> at;
+  // Over the last revolution: the mean CT and the mean axial inflow through the disk on Omega R.
+  double ct = 0.0, inflow_ratio = 0.0;
   std::string error;  // why the run stopped, empty when it completed
 };
+
+// The axial inflow through the rotor disk on the tip speed, -v.axis / (Omega R), averaged over
+// the disk's area: the field of the body, the kept wake and the far-wake cylinder the blades feel
+// (InducedVelocity + FarWakeVelocity), at 40 radii (mid-annulus, area-weighted) on the two
+// diameters square to the blades (midway between them, away from their bound vortices).
+double DiskInflowRatio(const Simulation& sim, const CaseRotor& rotor, double blade_azimuth) {
+  constexpr int kRadii = 40;
+  std::vector<Vec3> x;
+  std::vector<double> weight;
+  for (double psi : {blade_azimuth + 0.5 * kPi, blade_azimuth - 0.5 * kPi}) {
+    for (int k = 0; k < kRadii; ++k) {
+      const double r = (k + 0.5) / kRadii * rotor.radius;
+      x.push_back(rotor.hub + r * Vec3(std::cos(psi), std::sin(psi), 0.0));
+      weight.push_back(r);
+    }
+  }
+  const std::vector<Vec3> v = sim.InducedVelocity(x), far = sim.FarWakeVelocity(x);
+  double sum = 0.0, total = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    sum += -(v[i] + far[i]).dot(rotor.axis) * weight[i];
+    total += weight[i];
+  }
+  return sum / total / (rotor.omega * rotor.radius);
+}
 
 HoverLoading RunHover() {
   HoverLoading h;
@@ -94,6 +120,12 @@ HoverLoading RunHover() {
       return h;
     }
     const bool last_revolution = i > steps - kStepsPerRevolution;
+    if (last_revolution) {
+      h.ct += 0.5 * r.total.force_body.z() / kStepsPerRevolution;  // CZ / 2 on these references
+      // Blade 1 starts along +y and turns with the rotor's +z rotation.
+      h.inflow_ratio += DiskInflowRatio(sim, rotor, 0.5 * kPi + rotor.omega * r.time) /
+                        kStepsPerRevolution;
+    }
     if (i != kQuarterRevolution && !last_revolution) continue;
     const std::vector<SectionLoad> sections = sim.SectionLoads();
     if (last_revolution) ++averaged;
@@ -213,7 +245,17 @@ void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
   }
 }
 
-// One run for the three comparisons (CTest runs each discovered test in a process of its own, so
+// Momentum theory: a hovering rotor's mean induced inflow is sqrt(CT / 2) of the tip speed; the
+// issue asks 15 %.
+void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
+  const double momentum = std::sqrt(h.ct / 2.0);
+  std::printf("disk inflow %.5f of Omega R (mean of the last revolution), momentum theory "
+              "sqrt(CT/2) = %.5f at CT %.5f (%+.1f %%)\n",
+              h.inflow_ratio, momentum, h.ct, 100.0 * (h.inflow_ratio / momentum - 1.0));
+  EXPECT_NEAR(h.inflow_ratio, momentum, 0.15 * momentum);
+}
+
+// One run for the four comparisons (CTest runs each discovered test in a process of its own, so
 // a fixture shared by several tests would run the 25 s hover once for each).
 TEST(CaradonnaTungHover, BladeLoadingAgainstTheExperimentAndAfterAQuarterRevolution) {
   const HoverLoading h = RunHover();
@@ -230,6 +272,10 @@ TEST(CaradonnaTungHover, BladeLoadingAgainstTheExperimentAndAfterAQuarterRevolut
   {
     SCOPED_TRACE("spanwise cl after a quarter revolution");
     ExpectQuarterRevolutionAboveTheDevelopedHover(h);
+  }
+  {
+    SCOPED_TRACE("disk inflow against momentum theory");
+    ExpectTheDiskInflowOfMomentumTheory(h);
   }
 }
 
