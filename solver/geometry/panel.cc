@@ -39,6 +39,8 @@ Panel Panel::FromCorners(const std::array<Vec3, 4>& corners) {
   else c.setZero();
   p.centroid = mean + c.x() * p.l + c.y() * p.m;
   for (int k = 0; k < 4; ++k) p.local[k] = q[k] - c;
+  p.twist = 0.0;
+  for (int k = 0; k < 4; ++k) p.twist = std::max(p.twist, std::abs((corners[k] - mean).dot(p.normal)));
   p.diameter = 0.0;
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b) p.diameter = std::max(p.diameter, (corners[a] - corners[b]).norm());

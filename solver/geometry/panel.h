@@ -20,6 +20,9 @@ struct Panel {
   std::array<Vec2, 4> local;           // projected corners in (l, m) about the centroid
   double area = 0.0;
   double diameter = 0.0;               // largest corner-to-corner distance
+  // Largest distance of a corner from the mean plane [m]: 0 for a planar panel. Its two triangles
+  // (the solid angle's) and the bilinear surface through the corners differ by about this much.
+  double twist = 0.0;
 
   static Panel FromCorners(const std::array<Vec3, 4>& corners);
   Vec3 ToLocal(const Vec3& x) const {

@@ -105,11 +105,39 @@ PanelPotentials PanelPotentialsAt(const Panel& p, const Vec3& x, bool on_panel_i
   return out;
 }
 
+namespace {
+
+// A point closer to a twisted panel's mean plane than this many twists, and within a diameter of
+// its centroid, may lie between its two triangles' fold and the bilinear surface (BilinearSolidAngle).
+constexpr double kFoldReach = 4.0;
+constexpr int kMaxBilinearDepth = 8;  // 4^8 sub-panels at most, only next to the point
+
+// The solid angle of the bilinear surface through the panel's corners: the two triangles' where
+// the point is clear of their fold, else the sum over the surface's four quarters (corners, edge
+// midpoints and the corners' mean all lie on it), each a quarter as twisted as its parent (the
+// surface's twist goes with the product of its two sides).
+double BilinearSolidAngle(const Panel& p, const Vec3& x, int depth) {
+  const Vec3 local = p.ToLocal(x);
+  if (depth >= kMaxBilinearDepth || !(std::abs(local.z()) < kFoldReach * p.twist) ||
+      local.norm() > p.diameter) {
+    return QuadSolidAngle(p, x);
+  }
+  const auto& c = p.corners;
+  const Vec3 m01 = 0.5 * (c[0] + c[1]), m12 = 0.5 * (c[1] + c[2]), m23 = 0.5 * (c[2] + c[3]),
+             m30 = 0.5 * (c[3] + c[0]), mid = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  return BilinearSolidAngle(Panel::FromCorners({c[0], m01, mid, m30}), x, depth + 1) +
+         BilinearSolidAngle(Panel::FromCorners({m01, c[1], m12, mid}), x, depth + 1) +
+         BilinearSolidAngle(Panel::FromCorners({mid, m12, c[2], m23}), x, depth + 1) +
+         BilinearSolidAngle(Panel::FromCorners({m30, mid, m23, c[3]}), x, depth + 1);
+}
+
+}  // namespace
+
 double DoubletPotential(const Panel& p, const Vec3& x, double far_factor) {
   const Vec3 local = p.ToLocal(x);
   const double dist = local.norm();
   if (dist > far_factor * p.diameter) return kInv4Pi * p.area * local.z() / (dist * dist * dist);
-  return kInv4Pi * QuadSolidAngle(p, x);
+  return kInv4Pi * BilinearSolidAngle(p, x, 0);
 }
 
 Vec3 SourceVelocity(const Panel& p, const Vec3& x, double core, double far_factor) {

@@ -32,6 +32,12 @@ struct PanelPotentials {
 // the panel's own centroid taken from the inside (doublet -1/2), used for the diagonal.
 PanelPotentials PanelPotentialsAt(const Panel& panel, const Vec3& x, bool on_panel_inside = false,
                                   double far_factor = kDefaultFarFieldFactor);
+// The doublet potential of a wake panel: its surface is the bilinear one through its corners. A
+// rolled-up or helical wake's panels are twisted, and a blade passing close to an older sheet
+// (a rotor's next blade, a few millimetres off it) can have collocation points between the two
+// triangles' fold and that surface, where the triangles put them on the wrong side (a jump of mu
+// between neighbouring collocation points, which the Kutta condition turned into a circulation
+// spike some twenty times the blade's). Near such a fold the surface is subdivided on itself.
 double DoubletPotential(const Panel& panel, const Vec3& x,
                         double far_factor = kDefaultFarFieldFactor);
 // Velocity at x of a unit source (paper sign: a sink for positive strength). Edge logarithms are

@@ -119,3 +119,55 @@ TEST(PanelKernels, VortexSegmentFollowsBiotSavartAndItsCore) {
 
 }  // namespace
 }  // namespace upanel
+
+namespace upanel {
+namespace {
+
+// A wake panel twisted as a helical rotor wake's is (corners 0.02 off the mean plane on a
+// 0.17 x 0.09 panel, as measured on a three-bladed rotor's third-of-a-turn-old sheet), and points
+// a few millimetres above and below its bilinear surface, where a following blade's collocation
+// points lie. Reference: the solid angle of that surface by 128 x 128 flat pieces (its twist
+// there 1e-6 m, far below the points' distances), each piece's two triangles.
+TEST(PanelKernels, ATwistedWakePanelsPotentialIsThatOfItsBilinearSurface) {
+  const std::array<Vec3, 4> c = {Vec3(0, 0, 0.02), Vec3(0.17, 0, -0.02), Vec3(0.17, 0.09, 0.02),
+                                 Vec3(0, 0.09, -0.02)};
+  const Panel p = Panel::FromCorners(c);
+  EXPECT_NEAR(p.twist, 0.02, 1e-12);
+  auto surface = [&](double u, double v) {
+    return (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
+  };
+  auto reference = [&](const Vec3& x) {
+    constexpr int n = 128;
+    double omega = 0.0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const Vec3 a = surface(double(i) / n, double(j) / n), b = surface(double(i + 1) / n, double(j) / n),
+                   d = surface(double(i + 1) / n, double(j + 1) / n), e = surface(double(i) / n, double(j + 1) / n);
+        omega += TriangleSolidAngle(a, b, d, x) + TriangleSolidAngle(a, d, e, x);
+      }
+    }
+    return kInv4Pi * omega;
+  };
+  int wrong_side_of_the_fold = 0;
+  for (double u : {0.15, 0.35, 0.5, 0.8}) {
+    for (double v : {0.2, 0.5, 0.7}) {
+      for (double h : {-0.006, -0.002, 0.002, 0.006}) {
+        // h off the surface along the panel's mean normal.
+        const Vec3 x = surface(u, v) + h * p.normal;
+        const double ref = reference(x), got = DoubletPotential(p, x);
+        EXPECT_NEAR(got, ref, 2e-4) << "u " << u << " v " << v << " h " << h;
+        // Above the surface the potential is positive, below negative (near -1/2 .. +1/2).
+        EXPECT_GT(got * h, 0.0) << "u " << u << " v " << v << " h " << h;
+        // The plain two triangles put some of these points on the wrong side.
+        const double triangles =
+            TriangleSolidAngle(c[0], c[1], c[2], x) + TriangleSolidAngle(c[0], c[2], c[3], x);
+        if (triangles * h < 0.0) ++wrong_side_of_the_fold;
+      }
+    }
+  }
+  RecordProperty("two_triangle_wrong_sides", wrong_side_of_the_fold);
+  EXPECT_GT(wrong_side_of_the_fold, 0);  // the case the bilinear surface is for
+}
+
+}  // namespace
+}  // namespace upanel

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "solver/case_io/case_file.h"
 #include "solver/case_io/csv_table.h"
 #include "solver/geometry/wing_builder.h"
 #include "solver/simulation/simulation.h"
@@ -96,9 +97,9 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
 // standing for the rest, felt by the blades once rows are dropped: the run goes on (without the
 // truncation the wake tangles near the blade roots after about three revolutions and the run
 // stops), and the thrust settles: its mean over the last revolution changes by less than 3 %
-// from the one before (measured -2.1 %; the rotor issue asks 1 %, not met: the kept wake's
+// from the one before (measured -2.3 %; the rotor issue asks 1 %, not met: the kept wake's
 // vortices still wander from revolution to revolution) and lies within 20 % of the measurement
-// (this coarse mesh, 8 x 10 panels a blade and 10 deg steps: +10.0 %).
+// (this coarse mesh, 8 x 10 panels a blade and 10 deg steps: +10.3 %).
 TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
   SimulationOptions so = Hover(10);
   so.wake.max_revolutions = 1.5;
@@ -121,6 +122,49 @@ TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
               last, before, 100.0 * (last / before - 1.0), measured, 100.0 * (last / measured - 1.0));
   EXPECT_NEAR(last, before, 0.03 * before);
   EXPECT_NEAR(last, measured, 0.2 * measured);
+}
+
+// A rotor no setting was tuned on (tests/data/cases/three_blade_hover.yaml: three twisted
+// blades, each passing a few millimetres over its predecessor's sheet a third of a turn later):
+// ten revolutions run without a non-physical stop, the three blades carry equal thrust, and the
+// thrust settles. Measured: CT 0.00611 over the last revolution, +0.8 % from the one before, the
+// blades' thrust equal to 1.4e-7 over the first two revolutions (asserted 1e-6; the issue's 1e-8
+// would need symmetric summation orders, as for the two-bladed rotor); the
+// run stopped at 1.2 revolutions before the wake panels' potential was taken over their bilinear
+// surface (DoubletPotential) and at 1.5 with cores growing at 0.001 m^2/s instead of 0.003.
+// No measurement exists for this rotor; the bounds on the thrust are physical: CT > 0 and below
+// the blade-loading limit sigma cl_max / 6 (sigma = B c / (pi R) = 0.0764, cl_max 1.2: 0.0153).
+TEST(RotorHover, AnUntunedThreeBladedRotorRunsTenRevolutionsAndSettles) {
+  const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/three_blade_hover.yaml");
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  std::vector<double> ct;
+  double worst = 0.0;
+  for (int i = 0; i < sim.options().steps; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    ct.push_back(0.5 * r.total.force_body.z());  // CZ / 2 on pi R^2 and Omega R
+    // The blades' symmetry over the first two revolutions: after that the free wake's tangle
+    // amplifies the round-off of differently ordered sums without bound, as any chaotic flow.
+    if (r.step > 72) continue;
+    const double t1 = r.components[0].force_body.z();
+    for (int b = 1; b < 3; ++b) {
+      const double e = std::abs(r.components[b].force_body.z() - t1) / std::abs(t1);
+      worst = std::max(worst, e);
+    }
+  }
+  auto revolution_mean = [&](int from_end) {
+    double sum = 0.0;
+    for (int k = 0; k < 36; ++k) sum += ct[ct.size() - 1 - k - 36 * from_end];
+    return sum / 36.0;
+  };
+  const double last = revolution_mean(0), before = revolution_mean(1);
+  std::printf("three-bladed rotor, 10 revolutions: CT %.5f over the last revolution, %.5f over the "
+              "one before (%+.2f %%); blades' thrust equal to %.1e over two revolutions\n",
+              last, before, 100.0 * (last / before - 1.0), worst);
+  EXPECT_NEAR(last, before, 0.03 * before);
+  EXPECT_GT(last, 0.0);
+  EXPECT_LT(last, 0.0764 * 1.2 / 6.0);
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {

@@ -192,9 +192,10 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
 }
 
 // The issue's tolerance, 10 % of the measurement, holds at r/R 0.50 to 0.89 (measured, mean of the
-// last revolution: +8.1 %, -1.9 %, +1.9 %, +5.2 %). 0.50 is near its edge: the mean itself moves
-// by about 2 % with the sampling (every third step of the same revolution gave +10.0 %). It does
-// not hold at r/R 0.96: +16.7 %, asserted at 20 %, for this reason: the strip centres there are at
+// last revolution: +7.4 %, -2.3 %, +1.7 %, +6.6 %). 0.50 is near its edge: the mean itself moves
+// by about 2 % with the sampling (every third step of the same revolution gave +10.0 % before the wake
+// panels' potential was taken on their bilinear surface). It does
+// not hold at r/R 0.96: +17.6 %, asserted at 20 %, for this reason: the strip centres there are at
 // r/R 0.952 and 0.990, and the 0.952 strip lies just outboard of the preceding blade's contracted
 // tip vortex, whose upwash raises it above both neighbours (cl 0.36 against 0.33 and 0.32 at the
 // last step), where the experiment's loading falls from 0.89 to 0.96. With ten spanwise panels a
@@ -210,7 +211,7 @@ void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
   }
 }
 
-// Measured RMS (mean of the last revolution): 0.163, 0.088, 0.122, 0.094, 0.078 at r/R 0.50, 0.68,
+// Measured RMS (mean of the last revolution): 0.163, 0.089, 0.122, 0.094, 0.077 at r/R 0.50, 0.68,
 // 0.80, 0.89, 0.96 (the last step alone: 0.158, 0.082, 0.121, 0.095, 0.076). Largest at 0.50 and
 // 0.80, where the upper surface's suction peak near x/c 0.03 is sharper than eight cosine panels
 // resolve. Bounds: the measured value plus 0.035.
@@ -246,7 +247,7 @@ void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
 }
 
 // Momentum theory: a hovering rotor's mean induced inflow is sqrt(CT / 2) of the tip speed; the
-// issue asks 15 %.
+// issue asks 15 %. Measured: 0.0466 against 0.0506 at CT 0.00512 (-7.8 %).
 void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
   const double momentum = std::sqrt(h.ct / 2.0);
   std::printf("disk inflow %.5f of Omega R (mean of the last revolution), momentum theory "
