@@ -404,6 +404,25 @@ ChartSpec SpanwiseLoadingChart(const CsvTable& sections, const std::string& quan
   return spec;
 }
 
+namespace {
+
+// The value of `column` (as written) nearest to `value`, the station a chart was asked for; empty
+// when the table has none.
+std::string NearestValue(const CsvTable& table, const std::string& column, double value) {
+  std::string nearest;
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::string& v : table.Distinct(column)) {
+    const double d = std::abs(std::strtod(v.c_str(), nullptr) - value);
+    if (d < best) {
+      best = d;
+      nearest = v;
+    }
+  }
+  return nearest;
+}
+
+}  // namespace
+
 ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
                            const std::vector<ReferenceCurve>& references) {
   using namespace columns;
@@ -411,16 +430,7 @@ ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
   spec.options.x_title = ColumnTitle(kXOverC.name);
   spec.options.y_title = "\u2212Cp [-]";
   const CsvTable last = LastStep(chordwise);
-  // The station asked for that is nearest.
-  std::string station;
-  double best = std::numeric_limits<double>::infinity();
-  for (const std::string& v : last.Distinct(kStation.name)) {
-    const double d = std::abs(std::strtod(v.c_str(), nullptr) - station_m);
-    if (d < best) {
-      best = d;
-      station = v;
-    }
-  }
+  const std::string station = NearestValue(last, kStation.name, station_m);
   const CsvTable at = station.empty() ? last : last.Where(kStation.name, station);
   spec.options.title = "chordwise pressure at station " + (station.empty() ? "?" : station) + " m";
   for (const char* surface : {"upper", "lower"}) {
@@ -451,15 +461,7 @@ ChartSpec RotorChordwiseCpChart(const CsvTable& rotor_chordwise, double r_over_R
   spec.options.x_title = ColumnTitle(kXOverC.name);
   spec.options.y_title = "\u2212Cp on the local speed \u03a9r [-]";
   const CsvTable last = LastStep(rotor_chordwise);
-  std::string station;
-  double best = std::numeric_limits<double>::infinity();
-  for (const std::string& v : last.Distinct(kROverR.name)) {
-    const double d = std::abs(std::strtod(v.c_str(), nullptr) - r_over_R);
-    if (d < best) {
-      best = d;
-      station = v;
-    }
-  }
+  const std::string station = NearestValue(last, kROverR.name, r_over_R);
   const CsvTable at = station.empty() ? last : last.Where(kROverR.name, station);
   spec.options.title = "chordwise pressure at r/R " + (station.empty() ? "?" : station);
   for (const std::string& blade : at.Distinct(kComponent.name)) {
