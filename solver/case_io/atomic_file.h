@@ -1,7 +1,8 @@
 // AtomicFile: an output file that appears under its name only when complete. It is written to
 // FOLDER/.NAME.tmp and renamed to FOLDER/NAME by Commit(); destroyed uncommitted (an error
 // unwound the run) it removes the temporary file, so a reader never sees a half-written file.
-// Used by RunCase for every file it writes; history.csv streams through one during the run.
+// Used by RunCase for every file it writes once (case.yaml, summary.json, the last step's tables,
+// the checkpoint); the tables that grow during the run are StreamedFile's (streamed_file.h).
 #pragma once
 
 #include <fstream>

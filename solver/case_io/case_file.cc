@@ -60,7 +60,8 @@
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
 //               the free wake's near-surface treatment, 0 off)},
 //               far_field_factor (5),
-//               max_node_step_chords (1)
+//               max_node_step_chords (1), checkpoint_every (0: none; steps between the
+//               run's OUT/checkpoint, which `upanel run --resume OUT` continues from)
 //   outputs: sections (false), chordwise_stations ([], span stations [m]: the nearest strip of
 //            any component, Cp on the reference speed), rotor_stations ([], r/R of each rotor's
 //            own radius, each in [root_cutout, 1] of every rotor: every blade's Cp on the local
@@ -72,7 +73,8 @@
 //   geometry: {airfoil (required), panels (100, even), chord (1)}
 //   motion: speed (1), alpha_deg (0), pivot_x (0.25; also accepted inside pitch), heave, pitch
 //   reference: point_x (0.25)
-//   simulation: steps (required), time_step (derived), wake: {rollup (true), core_radius}
+//   simulation: steps (required), time_step (derived), wake: {rollup (true), core_radius},
+//               checkpoint_every (0)
 // Paths are relative to the case file's folder. A reduced frequency k gives omega = 2 k V / c
 // with V the flight speed and c reference.chord, else the first wing's root chord (3-D) or the
 // chord (2-D).
@@ -283,12 +285,16 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
   if (n.missing()) n.Fail("a map with at least steps", "nothing");
   n.RequireMap("a map of simulation settings");
   if (three_d) {
-    n.CheckKeys({"steps", "time_step", "wake", "far_field_factor", "max_node_step_chords"});
+    n.CheckKeys({"steps", "time_step", "wake", "far_field_factor", "max_node_step_chords",
+                 "checkpoint_every"});
   } else {
-    n.CheckKeys({"steps", "time_step", "wake"});
+    n.CheckKeys({"steps", "time_step", "wake", "checkpoint_every"});
   }
   s->steps = n["steps"].Integer("an integer >= 1", [](int v) { return v >= 1; });
   s->time_step = n.NumberOr("time_step", 0.0, "a number >= 0 [s] (0 derives it)", NonNegative);
+  s->checkpoint_every = n.IntegerOr("checkpoint_every", 0,
+                                    "an integer >= 0 (steps between checkpoints; 0: none)",
+                                    [](int v) { return v >= 0; });
   if (n.Has("wake")) {
     const CaseNode w = n["wake"];
     w.RequireMap("a map of wake settings");

@@ -204,6 +204,7 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
     e.Number("far_field_factor", s.far_field_factor);
     e.Number("max_node_step_chords", s.max_node_step_chords);
   }
+  e.Integer("checkpoint_every", s.checkpoint_every);
   e.EndMap();
 }
 

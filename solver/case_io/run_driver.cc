@@ -9,8 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "solver/case_io/atomic_file.h"
 #include "solver/case_io/csv_row.h"
+#include "solver/case_io/streamed_file.h"
+#include "solver/checkpoint/checkpoint_error.h"
+#include "solver/checkpoint/fnv1a64.h"
 #include "solver/case_io/json_text.h"
 #include "solver/case_io/output_schema.h"
 #include "solver/loads/blade_chordwise.h"
@@ -56,16 +61,88 @@ class OutputFolder {
     f->Commit();
     files_->push_back(f->name());
   }
-  // The first file of every run: the case with every default the solver resolved filled in.
-  void WriteCase(const Case& resolved) const {
+  // The first file of every run: the case with every default the solver resolved filled in
+  // (ResolvedCaseText).
+  void WriteCase(const std::string& text) const {
     auto f = Open(output_files::kCase);
-    WriteResolvedCase(resolved, f->stream());
+    f->stream() << text;
     Commit(f.get());
   }
+  // A table that grows row by row under its name: created, or on a resume cut back to where the
+  // checkpoint left it (`resume` not null).
+  std::unique_ptr<StreamedFile> Stream(const std::string& name, const RunCheckpoint* resume) const {
+    if (!resume) return std::make_unique<StreamedFile>(dir_, name);
+    for (const auto& [stream, mark] : resume->streams) {
+      if (stream == name) return std::make_unique<StreamedFile>(dir_, name, mark, CheckpointPath());
+    }
+    throw CheckpointError(CheckpointPath() + ": no `stream " + name + "` line, which this case writes");
+  }
+  void Close(StreamedFile* f) const {
+    f->Close();
+    files_->push_back(f->name());
+  }
+  std::string CheckpointPath() const { return (fs::path(dir_) / kCheckpointFile).string(); }
+  // A run that starts afresh in a folder drops an earlier run's checkpoint first, so that a kill
+  // before its own first one leaves nothing that would resume the earlier run.
+  void RemoveCheckpoint() const {
+    std::error_code ec;
+    fs::remove(CheckpointPath(), ec);
+  }
+  const std::string& dir() const { return dir_; }
 
  private:
   std::string dir_;
   std::vector<std::string>* files_;
+};
+
+std::string ResolvedCaseText(const Case& resolved) {
+  std::ostringstream text;
+  WriteResolvedCase(resolved, text);
+  return text.str();
+}
+
+// The checkpoints of one run: OUT/checkpoint after every `every`-th step (not after the last:
+// a finished run has nothing to continue), written through an AtomicFile, so a run killed
+// while writing one keeps the one before.
+class Checkpoints {
+ public:
+  Checkpoints(const OutputFolder& folder, int every, int steps, bool two_d, const std::string& case_text)
+      : folder_(folder), every_(every), steps_(steps) {
+    header_.upanel_version = UPANEL_VERSION;
+    header_.case_hash = Fnv1a64::ToHex(Fnv1a64::Of(case_text));
+    header_.two_d = two_d;
+    header_.threads = omp_get_max_threads();
+  }
+  bool Due(int step) const { return every_ > 0 && step % every_ == 0 && step < steps_; }
+  // `streams`: the files growing during the run, as they are now (every row of `step` flushed);
+  // `state()` copies the solver's state (timed with the rest, as part of a checkpoint's cost).
+  template <class MakeState>
+  void Write(int step, double max_linear_residual, const std::vector<const StreamedFile*>& streams,
+             const MakeState& state) {
+    const Clock::time_point t0 = Clock::now();
+    RunCheckpoint c;
+    c.header = header_;
+    c.steps = step;
+    c.max_linear_residual = max_linear_residual;
+    for (const StreamedFile* f : streams) c.streams.emplace_back(f->name(), f->mark());
+    c.state = state();
+    AtomicFile f(folder_.dir(), kCheckpointFile);
+    f.stream() << RunCheckpointText(c);
+    f.Commit();
+    ++written_;
+    seconds_ += Since(t0);
+  }
+  // Once the run has ended (summary.json says how): the checkpoint can only repeat it.
+  void Remove() const { folder_.RemoveCheckpoint(); }
+  int written() const { return written_; }
+  double seconds() const { return seconds_; }
+
+ private:
+  const OutputFolder& folder_;
+  int every_, steps_;
+  RunCheckpointHeader header_;
+  int written_ = 0;
+  double seconds_ = 0.0;
 };
 
 // A table's head: the title line "# upanel VERSION TITLE", the `notes` (the run's reference
@@ -139,12 +216,14 @@ Json CirculationJson(const RunCirculationCheck& c) {
           {"closed_error", any ? Json(c.closed_error) : Json(nullptr)}};
 }
 
-Json SummaryJson(const RunSummary& s, double final_time, bool any_step) {
+// `running`: the summary a run starts with, replaced by the final one when it ends.
+Json SummaryJson(const RunSummary& s, double final_time, bool any_step, bool running = false) {
   Json j;
   j["upanel_version"] = UPANEL_VERSION;
   j["case"] = s.case_name;
   j["mode"] = s.mode == CaseMode::k3D ? "3d" : "2d";
-  j["termination"] = s.termination == RunTermination::kCompleted ? "completed" : "non-physical";
+  j["termination"] = running ? "running"
+                     : s.termination == RunTermination::kCompleted ? "completed" : "non-physical";
   j["message"] = s.message;
   j["panels"] = s.panels;
   j[s.mode == CaseMode::k3D ? "wake_panels" : "wake_vortices"] = s.wake_elements;
@@ -153,6 +232,8 @@ Json SummaryJson(const RunSummary& s, double final_time, bool any_step) {
   j["time_step_s"] = s.time_step;
   j["final_time_s"] = any_step ? Json(final_time) : Json(nullptr);
   j["wall_time_s"] = s.wall_time;
+  j["resumed_from_step"] = s.resumed_from_step >= 0 ? Json(s.resumed_from_step) : Json(nullptr);
+  j["checkpoints"] = {{"written", s.checkpoints}, {"wall_time_s", s.checkpoint_time}};
   const ReferenceValues& r = s.reference;
   j["reference"] = {{"area_m2", r.area},
                     {"chord_m", r.chord},
@@ -171,6 +252,13 @@ void FinishSummary(const OutputFolder& folder, RunSummary* s, double final_time,
   s->files.push_back(output_files::kSummary);  // listed in itself
   auto f = folder.Open(output_files::kSummary);
   f->stream() << JsonText(SummaryJson(*s, final_time, any_step));
+  f->Commit();
+}
+
+// At the start of a run, after case.yaml: "termination": "running" until FinishSummary.
+void StartSummary(const OutputFolder& folder, const RunSummary& s) {
+  auto f = folder.Open(output_files::kSummary);
+  f->stream() << JsonText(SummaryJson(s, 0.0, false, true));
   f->Commit();
 }
 
@@ -401,43 +489,89 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   resolved.reference.speed = so.reference.speed;
   resolved.simulation.time_step = so.time_step;
   resolved.simulation.core_radius = so.wake.core_radius;
+  const std::string case_text = ResolvedCaseText(resolved);
 
-  CreateFolder(opt.out_dir);
+  const RunCheckpoint* resume = opt.resume;
   const OutputFolder folder(opt.out_dir, &s.files);
-  folder.WriteCase(resolved);
-  auto history = folder.Open(output_files::kHistory);
+  if (resume) {
+    const SimulationState* state = std::get_if<SimulationState>(&resume->state);
+    if (!state) throw CheckpointError(folder.CheckpointPath() + ": a 2-D state, for a 3-D case");
+    try {
+      sim->Restore(*state);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError(folder.CheckpointPath() + ": does not fit the case: " + e.what());
+    }
+    s.resumed_from_step = resume->steps;
+    s.files.push_back(output_files::kCase);  // written by the run that started
+  } else {
+    CreateFolder(opt.out_dir);
+    folder.RemoveCheckpoint();
+    folder.WriteCase(case_text);
+    StartSummary(folder, s);
+  }
   CsvRow history_row = HistoryRow3D(c);
   const std::vector<RotorBlades> rotors = Rotors(c);
-  WriteHistoryHeader3D(history->stream(), history_row, c, so);
-  history->stream().flush();
   const std::vector<double> blade_radius = BladeRadii(c, rotors);
   CsvRow section_row(kSectionColumns,
                      blade_radius.empty() ? std::vector<std::string>{}
                                           : std::vector<std::string>{columns::kROverR.name});
-  std::unique_ptr<AtomicFile> sections_history;
   const int every = c.outputs.sections_every;
-  if (every > 0) {
-    sections_history = folder.Open(output_files::kSectionsHistory);
-    WriteSectionHeader(sections_history->stream(), section_row, c);
+  std::unique_ptr<StreamedFile> history = folder.Stream(output_files::kHistory, resume);
+  std::unique_ptr<StreamedFile> sections_history;
+  if (every > 0) sections_history = folder.Stream(output_files::kSectionsHistory, resume);
+  if (!resume) {
+    WriteHistoryHeader3D(history->buffer(), history_row, c, so);
+    history->Flush();
+    if (sections_history) {
+      WriteSectionHeader(sections_history->buffer(), section_row, c);
+      sections_history->Flush();
+    }
   }
+  std::vector<const StreamedFile*> streams = {history.get()};
+  if (sections_history) streams.push_back(sections_history.get());
+  Checkpoints checkpoints(folder, c.simulation.checkpoint_every, so.steps, false, case_text);
   for (SimulationObserver* o : opt.observers) sim->AddObserver(o);
 
+  // Simulation::Run's loop, from the step the simulation is at (0, or the checkpoint's).
   StepResult last;
   bool any_step = false;
   const Clock::time_point stepping = Clock::now();
-  const SimulationSummary ss = sim->Run([&](const StepResult& r) {
-    WriteHistoryRow3D(history->stream(), history_row, c, so.reference, names, rotors, r);
-    history->stream().flush();
-    if (every > 0 && r.step % every == 0) {
-      WriteSectionRows(sections_history->stream(), section_row, r.step, r.time, sim->SectionLoads(),
-                       names, blade_radius);
+  SimulationSummary ss;
+  ss.panels = c.mesh.PanelCount();
+  ss.steps = sim->step();
+  if (resume) ss.max_linear_residual = resume->max_linear_residual;
+  for (int i = sim->step(); i < so.steps; ++i) {
+    StepResult r = sim->Step();
+    ss.max_linear_residual = std::max(ss.max_linear_residual, r.linear_residual);
+    if (!r.ok) {
+      ss.termination = Termination::kNonPhysical;
+      ss.message = r.message;
+      ss.last = r;
+      break;
     }
-    last = r;
-    any_step = true;
+    ss.steps = r.step;
+    WriteHistoryRow3D(history->buffer(), history_row, c, so.reference, names, rotors, r);
+    history->Flush();
+    if (every > 0 && r.step % every == 0) {
+      WriteSectionRows(sections_history->buffer(), section_row, r.step, r.time, sim->SectionLoads(),
+                       names, blade_radius);
+      sections_history->Flush();
+    }
+    if (checkpoints.Due(r.step)) {
+      checkpoints.Write(r.step, ss.max_linear_residual, streams, [&] { return sim->State(); });
+    }
     if (opt.on_progress) opt.on_progress({r.step, so.steps, r.wake_panels, Since(stepping)});
-  });
-  folder.Commit(history.get());
-  if (sections_history) folder.Commit(sections_history.get());
+    last = std::move(r);
+    any_step = true;
+  }
+  if (ss.termination == Termination::kCompleted) ss.last = last;
+  ss.wake_panels = sim->wake().PanelCount();
+  ss.wall_time = Since(stepping);
+  for (SimulationObserver* o : opt.observers) o->OnFinish(ss);
+  folder.Close(history.get());
+  if (sections_history) folder.Close(sections_history.get());
+  s.checkpoints = checkpoints.written();
+  s.checkpoint_time = checkpoints.seconds();
 
   s.termination = ss.termination == Termination::kCompleted ? RunTermination::kCompleted
                                                             : RunTermination::kNonPhysical;
@@ -490,6 +624,7 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   }
   s.wall_time = Since(start);
   FinishSummary(folder, &s, last.time, any_step);
+  checkpoints.Remove();
   return s;
 }
 
@@ -547,37 +682,62 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
   Case resolved = c;
   resolved.simulation.time_step = dt;
   resolved.simulation.core_radius = sim->core_radius();
+  const std::string case_text = ResolvedCaseText(resolved);
 
-  CreateFolder(opt.out_dir);
+  const RunCheckpoint* resume = opt.resume;
   const OutputFolder folder(opt.out_dir, &s.files);
-  folder.WriteCase(resolved);
-  auto history = folder.Open(output_files::kHistory);
-  std::ostream& out = history->stream();
+  if (resume) {
+    const auto* state = std::get_if<two_d::Simulation2DState>(&resume->state);
+    if (!state) throw CheckpointError(folder.CheckpointPath() + ": a 3-D state, for a 2-D case");
+    try {
+      sim->Restore(*state);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError(folder.CheckpointPath() + ": does not fit the case: " + e.what());
+    }
+    s.resumed_from_step = resume->steps;
+    s.steps = resume->steps;
+    s.files.push_back(output_files::kCase);  // written by the run that started
+  } else {
+    CreateFolder(opt.out_dir);
+    folder.RemoveCheckpoint();
+    folder.WriteCase(case_text);
+    StartSummary(folder, s);
+  }
+  std::unique_ptr<StreamedFile> history = folder.Stream(output_files::kHistory, resume);
   CsvRow history_row(kHistory2DColumns);
-  WriteHistoryHeader2D(out, history_row, c, dt);
-  out.flush();
+  if (!resume) {
+    WriteHistoryHeader2D(history->buffer(), history_row, c, dt);
+    history->Flush();
+  }
+  Checkpoints checkpoints(folder, c.simulation.checkpoint_every, s.steps_requested, true, case_text);
 
   two_d::Step2DResult last;
   bool any_step = false;
   const Clock::time_point stepping = Clock::now();
-  for (int i = 0; i < s.steps_requested; ++i) {
+  for (int i = sim->step_count(); i < s.steps_requested; ++i) {
     two_d::Step2DResult r = sim->Step();
     if (sim->Summary().termination == two_d::Simulation2DSummary::Termination::kNumericalFailure) {
       s.termination = RunTermination::kNonPhysical;
       s.message = sim->Summary().message;
       break;
     }
-    WriteHistoryRow2D(out, history_row, speed, chord, r);
-    out.flush();
+    WriteHistoryRow2D(history->buffer(), history_row, speed, chord, r);
+    history->Flush();
     last = std::move(r);
     any_step = true;
     s.steps = last.step;
+    if (checkpoints.Due(last.step)) {
+      checkpoints.Write(last.step, sim->Summary().max_relative_residual, {history.get()},
+                        [&] { return sim->Checkpoint(); });
+    }
     if (opt.on_progress) {
       opt.on_progress({last.step, s.steps_requested, static_cast<int>(sim->WakeVortices().size()),
                        Since(stepping)});
     }
   }
-  folder.Commit(history.get());
+  folder.Close(history.get());
+  s.checkpoints = checkpoints.written();
+  s.checkpoint_time = checkpoints.seconds();
   if (any_step && s.termination == RunTermination::kCompleted) {
     // The last step's surface Cp (the 2-D counterpart of chordwise.csv) and wake vortices.
     auto f = folder.Open(output_files::kChordwise);
@@ -636,6 +796,7 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
   }
   s.wall_time = Since(start);
   FinishSummary(folder, &s, last.time, any_step);
+  checkpoints.Remove();
   return s;
 }
 

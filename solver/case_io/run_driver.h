@@ -7,18 +7,26 @@
 //      A case the solver rejects throws CaseError, and nothing has been written.
 //   2. Create the folder (and its parents) if missing; write case.yaml, the fully resolved case
 //      (derived reference values, time step and core radius read back from the solver), so that
-//      `upanel run DIR/case.yaml` repeats the run exactly.
-//   3. Step; after every completed step a row goes to history.csv (streamed, flushed), section
-//      loads to sections_history.csv every outputs.sections_every steps, and on_progress is
-//      called. A non-physical state ends the run early: the rows so far stay valid.
+//      `upanel run DIR/case.yaml` repeats the run exactly; then summary.json with
+//      "termination": "running", which stays until step 6 replaces it.
+//   3. Step; after every completed step its row goes to history.csv, section loads to
+//      sections_history.csv every outputs.sections_every steps (both under their real names,
+//      growing row by row and flushed after each step: StreamedFile), on_progress is called, and
+//      every simulation.checkpoint_every steps (but not after the last) DIR/checkpoint is
+//      written (RunCheckpoint). A non-physical state ends the run early: the rows so far stay
+//      valid, and so they do when the process is killed.
 //   4. On completion only: sections.csv, chordwise.csv and rotor_chordwise.csv of the last step,
 //      when asked for.
 //   5. On completion only: CheckCirculation (CheckCirculation2D) on the last step's solution.
-//   6. summary.json: how the run ended and why, sizes, times, final coefficients, residuals and
-//      the circulation check.
-// Every file is written as DIR/.NAME.tmp and renamed when complete (AtomicFile), history.csv
-// included, also when the run ends on a non-physical state. I/O failures throw
-// std::runtime_error; the temporary files are then removed.
+//   6. summary.json: how the run ended and why, sizes, times, final coefficients, residuals, the
+//      circulation check and the checkpoints written; then DIR/checkpoint is removed (an ended
+//      run has nothing to continue).
+// A resumed run (RunOptions::resume) skips step 2, cuts history.csv and sections_history.csv back
+// to the checkpoint and goes on from step 3 at the checkpoint's step: its tables end up byte for
+// byte as those of a run that was never stopped, with the same threads.
+// Every file but the two growing tables is written as DIR/.NAME.tmp and renamed when complete
+// (AtomicFile). I/O failures throw std::runtime_error; the temporary files are then removed. A
+// checkpoint that does not fit the case throws CheckpointError before anything is changed.
 //
 // Files: the names and every table's columns (name, unit, meaning) are the output schema,
 // output_schema.h; each table starts with '#' comment lines (the run, its reference values and
@@ -40,6 +48,7 @@
 #include <vector>
 
 #include "solver/case_io/case_file.h"
+#include "solver/checkpoint/run_checkpoint.h"
 #include "solver/simulation/snapshot.h"
 
 namespace upanel {
@@ -55,8 +64,14 @@ struct RunOptions {
   std::string out_dir;
   // Called after every completed step; may be empty.
   std::function<void(const RunProgress&)> on_progress;
-  // 3-D runs: subscribed to the Simulation (each gets every step's snapshot); not owned.
+  // 3-D runs: subscribed to the Simulation (each gets every step's snapshot); not owned. A
+  // resumed run's observers see the steps after the checkpoint only.
   std::vector<SimulationObserver*> observers;
+  // Not null: continue the run in out_dir from this checkpoint (PrepareResume, resume_point.h,
+  // reads and checks it; the case must be out_dir/case.yaml's) instead of starting it: case.yaml
+  // and summary.json's "running" are kept, history.csv (and sections_history.csv) are cut back
+  // to the checkpoint's step and grow from there. Not owned.
+  const RunCheckpoint* resume = nullptr;
 };
 
 enum class RunTermination { kCompleted, kNonPhysical };
@@ -85,7 +100,10 @@ struct RunSummary {
   int panels = 0;
   int wake_elements = 0;               // wake panels (3-D) or wake vortices (2-D) at the end
   double time_step = 0.0;              // [s], resolved
-  double wall_time = 0.0;              // [s], building the solver and stepping
+  double wall_time = 0.0;              // [s], building the solver and stepping (this process)
+  int resumed_from_step = -1;          // the checkpoint's step of a resumed run, else -1
+  int checkpoints = 0;                 // checkpoints written (simulation.checkpoint_every)
+  double checkpoint_time = 0.0;        // [s] spent writing them
   ReferenceValues reference;           // resolved; 2-D: chord and speed, point on the chord
   double max_linear_residual = 0.0;
   RunCirculationCheck circulation;
