@@ -60,7 +60,9 @@
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
 //               the free wake's near-surface treatment, 0 off)},
 //               far_field_factor (5),
-//               max_node_step_chords (1), checkpoint_every (0: none; steps between the
+//               max_node_step_chords (1), compressibility (none | prandtl_glauert: each
+//               panel's Cp over sqrt(1 - M^2) on its onset Mach number), speed_of_sound (340.29
+//               [m/s]), checkpoint_every (0: none; steps between the
 //               run's OUT/checkpoint, which `upanel run --resume OUT` continues from)
 //   outputs: sections (false), chordwise_stations ([], span stations [m]: the nearest strip of
 //            any component, Cp on the reference speed), rotor_stations ([], r/R of each rotor's
@@ -286,7 +288,7 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
   n.RequireMap("a map of simulation settings");
   if (three_d) {
     n.CheckKeys({"steps", "time_step", "wake", "far_field_factor", "max_node_step_chords",
-                 "checkpoint_every"});
+                 "compressibility", "speed_of_sound", "checkpoint_every"});
   } else {
     n.CheckKeys({"steps", "time_step", "wake", "checkpoint_every"});
   }
@@ -349,6 +351,15 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     s->far_field_factor = n.NumberOr("far_field_factor", 5.0, "a number >= 1",
                                      [](double v) { return v >= 1.0; });
     s->max_node_step_chords = n.NumberOr("max_node_step_chords", 1.0, kPositive, Positive);
+    if (n.Has("compressibility")) {
+      const CaseNode m = n["compressibility"];
+      s->compressibility = m.String("one of none, prandtl_glauert");
+      if (s->compressibility != "none" && s->compressibility != "prandtl_glauert")
+        m.Fail("one of none, prandtl_glauert");
+    }
+    s->speed_of_sound = n.NumberOr("speed_of_sound", s->speed_of_sound,
+                                   "a number > 0 [m/s] (the Prandtl-Glauert Mach numbers')",
+                                   Positive);
   }
 }
 
@@ -590,6 +601,10 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.influence.tree_theta = c->simulation.wake_accuracy;
   so.far_field_factor = c->simulation.far_field_factor;
   so.max_node_step_chords = c->simulation.max_node_step_chords;
+  so.compressibility = c->simulation.compressibility == "prandtl_glauert"
+                           ? SimulationOptions::Compressibility::kPrandtlGlauert
+                           : SimulationOptions::Compressibility::kNone;
+  so.speed_of_sound = c->simulation.speed_of_sound;
   std::string error;
   if (!so.IsValid(&error)) root["simulation"].Fail("settings the solver accepts", error);
 }

@@ -173,6 +173,8 @@ struct CaseSimulation {
   double surface_standoff = WakeOptions().surface_standoff;  // 3-D, >= 0
   double far_field_factor = 5.0;     // 3-D
   double max_node_step_chords = 1.0; // 3-D
+  std::string compressibility = "none";                              // 3-D: none | prandtl_glauert
+  double speed_of_sound = SimulationOptions().speed_of_sound;        // 3-D [m/s]
   // Steps between checkpoints (OUT/checkpoint, solver/checkpoint/run_checkpoint.h); 0: none.
   int checkpoint_every = 0;
 };

@@ -203,6 +203,8 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
   if (three_d) {
     e.Number("far_field_factor", s.far_field_factor);
     e.Number("max_node_step_chords", s.max_node_step_chords);
+    e.Text("compressibility", s.compressibility);
+    e.Number("speed_of_sound", s.speed_of_sound);
   }
   e.Integer("checkpoint_every", s.checkpoint_every);
   e.EndMap();

@@ -71,6 +71,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("wake.newest_row_fraction must be in (0, 1]");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
   if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
+  if (!(speed_of_sound > 0.0)) return fail("speed_of_sound must be > 0");
   if (!(wake.max_revolutions >= 0.0)) return fail("wake.max_revolutions must be >= 0 (0: no limit)");
   if (!(wake.surface_standoff >= 0.0)) return fail("wake.surface_standoff must be >= 0 (0: off)");
   if (std::string e; !influence.IsValid(&e)) return fail("influence: " + e);
@@ -416,6 +417,25 @@ std::vector<Vec3> Simulation::FarWakeOnBody(bool at_collocation) const {
   return out;
 }
 
+bool Simulation::CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r) {
+  if (options_.compressibility != SimulationOptions::Compressibility::kPrandtlGlauert) return true;
+  const double a = options_.speed_of_sound;
+  for (size_t i = 0; i < cp_.size(); ++i) {
+    const double mach = onset[i].norm() / a;
+    if (!(mach < 0.9)) {
+      r->ok = false;
+      std::ostringstream msg;
+      msg << "non-physical state at step " << step_ << ": panel " << i << " meets its onset at Mach "
+          << mach << " (speed_of_sound " << a
+          << " m/s), where the Prandtl-Glauert correction does not hold (below 0.9)";
+      r->message = msg.str();
+      return false;
+    }
+    cp_[i] /= std::sqrt(1.0 - mach * mach);
+  }
+  return true;
+}
+
 std::vector<Vec3> Simulation::FarWakeVelocity(const std::vector<Vec3>& x_inertial) const {
   const std::vector<VortexCylinder> cylinders = FeltFarWakes();
   std::vector<Vec3> out(x_inertial.size(), Vec3::Zero());
@@ -621,9 +641,11 @@ StepResult Simulation::Step() {
   const auto t_field = Clock::now();
   const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
   const double field_seconds = Seconds(t_field, Clock::now());
-  loads_.Compute(OnsetAtCentroids(), mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
+  const std::vector<Vec3> onset = OnsetAtCentroids();
+  loads_.Compute(onset, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
                  SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_, nullptr,
                  far_at_centroids);
+  if (!CorrectForCompressibility(onset, &r)) return r;
   mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
   IntegrateLoads(&r);
@@ -760,8 +782,10 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   }
   const std::vector<Vec3> at_sheets =
       neumann_.empty() ? std::vector<Vec3>() : InducedVelocity(SheetPoints());
-  loads_.Compute(OnsetAtCentroids(), mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
+  const std::vector<Vec3> onset = OnsetAtCentroids();
+  loads_.Compute(onset, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
                  SheetVelocities(at_sheets), &velocity_, &cp_);
+  if (!CorrectForCompressibility(onset, &r)) return r;
   IntegrateLoads(&r);
   return r;
 }

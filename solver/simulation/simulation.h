@@ -115,6 +115,15 @@ struct SimulationOptions {
   // A wake node moving further in a step than this many times the larger of the reference chord
   // and twice the fastest body point's travel (a rotor tip may travel a chord a step) stops the run.
   double max_node_step_chords = 1.0;
+  // Compressibility of the loads. kPrandtlGlauert divides each panel's Cp by sqrt(1 - M^2), M its
+  // onset speed (its frame's V0 + Omega x r, as Bernoulli's kinematic part: a blade section's
+  // Omega r in hover) over speed_of_sound: the linearised subsonic correction of the local
+  // pressures, as strip methods apply it to a rotor's sections. The doublet solution and the wake
+  // stay incompressible. A step where some panel's M reaches 0.9, beyond which the correction
+  // means nothing, stops as non-physical.
+  enum class Compressibility { kNone, kPrandtlGlauert };
+  Compressibility compressibility = Compressibility::kNone;
+  double speed_of_sound = 340.29;  // [m/s], ISA sea level
 
   bool IsValid(std::string* error) const;
 };
@@ -277,6 +286,9 @@ class Simulation {
   // step) at its centroid, or at its collocation point; empty when no cylinder acts.
   std::vector<Vec3> FarWakeOnBody(bool at_collocation) const;
   std::vector<VortexCylinder> FeltFarWakes() const;  // the cylinders FarWakeOnBody sums
+  // SimulationOptions::compressibility on cp_ (onset: per panel, as loads_.Compute had it); false
+  // with r->message when a panel's onset Mach number is 0.9 or more.
+  bool CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r);
   std::vector<int> MaxRowsPerLine() const;
 
   Mesh mesh_;

@@ -100,8 +100,8 @@ std::vector<Malformed> MalformedCases() {
        "outputs, got unknown key 'simulaton' (did you mean 'simulation'?)"},
       {"UnknownSimulationKeySuggestsSteps", Edit(v, "steps: 5", "stepz: 5"),
        ":13:3: simulation.stepz: expected one of steps, time_step, wake, far_field_factor, "
-       "max_node_step_chords, checkpoint_every, got unknown key 'stepz' (did you mean "
-       "'steps'?)"},
+       "max_node_step_chords, compressibility, speed_of_sound, checkpoint_every, got unknown key "
+       "'stepz' (did you mean 'steps'?)"},
       {"UnknownWingKeySuggestsRootChord", Edit(v, "root_chord: 1", "chord: 1"),
        ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
        "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, thin, "

@@ -56,7 +56,8 @@ TEST(Overrides, ValuesAreCheckedLikeTheFile) {
 TEST(Overrides, PathOutsideTheSchemaIsRejected) {
   EXPECT_EQ(LoadError({"simulation.stepz=3"}),
             "--set simulation.stepz=3: simulation.stepz: expected one of steps, time_step, wake, "
-            "far_field_factor, max_node_step_chords, checkpoint_every, got unknown key 'stepz' "
+            "far_field_factor, max_node_step_chords, compressibility, speed_of_sound, "
+            "checkpoint_every, got unknown key 'stepz' "
             "(did you mean 'steps'?)");
   EXPECT_EQ(LoadError({"geometry.3.wing.span=2"}),
             "--set geometry.3.wing.span=2: geometry.3: expected a list index from 0 to 1 (the "
@@ -91,7 +92,8 @@ TEST(Overrides, CommandLineRejectsABadPathAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "--set simulation.stepz=3: simulation.stepz: expected one of steps, time_step, wake, "
-            "far_field_factor, max_node_step_chords, checkpoint_every, got unknown key 'stepz' "
+            "far_field_factor, max_node_step_chords, compressibility, speed_of_sound, "
+            "checkpoint_every, got unknown key 'stepz' "
             "(did you mean 'steps'?)\n");
   EXPECT_FALSE(fs::exists(out));
 }

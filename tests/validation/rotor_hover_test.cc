@@ -167,6 +167,48 @@ TEST(RotorHover, AnUntunedThreeBladedRotorRunsTenRevolutionsAndSettles) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// The Prandtl-Glauert option on the local Mach number (M_tip = Omega R / a = 0.44 at 340.29 m/s):
+// it scales each panel's Cp by 1 / sqrt(1 - M^2), M from the panel's own speed Omega r, so the
+// thrust rises by a factor between the root cutout's (M 0.09: 1.004) and the tip's (1.114), near
+// that of the loaded outer span; the solution itself is the incompressible one (but for the far
+// wake's momentum-theory strength, which takes the corrected thrust). Measured after a
+// quarter revolution: x1.058 at the last step (the thrust weighted towards r/R 0.7, M 0.31).
+// And a speed of sound that makes a panel's M reach 0.9 stops the run as non-physical, naming
+// the panel.
+TEST(RotorHover, PrandtlGlauertRaisesTheThrustByTheLoadedSpansFactor) {
+  SimulationOptions so = Hover(1);
+  so.steps = 9;
+  SimulationOptions pg = so;
+  pg.compressibility = SimulationOptions::Compressibility::kPrandtlGlauert;
+  Simulation plain(CaradonnaTung(), Motion(MotionOptions()), so);
+  Simulation corrected(CaradonnaTung(), Motion(MotionOptions()), pg);
+  const double a = pg.speed_of_sound;
+  auto factor = [&](double r) {
+    const double m = kOmega * r / a;
+    return 1.0 / std::sqrt(1.0 - m * m);
+  };
+  double ratio = 0.0;
+  for (int i = 0; i < so.steps; ++i) {
+    const StepResult r0 = plain.Step(), r1 = corrected.Step();
+    ASSERT_TRUE(r0.ok && r1.ok) << r1.message;
+    ratio = r1.total.force_body.z() / r0.total.force_body.z();
+    EXPECT_GT(ratio, factor(0.6 * kRadius)) << "step " << r1.step;
+    EXPECT_LT(ratio, factor(0.9 * kRadius)) << "step " << r1.step;
+    // The doublet solution is the incompressible one: at the first step exactly; later the
+    // far-wake cylinder, whose strength momentum theory takes from the (corrected) thrust,
+    // convects the wake a little faster.
+    if (r1.step == 1) EXPECT_EQ(plain.mu(), corrected.mu());
+  }
+  std::printf("Prandtl-Glauert: thrust x%.4f after a quarter revolution (tip factor %.4f)\n", ratio,
+              factor(kRadius));
+  pg.speed_of_sound = 150.0;  // M_tip 1.14
+  Simulation supersonic(CaradonnaTung(), Motion(MotionOptions()), pg);
+  const StepResult r = supersonic.Step();
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("where the Prandtl-Glauert correction does not hold"), std::string::npos)
+      << r.message;
+}
+
 TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {
   SimulationOptions so = Hover(1);
   so.wake.far_wake = WakeOptions::FarWake::kOff;
