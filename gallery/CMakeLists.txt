@@ -82,6 +82,14 @@ if(TARGET upanel)
     COARSE ${rotor_coarse}
     RUN ${wake_views}
     REFERENCES reference_caradonna_tung_ct.csv)
+  set(forward_views)
+  if(TARGET upanel::render)
+    set(forward_views --vtk --every 36 --images --view top)  # a frame from above each revolution
+  endif()
+  upanel_gallery_case(08_rotor_forward_flight
+    COARSE simulation.steps=36 geometry.0.rotor.chordwise_panels=4
+    geometry.0.rotor.spanwise_panels=6
+    RUN ${forward_views})
   upanel_gallery_case(09_rotor_chordwise_cp
     COARSE ${rotor_coarse}
     REFERENCES reference_caradonna_tung_table17_cp.csv)

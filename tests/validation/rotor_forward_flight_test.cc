@@ -1,0 +1,66 @@
+// A rotor in forward flight (tests/data/cases/rotor_forward_flight.yaml: thin two-bladed rotor,
+// the hub flying at advance ratio mu with the disk tilted 4 deg nose down), at mu = 0.1, 0.2 and
+// 0.3: three revolutions run without a non-physical stop (the rotor issue's check of the moving-
+// rotor path: each blade on its own frame on top of the body's flight), and the thrust settles
+// into the two-per-revolution periodicity of two blades: over the third revolution its two
+// halves agree. Measured (wake cores growing at 0.003 m^2/s; with constant cores mu 0.1 and 0.2
+// stop after about two revolutions, a node of the tangled sheet flung): the mean CT of the third
+// revolution 0.00654, 0.00763, 0.00796, its change from the second -6.0 %, +0.0 %, +0.7 %; the
+// largest difference between a step of the third revolution and the same azimuth half a turn
+// later 13.8 %, 8.8 %, 0.9 % of that mean. Asserted: 10 % for the change and, at mu 0.2 and 0.3,
+// for the periodicity; at mu 0.1 the wake still passes close under the disk after three
+// revolutions and the loading is not periodic yet, so 25 % there.
+//
+// Thick blades (the Dirichlet rows of a closed NACA 0012) do not yet run three revolutions in
+// forward flight: each blade cuts the sheet the other left in the disk plane, and the run stops
+// after 0.8 to 1.8 revolutions (README); thin blades take the wake's influence as cored
+// velocities and run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "solver/case_io/case_file.h"
+#include "solver/simulation/simulation.h"
+
+namespace upanel {
+namespace {
+
+constexpr int kStepsPerRevolution = 36;
+
+TEST(RotorForwardFlight, ThreeRevolutionsRunAtAdvanceRatiosFromOneToThreeTenths) {
+  const double tip_speed = 1250.0 * 2.0 * kPi / 60.0 * 1.143;
+  for (double mu : {0.1, 0.2, 0.3}) {
+    SCOPED_TRACE("advance ratio " + std::to_string(mu));
+    const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/rotor_forward_flight.yaml",
+                            {"motion.speed=" + std::to_string(mu * tip_speed)});
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    std::vector<double> ct;
+    for (int i = 0; i < sim.options().steps; ++i) {
+      const StepResult r = sim.Step();
+      ASSERT_TRUE(r.ok) << r.message;
+      ct.push_back(0.5 * r.total.force_body.z());  // CZ / 2 on pi R^2 and Omega R
+    }
+    ASSERT_EQ(ct.size(), 3u * kStepsPerRevolution);
+    double third = 0.0, second = 0.0, periodic = 0.0;
+    for (int k = 0; k < kStepsPerRevolution; ++k) {
+      third += ct[2 * kStepsPerRevolution + k] / kStepsPerRevolution;
+      second += ct[kStepsPerRevolution + k] / kStepsPerRevolution;
+    }
+    for (int k = 0; k < kStepsPerRevolution / 2; ++k) {
+      const int i = 2 * kStepsPerRevolution + k;
+      periodic = std::max(periodic, std::abs(ct[i + kStepsPerRevolution / 2] - ct[i]));
+    }
+    std::printf("mu %.1f: CT %.5f over the third revolution (%+.1f %% from the second); "
+                "half-turn periodicity within %.1f %% of it\n",
+                mu, third, 100.0 * (third / second - 1.0), 100.0 * periodic / third);
+    EXPECT_GT(third, 0.0);
+    EXPECT_NEAR(third, second, 0.1 * second);
+    EXPECT_LT(periodic, (mu < 0.15 ? 0.25 : 0.1) * third);
+  }
+}
+
+}  // namespace
+}  // namespace upanel
