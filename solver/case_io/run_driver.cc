@@ -464,6 +464,30 @@ void WriteChordwiseRow(std::ostream& out, CsvRow& row, int step, double time,
   row.Write(out);
 }
 
+// A resumed run restores `sim` from the checkpoint's state (of type State; `wrong_kind` says
+// what the other kind is); a fresh one creates the folder, drops a stale checkpoint, writes the
+// resolved case and the "running" summary.
+template <typename State, typename Sim>
+void BeginRun(const RunCheckpoint* resume, const OutputFolder& folder, const std::string& out_dir,
+              const std::string& case_text, const char* wrong_kind, Sim* sim, RunSummary* s) {
+  if (!resume) {
+    CreateFolder(out_dir);
+    folder.RemoveCheckpoint();
+    folder.WriteCase(case_text);
+    StartSummary(folder, *s);
+    return;
+  }
+  const State* state = std::get_if<State>(&resume->state);
+  if (!state) throw CheckpointError(folder.CheckpointPath() + ": " + wrong_kind);
+  try {
+    sim->Restore(*state);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(folder.CheckpointPath() + ": does not fit the case: " + e.what());
+  }
+  s->resumed_from_step = resume->steps;
+  s->files.push_back(output_files::kCase);  // written by the run that started
+}
+
 RunSummary Run3D(const Case& c, const RunOptions& opt) {
   const Clock::time_point start = Clock::now();
   std::unique_ptr<Simulation> sim;
@@ -493,22 +517,8 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
 
   const RunCheckpoint* resume = opt.resume;
   const OutputFolder folder(opt.out_dir, &s.files);
-  if (resume) {
-    const SimulationState* state = std::get_if<SimulationState>(&resume->state);
-    if (!state) throw CheckpointError(folder.CheckpointPath() + ": a 2-D state, for a 3-D case");
-    try {
-      sim->Restore(*state);
-    } catch (const std::invalid_argument& e) {
-      throw CheckpointError(folder.CheckpointPath() + ": does not fit the case: " + e.what());
-    }
-    s.resumed_from_step = resume->steps;
-    s.files.push_back(output_files::kCase);  // written by the run that started
-  } else {
-    CreateFolder(opt.out_dir);
-    folder.RemoveCheckpoint();
-    folder.WriteCase(case_text);
-    StartSummary(folder, s);
-  }
+  BeginRun<SimulationState>(resume, folder, opt.out_dir, case_text, "a 2-D state, for a 3-D case",
+                            sim.get(), &s);
   CsvRow history_row = HistoryRow3D(c);
   const std::vector<RotorBlades> rotors = Rotors(c);
   const std::vector<double> blade_radius = BladeRadii(c, rotors);
@@ -686,23 +696,9 @@ RunSummary Run2D(const Case& c, const RunOptions& opt) {
 
   const RunCheckpoint* resume = opt.resume;
   const OutputFolder folder(opt.out_dir, &s.files);
-  if (resume) {
-    const auto* state = std::get_if<two_d::Simulation2DState>(&resume->state);
-    if (!state) throw CheckpointError(folder.CheckpointPath() + ": a 3-D state, for a 2-D case");
-    try {
-      sim->Restore(*state);
-    } catch (const std::invalid_argument& e) {
-      throw CheckpointError(folder.CheckpointPath() + ": does not fit the case: " + e.what());
-    }
-    s.resumed_from_step = resume->steps;
-    s.steps = resume->steps;
-    s.files.push_back(output_files::kCase);  // written by the run that started
-  } else {
-    CreateFolder(opt.out_dir);
-    folder.RemoveCheckpoint();
-    folder.WriteCase(case_text);
-    StartSummary(folder, s);
-  }
+  BeginRun<two_d::Simulation2DState>(resume, folder, opt.out_dir, case_text,
+                                     "a 3-D state, for a 2-D case", sim.get(), &s);
+  if (resume) s.steps = resume->steps;
   std::unique_ptr<StreamedFile> history = folder.Stream(output_files::kHistory, resume);
   CsvRow history_row(kHistory2DColumns);
   if (!resume) {
