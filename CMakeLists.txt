@@ -9,6 +9,11 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(UPANEL_NATIVE "Tune for the build machine (-march=native); off for portable binaries" OFF)
 option(UPANEL_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+# The libFuzzer harnesses of tests/fuzz, in a build tree of their own (tools/fuzz.sh makes
+# build-fuzz/): every object is compiled with coverage instrumentation, AddressSanitizer and
+# UndefinedBehaviorSanitizer, which only clang provides. Such a tree builds the solver, the fit
+# library and the harnesses, not the command, the renderer or the GoogleTest suites.
+option(UPANEL_FUZZ "Build the libFuzzer harnesses (needs CMAKE_CXX_COMPILER=clang++)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -23,12 +28,29 @@ if(UPANEL_NATIVE)
   target_compile_options(upanel_build_options INTERFACE -march=native)
 endif()
 
-if(UPANEL_BUILD_TESTS)
+if(UPANEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UPANEL_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++, or run tools/fuzz.sh")
+  endif()
+  # Directory-wide, so the libraries the harnesses call are instrumented too. A sanitizer
+  # report aborts (no recovery), which is what makes libFuzzer keep the input.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(UPANEL_BUILD_TESTS OFF)
+endif()
+
+if(UPANEL_BUILD_TESTS OR UPANEL_FUZZ)
   enable_testing()
 endif()
 
 add_subdirectory(solver)
 add_subdirectory(fit)     # before tools: the upanel command links it when present
+if(UPANEL_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(render)  # likewise
 add_subdirectory(tools)
 add_subdirectory(gallery)

@@ -102,6 +102,10 @@ Airfoil Airfoil::FlatPlate(int points_per_side) {
 Airfoil Airfoil::FromSeligFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open airfoil file");
+  return FromSelig(in, path);
+}
+
+Airfoil Airfoil::FromSelig(std::istream& in, const std::string& path) {
   Airfoil a;
   std::string line;
   int line_no = 0;

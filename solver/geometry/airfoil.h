@@ -5,6 +5,7 @@
 // thin wing is built on.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,8 @@ class Airfoil {
   // Reads a Selig-format file (a title line, then "x z" pairs from the upper TE round to the lower
   // TE). Throws std::runtime_error naming file:line for malformed content.
   static Airfoil FromSeligFile(const std::string& path);
+  // The same for text already open (the fuzz harness, tests); `source` names it in messages.
+  static Airfoil FromSelig(std::istream& in, const std::string& source);
   // Resamples the contour to `points_per_side` intervals per surface (cosine or uniform in arc
   // length of x), split at the leading edge (the point of minimum x). Keeps the TE gap as it is.
   // The name and the analytic mean line are kept.

@@ -24,6 +24,10 @@ Vec3 EulerRatesToBodyOmega(const Vec3& e, const Vec3& r) {
 MotionTable MotionTable::FromCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open motion table");
+  return FromCsv(in, path);
+}
+
+MotionTable MotionTable::FromCsv(std::istream& in, const std::string& path) {
   MotionTable t;
   t.source = path;
   const std::string expected_header = "time_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg";

@@ -25,6 +25,7 @@
 //   table:    path and attitude from a CSV file (cubic-spline interpolated, rates from the spline)
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ struct MotionTable {
   // Reads a CSV with header time_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg ('#' lines are
   // comments). Throws std::runtime_error naming file:line and the expected content.
   static MotionTable FromCsv(const std::string& path);
+  // The same for text already open (the fuzz harness, tests); `source` names it in messages.
+  static MotionTable FromCsv(std::istream& in, const std::string& source);
 };
 
 struct MotionOptions {
