@@ -1,14 +1,18 @@
 #include "solver/case_io/case_file.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "solver/case_io/body_reader.h"
+#include "solver/case_io/case_limits.h"
 #include "solver/case_io/case_loader.h"
 #include "solver/case_io/case_node.h"
 #include "solver/case_io/csv_row.h"
+#include "solver/case_io/resource_estimate.h"
 #include "solver/case_io/rotor_reader.h"
 #include "solver/case_io/wing_reader.h"
 #include "solver/geometry/mesh_check.h"
@@ -281,6 +285,111 @@ void ReadMotion2D(const CaseNode& n, CaseMotion* m) {
   }
 }
 
+// --- the method's limits (case_limits.h) -----------------------------------------------------
+
+std::string Short(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+std::string Count(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", v);
+  return text;
+}
+
+// A time step given in the file (0 derives one as long as a chordwise panel) whose shed row is
+// shorter than kMinShedRowChords of the chord.
+void CheckShedRow(double time_step, double speed, double chord, const CaseNode& at) {
+  if (time_step == 0.0 || !(speed > 0.0) || !(chord > 0.0)) return;
+  const double shortest = kMinShedRowChords * chord / speed;
+  if (time_step >= shortest) return;
+  at.Fail("a time step whose shed wake row is at least " + Short(kMinShedRowChords) +
+              " of the chord (" + Short(chord) + " m at " + Short(speed) + " m/s: >= " +
+              Short(shortest) + " s; 0 derives a row as long as a chordwise panel)",
+          Short(time_step) + " (a row of " + Short(time_step * speed / chord) + " chords)");
+}
+
+void CheckPanelShapes(const Case& c, const CaseNode& geometry, const std::vector<int>& first) {
+  const std::vector<Panel> panels = BuildPanels(c.mesh, c.mesh.nodes_body);
+  for (size_t i = 0; i + 1 < first.size(); ++i) {
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      const Component& comp = c.mesh.components[k];
+      const PanelShape worst = MostElongatedPanel(panels, comp.first_panel, comp.panel_count);
+      if (worst.panel < 0 || worst.aspect_ratio <= kMaxPanelAspectRatio) continue;
+      const CaseNode item = geometry[static_cast<int>(i)];
+      const char* kind = std::holds_alternative<CaseWing>(c.components[i])    ? "wing"
+                         : std::holds_alternative<CaseRotor>(c.components[i]) ? "rotor"
+                                                                              : "body";
+      const std::string change = std::holds_alternative<CaseBody>(c.components[i])
+                                     ? "its size or its panel counts"
+                                     : "its chord, span or radius, or its panel counts";
+      item[kind].Fail("panels of aspect ratio at most " + Short(kMaxPanelAspectRatio) +
+                          " (diameter^2 / area; change " + change + ")",
+                      Short(worst.aspect_ratio) + " at panel " +
+                          std::to_string(worst.panel - comp.first_panel) + " of '" + comp.name +
+                          "' (" + Short(worst.length) + " m by " + Short(worst.width) + " m)");
+    }
+  }
+}
+
+// Panels a component's counts ask for (the builders' counts), before any is built.
+double PanelsAsked(const CaseComponent& comp) {
+  if (const CaseWing* w = std::get_if<CaseWing>(&comp)) {
+    const double segments = w->use_sections ? std::max<double>(w->sections.size() - 1.0, 1.0) : 1.0;
+    return (w->thin ? 1.0 : 2.0) * w->chordwise_panels * w->spanwise_panels * segments *
+           (w->mirror ? 2.0 : 1.0);
+  }
+  if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) {
+    return (r->thin ? 1.0 : 2.0) * r->chordwise_panels * r->spanwise_panels * r->blades;
+  }
+  const CaseBody& b = std::get<CaseBody>(comp);
+  return static_cast<double>(b.axial_panels) * b.circumferential_panels;
+}
+
+// The body matrix and its LU factors alone must fit in this machine's memory
+// (resource_estimate.h); RunCase checks the whole estimate once the mesh is built.
+void CheckMeshFitsInMemory(const Case& c, const CaseNode& geometry) {
+  double panels = 0.0, largest = 0.0;
+  size_t which = 0;
+  for (size_t i = 0; i < c.components.size(); ++i) {
+    const double n = PanelsAsked(c.components[i]);
+    panels += n;
+    if (n > largest) largest = n, which = i;
+  }
+  const double memory = PhysicalMemoryBytes();
+  if (!(memory > 0.0) || BodySystemBytes(panels) <= memory) return;
+  const CaseComponent& comp = c.components[which];
+  const char* kind = std::holds_alternative<CaseWing>(comp)    ? "wing"
+                     : std::holds_alternative<CaseRotor>(comp) ? "rotor"
+                                                               : "body";
+  const char* counts = std::holds_alternative<CaseBody>(comp)
+                           ? "axial_panels or circumferential_panels"
+                           : "chordwise_panels or spanwise_panels";
+  geometry[static_cast<int>(which)][kind].Fail(
+      "a mesh whose body matrix and LU factors (16 N^2 bytes for N panels) fit in this "
+      "machine's " + ByteText(memory) + " of memory; reduce " + counts,
+      Count(panels) + " panels, " + Count(largest) + " of them here: " +
+          ByteText(BodySystemBytes(panels)));
+}
+
+// Reference lengths the file gives, against the body's size.
+void CheckReferenceLengths(const Case& c, const CaseNode& reference) {
+  const double extent = MeshExtent(c.mesh);
+  if (!(extent > 0.0)) return;
+  const std::pair<const char*, double> lengths[] = {{"chord", c.reference.chord},
+                                                    {"span", c.reference.span}};
+  for (const auto& [key, value] : lengths) {
+    if (value == 0.0 || (value <= kMaxReferenceRatio * extent && extent <= kMaxReferenceRatio * value))
+      continue;
+    reference[key].Fail("a length within a factor " + Short(kMaxReferenceRatio) +
+                            " of the geometry's size (" + Short(extent) +
+                            " m corner to corner), or 0 to derive it",
+                        Short(value));
+  }
+}
+
 // --- simulation, reference, outputs ---------------------------------------------------------
 
 void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
@@ -536,9 +645,13 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   ResolveFrequency(&c->motion.heave, c->motion.speed, chord, root["motion"]["heave"]);
   ResolveFrequency(&c->motion.pitch, c->motion.speed, chord, root["motion"]["pitch"]);
 
+  CheckMeshFitsInMemory(*c, geometry);
+
   // Mesh.
+  std::vector<int> first_mesh_component;  // per case component (a rotor makes one per blade)
   for (size_t i = 0; i < c->components.size(); ++i) {
     const CaseNode item = geometry[static_cast<int>(i)];
+    first_mesh_component.push_back(static_cast<int>(c->mesh.components.size()));
     if (const CaseWing* w = std::get_if<CaseWing>(&c->components[i])) {
       c->mesh.Append(WingMesh(L, *w, item["wing"]));
     } else if (const CaseRotor* r = std::get_if<CaseRotor>(&c->components[i])) {
@@ -547,11 +660,14 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       c->mesh.Append(BodyMesh(std::get<CaseBody>(c->components[i]), item["body"]));
     }
   }
+  first_mesh_component.push_back(static_cast<int>(c->mesh.components.size()));
   try {
     CheckMesh(c->mesh);
   } catch (const MeshError& e) {
     geometry.Fail("a consistently oriented panel mesh, closed but for thin sheets", e.what());
   }
+  CheckPanelShapes(*c, geometry, first_mesh_component);
+  CheckReferenceLengths(*c, root["reference"]);
 
   // Motion.
   const CaseMotion& m = c->motion;
@@ -572,10 +688,19 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       at.Fail("a motion table (time_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg)", e.what());
     }
   }
+  double speed = 0.0;
   try {
     Motion check(mo);
+    speed = check.CharacteristicSpeed();
   } catch (const std::exception& e) {
     root["motion"].Fail("a motion the solver accepts", e.what());
+  }
+  if (!c->mesh.shedding_lines.empty()) {
+    for (const CaseComponent& comp : c->components) {
+      if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) speed = std::max(speed, r->omega * r->radius);
+    }
+    CheckShedRow(c->simulation.time_step, std::max(speed, c->reference.speed), c->FrequencyChord(),
+                 root["simulation"]["time_step"]);
   }
 
   // Simulation.
@@ -646,6 +771,8 @@ void Load2D(const Loader& L, const CaseNode& root, Case* c) {
   } catch (const std::exception& e) {
     g.Fail("an airfoil the 2-D solver can panel", e.what());
   }
+
+  CheckShedRow(c->simulation.time_step, c->motion.speed, geo.chord, root["simulation"]["time_step"]);
 
   const CaseMotion& m = c->motion;
   two_d::Motion2DOptions& mo = c->motion_2d;

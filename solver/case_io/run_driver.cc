@@ -817,6 +817,7 @@ std::string RunSummary::BriefReport() const {
 
 RunSummary RunCase(const Case& c, const RunOptions& options) {
   if (options.out_dir.empty()) throw std::invalid_argument("RunCase: out_dir is empty");
+  CheckResources(c, EstimateResources(c), options.limits);
   return c.mode == CaseMode::k3D ? Run3D(c, options) : Run2D(c, options);
 }
 

@@ -3,6 +3,7 @@
 // and the outcome comes back as a RunSummary.
 //
 // Order, so that a case that cannot run leaves the output folder untouched:
+//   0. Estimate memory and time (EstimateResources) and refuse what exceeds RunOptions::limits.
 //   1. Build the solver (Simulation or two_d::Simulation2D); it resolves every derived default.
 //      A case the solver rejects throws CaseError, and nothing has been written.
 //   2. Create the folder (and its parents) if missing; write case.yaml, the fully resolved case
@@ -48,6 +49,7 @@
 #include <vector>
 
 #include "solver/case_io/case_file.h"
+#include "solver/case_io/resource_estimate.h"
 #include "solver/checkpoint/run_checkpoint.h"
 #include "solver/simulation/snapshot.h"
 
@@ -72,6 +74,10 @@ struct RunOptions {
   // and summary.json's "running" are kept, history.csv (and sections_history.csv) are cut back
   // to the checkpoint's step and grow from there. Not owned.
   const RunCheckpoint* resume = nullptr;
+  // Checked before the solver is built (EstimateResources, resource_estimate.h): a case whose
+  // estimate exceeds the memory limit, or the run-time bound unless it is 0 (`--force`), throws
+  // CaseError and nothing is written.
+  ResourceLimits limits;
 };
 
 enum class RunTermination { kCompleted, kNonPhysical };

@@ -36,6 +36,8 @@ CLI::App* AddRunCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--threads", options->threads, "Number of OpenMP threads")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", options->quiet, "No progress line on stderr");
+  cmd->add_flag("--force", options->force,
+                "Run a case estimated to take longer than a day (the memory check stays)");
 #ifdef UPANEL_HAVE_RENDER
   AddRenderRunFlags(cmd, &options->render);
 #endif
@@ -102,6 +104,7 @@ int RunCommand(const RunCommandOptions& options) {
     RunOptions run;
     run.out_dir = out_dir;
     if (resume) run.resume = &resume->checkpoint;
+    if (options.force) run.limits.max_run_time_s = 0.0;
     run.on_progress = [&progress](const RunProgress& p) { progress.Update(p); };
 #ifdef UPANEL_HAVE_RENDER
     RenderRunOptions render = options.render;

@@ -1,5 +1,5 @@
 // `upanel run CASE --out DIR [--set key.path=value]... [--checkpoint-every N] [--threads N]
-// [--quiet]`: loads the case (solver/case_io), runs it with a progress line on stderr and reports
+// [--quiet] [--force]`: loads the case (solver/case_io), runs it with a progress line on stderr and reports
 // on stdout. `upanel run --resume DIR [--threads N] [--quiet]` continues the run in DIR from its
 // checkpoint (PrepareResume, solver/checkpoint/resume_point.h), with the checkpoint's thread
 // count unless --threads says otherwise.
@@ -31,6 +31,7 @@ struct RunCommandOptions {
   std::string resume_dir;     // --resume DIR; then case_path and out_dir are empty
   int threads = 0;  // 0: OpenMP's default
   bool quiet = false;
+  bool force = false;         // --force: no run-time bound (RunOptions::limits); memory is checked
 #ifdef UPANEL_HAVE_RENDER
   RenderRunOptions render;  // --vtk, --images and their settings
 #endif
