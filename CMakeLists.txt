@@ -14,6 +14,9 @@ option(UPANEL_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 # UndefinedBehaviorSanitizer, which only clang provides. Such a tree builds the solver, the fit
 # library and the harnesses, not the command, the renderer or the GoogleTest suites.
 option(UPANEL_FUZZ "Build the libFuzzer harnesses (needs CMAKE_CXX_COMPILER=clang++)" OFF)
+# Everything (libraries, command, tests) with AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a build tree of its own (tools/sanitize.sh makes build-asan/). GCC or clang.
+option(UPANEL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -26,6 +29,13 @@ target_compile_features(upanel_build_options INTERFACE cxx_std_20)
 target_compile_options(upanel_build_options INTERFACE -Wall -Wextra)
 if(UPANEL_NATIVE)
   target_compile_options(upanel_build_options INTERFACE -march=native)
+endif()
+
+if(UPANEL_SANITIZE AND NOT UPANEL_FUZZ)
+  # Directory-wide, so every target is checked; a report aborts the test that made it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(UPANEL_FUZZ)
