@@ -35,6 +35,10 @@
 //             the mean of a file's two surfaces, or the flat plate `flat`, which only a thin wing
 //             accepts); a thin wing may come to a point at a tip: taper 0, or a chord of 0 for
 //             the first or last section (the last when mirror).
+//             planform: tapered (default) | delta: a thin delta from root_chord and one of
+//             aspect_ratio or le_sweep_deg (tan = 4 / AR; apex at position), written resolved as
+//             span, taper 0 and sweep_deg. shedding ([trailing_edge]): add leading_edge for a
+//             leading-edge sheet (separation at a sharp LE: a thin wing's, or a bevelled plate's).
 //     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
 //             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
 //     - rotor: name (rotor), blades, radius (required), root_cutout (0.2, r/R in [0, 1)), chord

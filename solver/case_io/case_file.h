@@ -66,6 +66,8 @@ struct CaseWing {
   int spanwise_panels = 10;          // per half (mirror) or per segment
   Spacing chordwise_spacing = Spacing::kCosine;
   Spacing spanwise_spacing = Spacing::kUniform;
+  // shedding: [trailing_edge, leading_edge]: a leading-edge sheet too (WingOptions::shed_leading_edge).
+  bool shed_leading_edge = false;
 
   // Chord the reduced frequencies refer to when reference.chord is not given.
   double RootChord() const { return use_sections ? sections.front().chord : root_chord; }

@@ -86,6 +86,7 @@ void WriteOscillation(CaseEmitter& e, const char* key, const CaseOscillation& o,
 void WriteWing(CaseEmitter& e, const CaseWing& w) {
   e.BeginMap("wing");
   e.Text("name", w.name);
+  // planform: delta is written resolved, as the tapered keys it sets (taper 0).
   if (w.use_sections) {
     e.Key("sections").out() << YAML::BeginSeq;
     for (const CaseWingSection& s : w.sections) {
@@ -114,6 +115,9 @@ void WriteWing(CaseEmitter& e, const CaseWing& w) {
   e.Integer("spanwise_panels", w.spanwise_panels);
   e.Text("chordwise_spacing", SpacingName(w.chordwise_spacing));
   e.Text("spanwise_spacing", SpacingName(w.spanwise_spacing));
+  e.Key("shedding").out() << YAML::Flow << YAML::BeginSeq << "trailing_edge";
+  if (w.shed_leading_edge) e.out() << "leading_edge";
+  e.out() << YAML::EndSeq;
   e.EndMap();
 }
 

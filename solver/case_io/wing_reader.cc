@@ -1,20 +1,82 @@
 #include "solver/case_io/wing_reader.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "solver/geometry/wing_builder.h"
 
 namespace upanel::case_reading {
 
+namespace {
+
+// planform: tapered (the default: span, root_chord, taper, sweep_deg) | delta.
+bool ReadPlanformIsDelta(const CaseNode& n) {
+  const std::string kind = n.String("tapered or delta");
+  if (kind != "tapered" && kind != "delta") n.Fail("tapered or delta");
+  return kind == "delta";
+}
+
+// A delta: root_chord and exactly one of aspect_ratio (b^2 / S = 2 b / c_r) or le_sweep_deg
+// (tan = 4 / AR), resolved into the tapered keys (taper 0, a pointed tip), so that the resolved
+// case writes them. A pointed tip needs a thin sheet.
+void ReadDeltaPlanform(const CaseNode& n, CaseWing* w) {
+  for (const char* key : {"span", "taper", "sweep_deg", "sections"}) {
+    if (n.Has(key)) n[key].Fail("no " + std::string(key) + " with planform: delta (aspect_ratio or "
+                                "le_sweep_deg and root_chord give it)", "one");
+  }
+  if (!w->thin) n["planform"].Fail("thin: true with planform: delta (its tips are pointed)", "delta");
+  if (n.Has("aspect_ratio") == n.Has("le_sweep_deg")) {
+    n["aspect_ratio"].Fail("exactly one of aspect_ratio or le_sweep_deg for planform: delta",
+                           n.Has("aspect_ratio") ? "both" : "neither");
+  }
+  w->root_chord = n["root_chord"].Number(kPositive, Positive);
+  double aspect_ratio = 0.0;
+  if (n.Has("aspect_ratio")) {
+    aspect_ratio = n["aspect_ratio"].Number("a number in (0, 100]",
+                                            [](double v) { return v > 0.0 && v <= 100.0; });
+  } else {
+    const double sweep_deg = n["le_sweep_deg"].Number(
+        "a number of degrees in (0, 89)", [](double v) { return v > 0.0 && v < 89.0; });
+    aspect_ratio = 4.0 / std::tan(sweep_deg * kDeg);
+  }
+  // Mirrored: b tip to tip; a half wing (mirror false) is the starboard half, root to tip.
+  w->span = (w->mirror ? 0.5 : 0.25) * aspect_ratio * w->root_chord;
+  w->taper = 0.0;
+  w->sweep_deg = std::atan(4.0 / aspect_ratio) / kDeg;
+  w->dihedral_deg = n.NumberOr("dihedral_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+  w->twist_deg = n.NumberOr("twist_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
+}
+
+// shedding: a list of trailing_edge (required) and leading_edge; true when leading_edge is in it.
+bool ReadShedding(const CaseNode& n) {
+  const std::string expected = "a list of edges from trailing_edge, leading_edge (trailing_edge first)";
+  if (!n.IsList() || n.size() < 1) n.Fail(expected);
+  bool te = false, le = false;
+  for (int i = 0; i < n.size(); ++i) {
+    const std::string edge = n[i].String("trailing_edge or leading_edge");
+    bool* seen = edge == "trailing_edge" ? &te : edge == "leading_edge" ? &le : nullptr;
+    if (seen == nullptr) n[i].Fail("trailing_edge or leading_edge");
+    if (*seen) n[i].Fail("each edge once", "a repeat");
+    *seen = true;
+  }
+  if (!te) n.Fail("trailing_edge in the list (a lifting wing always sheds from its trailing edge)");
+  return le;
+}
+
+}  // namespace
+
 CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   n.RequireMap("a map of wing settings");
   n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
                "twist_deg", "incidence_deg", "position", "mirror", "thin", "chordwise_panels",
-               "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections"});
+               "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections", "planform",
+               "aspect_ratio", "le_sweep_deg", "shedding"});
   CaseWing w;
   if (n.Has("name")) w.name = ReadName(n["name"]);
   // Read first: whether a flat section and a pointed tip are allowed depends on it.
   w.thin = n.BoolOr("thin", false);
+  w.mirror = n.BoolOr("mirror", true);  // a delta's span depends on it
   auto read_airfoil = [&](const CaseNode& at) { return L.ReadLiftingAirfoil(at, w.thin, "wing"); };
   const bool has_airfoil = n.Has("airfoil");
   if (has_airfoil) w.airfoil = read_airfoil(n["airfoil"]);
@@ -23,7 +85,16 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
       w.thin ? "a number >= 0 (0: a pointed tip)" : "a number > 0 (0, a pointed tip, needs thin: true)";
   const auto chord_ok = w.thin ? NonNegative : Positive;
   w.use_sections = n.Has("sections");
-  if (w.use_sections) {
+  const bool delta = n.Has("planform") && ReadPlanformIsDelta(n["planform"]);
+  if (delta) {
+    ReadDeltaPlanform(n, &w);
+  } else if (n.Has("aspect_ratio") || n.Has("le_sweep_deg")) {
+    n[n.Has("aspect_ratio") ? "aspect_ratio" : "le_sweep_deg"].Fail(
+        "no aspect_ratio or le_sweep_deg unless planform: delta (use span and sweep_deg)", "one");
+  }
+  if (delta) {
+    if (!has_airfoil) n["airfoil"].Fail(kAirfoil3D);
+  } else if (w.use_sections) {
     for (const char* key : {"span", "root_chord", "taper", "sweep_deg", "dihedral_deg", "twist_deg"}) {
       if (n.Has(key)) {
         n[key].Fail("either sections or the planform keys (span, root_chord, taper, sweep_deg, "
@@ -63,7 +134,6 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   }
   w.incidence_deg = n.NumberOr("incidence_deg", 0.0, "a number of degrees in (-90, 90)", Angle);
   w.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
-  w.mirror = n.BoolOr("mirror", true);
   if (w.mirror && w.position.y() != 0.0) {
     n["position"].Fail("y = 0 for a mirrored wing (its root lies on the symmetry plane)");
   }
@@ -76,6 +146,7 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
                                   [](int v) { return v >= 1; });
   w.chordwise_spacing = ReadSpacing(n["chordwise_spacing"], Spacing::kCosine);
   w.spanwise_spacing = ReadSpacing(n["spanwise_spacing"], Spacing::kUniform);
+  if (n.Has("shedding")) w.shed_leading_edge = ReadShedding(n["shedding"]);
   return w;
 }
 
@@ -116,6 +187,7 @@ Mesh WingMesh(const Loader& L, const CaseWing& w, const CaseNode& at) {
   o.spanwise_intervals = {w.spanwise_panels};
   o.chordwise_spacing = w.chordwise_spacing;
   o.spanwise_spacing = w.spanwise_spacing;
+  o.shed_leading_edge = w.shed_leading_edge;
   Mesh mesh;
   try {
     mesh = WingBuilder(o).Build();

@@ -35,6 +35,9 @@ struct SheddingLine {
   std::vector<int> upper_panels;
   std::vector<int> lower_panels;
   std::string name;                // e.g. "wing.te", "delta.le_left"
+  // A separation line (a leading edge): its sheet rolls over the body instead of trailing
+  // downstream from it, so the Trefftz-plane analysis does not apply.
+  bool separation = false;
 };
 
 struct Strip {

@@ -266,6 +266,22 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
     te.lower_panels.push_back(panels.front());
   }
   mesh.shedding_lines.push_back(std::move(te));
+
+  // Leading edge: contour point n of every station, in decreasing y, the direction the upper LE
+  // panel (contour interval n - 1, strip slot n) traverses it; the lower LE panel is interval n
+  // (slot n - 1). Only a sharp leading edge (a bevelled plate) makes physical sense here.
+  if (o.shed_leading_edge) {
+    SheddingLine le;
+    le.name = o.name + ".le";
+    le.separation = true;
+    for (int k = n_stations - 1; k >= 0; --k) le.nodes.push_back(id(k, n));
+    for (int k = n_strips - 1; k >= 0; --k) {
+      const std::vector<int>& panels = mesh.components[0].strips[k].panels;
+      le.upper_panels.push_back(panels[n]);
+      le.lower_panels.push_back(panels[n - 1]);
+    }
+    mesh.shedding_lines.push_back(std::move(le));
+  }
   return mesh;
 }
 
@@ -323,6 +339,39 @@ Mesh SheetMesh(const WingOptions& o, const std::vector<Station>& stations) {
     te.lower_panels.push_back(-1);
   }
   mesh.shedding_lines.push_back(std::move(te));
+
+  // Leading edge: the first mean-line point of every station, in decreasing y, the direction the
+  // LE panel (k,0), (k,1), (k+1,1), (k+1,0) traverses its LE edge (k+1,0) -> (k,0); at a pointed
+  // tip that node is the TE line's end too, so the two sheets share the tip corner.
+  if (o.shed_leading_edge) {
+    // Mirrored, the leading edge sheds as two lines, starboard and port, each from its tip to
+    // the first LE node off the symmetry plane: the LE panels at the root keep a free edge.
+    // Shed from the root itself, the two sheets and the wing would join into one surface with
+    // no free edge left when the tips are pointed (a delta), and nothing would hold its doublet
+    // level: on the AR 1 delta at 20 deg it rose by 0.5 V c_root per unit time without bound
+    // (dmu/dt then spoils every Cp; CL 0.55 against 0.73 measured), while with the root edges
+    // free it settles (CL 0.786) -- the flow goes round the apex between the two vortices.
+    const int root = o.mirror ? (n_stations - 1) / 2 : -1;  // the station on y = 0
+    auto add_line = [&](const std::string& name, int first_strip, int last_strip) {
+      if (first_strip < last_strip) return;  // strips first_strip down to last_strip
+      SheddingLine le;
+      le.name = name;
+      le.separation = true;
+      le.nodes.push_back(id(first_strip + 1, 0));
+      for (int k = first_strip; k >= last_strip; --k) {
+        le.nodes.push_back(id(k, 0));
+        le.upper_panels.push_back(mesh.components[0].strips[k].panels.front());
+        le.lower_panels.push_back(-1);
+      }
+      mesh.shedding_lines.push_back(std::move(le));
+    };
+    if (root < 0) {
+      add_line(o.name + ".le", n_strips - 1, 0);
+    } else {
+      add_line(o.name + ".le_right", n_strips - 1, root + 1);
+      add_line(o.name + ".le_left", root - 2, 0);
+    }
+  }
   return mesh;
 }
 

@@ -75,6 +75,15 @@ struct WingOptions {
   // Build the mean surface as an open sheet instead of the closed wing (see above); a section
   // chord may then be 0 at a tip, and zero-thickness sections (Airfoil::FlatPlate) are accepted.
   bool thin = false;
+  // A second shedding line "<name>.le" along the leading edge, for leading-edge separation:
+  // nodes in decreasing y (the direction the upper LE panel traverses the edge). On a thin wing
+  // the sheet's LE panels are upper_panels and lower_panels is -1; on a closed wing the LE
+  // contour point, the panels either side of it upper and lower (physical only where the section
+  // is sharp there, a bevelled plate). The LE and TE sheets share a pointed tip's node. A
+  // mirrored thin wing sheds two LE lines instead, "<name>.le_right" and "<name>.le_left", each
+  // from its tip to the first LE node off the symmetry plane (the root LE panels keep a free
+  // edge; wing_builder.cc says why). Every LE line has SheddingLine::separation set.
+  bool shed_leading_edge = false;
 
   // False with a message naming the field when the options cannot be built.
   bool IsValid(std::string* error) const;

@@ -710,12 +710,48 @@ StepResult Simulation::Step() {
 #pragma omp parallel for schedule(dynamic, 64)
     for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
       if (near_surface_rows[i]) nodes[i] = proximity->PushedOut(nodes[i]);
+    if (!neumann_.empty()) KeepOffSheets(wake_.Nodes(), r.time + dt, &nodes);
   }
   wake_.SetNodes(nodes);
   wake_.Age(dt);
   wake_.Truncate(MaxRowsPerLine());
   r.timings.rollup = Seconds(t3, Clock::now()) + field_seconds;
   return r;
+}
+
+void Simulation::KeepOffSheets(const std::vector<Vec3>& before, double t_next,
+                               std::vector<Vec3>* after) const {
+  // Every node but the shedding edges' own (row 0, on the edge) takes part.
+  std::vector<char> off_edge;
+  for (const WakeSheet& sheet : wake_.sheets())
+    for (size_t row = 0; row < sheet.node_rows.size(); ++row)
+      off_edge.insert(off_edge.end(), sheet.node_rows[row].size(), row >= 1);
+  // A crossing is relative to the sheet, which moves during the step: each frame's sheets are
+  // tested in that frame, from the node's place relative to them now to its place relative to
+  // them at t_next (the motion is prescribed).
+  const std::vector<MotionState> next = FrameStates(motion_.At(t_next));
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    std::vector<bool> skip(mesh_.PanelCount());
+    bool any = false;
+    for (int i = 0; i < mesh_.PanelCount(); ++i) {
+      skip[i] = !(system_.Neumann(i) && panel_frame_[i] == static_cast<int>(f));
+      any = any || !skip[i];
+    }
+    if (!any) continue;
+    // KeptOnSide tests the panels not flagged thick: here the sheets of this frame.
+    const SurfaceProximity sheets(panels_body_, skip, options_.wake.surface_standoff);
+    const MotionState& now = frame_states_[f];
+    const MotionState& then = next[f];
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long i = 0; i < static_cast<long>(after->size()); ++i) {
+      if (!off_edge[i]) continue;
+      const Vec3 from = now.body_to_inertial.transpose() * (before[i] - now.origin_inertial);
+      const Vec3 to = then.body_to_inertial.transpose() * ((*after)[i] - then.origin_inertial);
+      int moved = 0;
+      const Vec3 kept = sheets.KeptOnSide(from, to, &moved);
+      if (moved) (*after)[i] = then.ToInertial(kept);
+    }
+  }
 }
 
 StepResult Simulation::SolveSteady(double t, double wake_length) {
@@ -897,8 +933,11 @@ void Simulation::IntegrateLoads(StepResult* r) {
     r->components.push_back(
         loads_.Integrate(state_, cp_, options_.reference, c.first_panel, c.panel_count, placed));
   }
-  // The Trefftz plane assumes a wake trailing straight downstream: not a rotor's.
-  if (moving_frames_) {
+  // The Trefftz plane assumes a wake trailing straight downstream: not a rotor's, nor a
+  // leading-edge sheet rolling over the wing.
+  const bool separation = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                                      [](const SheddingLine& l) { return l.separation; });
+  if (moving_frames_ || separation) {
     r->trefftz = TrefftzLoads();
     return;
   }

@@ -290,6 +290,10 @@ class Simulation {
   // with r->message when a panel's onset Mach number is 0.9 or more.
   bool CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r);
   std::vector<int> MaxRowsPerLine() const;
+  // The convection's last part on thin sheets: a wake node (rows 1 and older) whose step from
+  // `before` to `after` would pass through a sheet, relative to it (its frame now and at t_next),
+  // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide).
+  void KeepOffSheets(const std::vector<Vec3>& before, double t_next, std::vector<Vec3>* after) const;
 
   Mesh mesh_;
   Motion motion_;

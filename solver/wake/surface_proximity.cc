@@ -39,6 +39,34 @@ Vec3 ClosestOnPanel(const Vec3& p, const Panel& q) {
   return (t1 - p).squaredNorm() <= (t2 - p).squaredNorm() ? t1 : t2;
 }
 
+// Where segment p -> q crosses triangle (a, b, c): the fraction t in [0, 1] along it, or -1 when
+// it does not (Moller-Trumbore; a segment in the triangle's plane does not cross).
+double SegmentCrossesTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                              const Vec3& c) {
+  const Vec3 d = q - p, e1 = b - a, e2 = c - a;
+  const Vec3 h = d.cross(e2);
+  const double det = e1.dot(h);
+  if (std::abs(det) <= 1e-14 * e1.norm() * e2.norm() * d.norm()) return -1.0;
+  const double inv = 1.0 / det;
+  const Vec3 s = p - a;
+  const double u = inv * s.dot(h);
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const Vec3 qv = s.cross(e1);
+  const double v = inv * d.dot(qv);
+  if (v < 0.0 || u + v > 1.0) return -1.0;
+  const double t = inv * e2.dot(qv);
+  // t = 0 is a node that starts on the sheet (a shedding edge's own row): not a crossing.
+  return t > 1e-12 && t <= 1.0 ? t : -1.0;
+}
+
+double SegmentCrossesPanel(const Vec3& p, const Vec3& q, const Panel& w) {
+  const double t = SegmentCrossesTriangle(p, q, w.corners[0], w.corners[1], w.corners[2]);
+  if (t >= 0.0) return t;
+  if ((w.corners[3] - w.corners[2]).squaredNorm() == 0.0 || (w.corners[3] - w.corners[0]).squaredNorm() == 0.0)
+    return -1.0;
+  return SegmentCrossesTriangle(p, q, w.corners[0], w.corners[2], w.corners[3]);
+}
+
 }  // namespace
 
 SurfaceProximity::SurfaceProximity(const std::vector<Panel>& panels, const std::vector<bool>& thick,
@@ -124,6 +152,38 @@ Vec3 SurfaceProximity::PushedOut(const Vec3& x, int* moved) const {
   if (n.panel < 0 || !thick_[n.panel]) return x;
   if (moved) ++*moved;
   return n.closest + n.standoff * n.normal;
+}
+
+}  // namespace upanel
+
+namespace upanel {
+
+Vec3 SurfaceProximity::KeptOnSide(const Vec3& from, const Vec3& to, int* moved) const {
+  if (panels_.empty()) return to;
+  const Vec3 lo = from.cwiseMin(to), hi = from.cwiseMax(to);
+  if ((hi.array() < box_min_.array()).any() || (lo.array() > box_max_.array()).any()) return to;
+  // The first sheet panel the step crosses, if any.
+  double first = 2.0;
+  int crossed = -1;
+  const Vec3 mid = 0.5 * (from + to);
+  const double half = 0.5 * (to - from).norm();
+  for (size_t i = 0; i < panels_.size(); ++i) {
+    if (thick_[i]) continue;
+    const Panel& p = panels_[i];
+    if ((mid - p.centroid).norm() > half + p.diameter) continue;
+    const double t = SegmentCrossesPanel(from, to, p);
+    if (t >= 0.0 && t < first) {
+      first = t;
+      crossed = static_cast<int>(i);
+    }
+  }
+  if (crossed < 0) return to;
+  if (moved) ++*moved;
+  // Stopped where it would cross, a standoff off the sheet on the side it came from.
+  const Panel& p = panels_[crossed];
+  const Vec3 hit = from + first * (to - from);
+  const double side = (from - hit).dot(p.normal) < 0.0 ? -1.0 : 1.0;
+  return hit + side * standoff_[crossed] * p.normal;
 }
 
 }  // namespace upanel

@@ -11,7 +11,7 @@
 // - Evaluation point: a node closer than delta_p to the surface takes the velocity at the point
 //   delta_p off the surface above its nearest point (bounded, and the surface flow's direction).
 // - Push-out: a node inside a thick body, or closer than delta_p to it, moves to that point.
-// Thin sheets have no inside: only the evaluation point applies to them.
+// - Thin sheets have no inside: a node's step through a sheet is stopped on its side instead.
 #pragma once
 
 #include <limits>
@@ -40,6 +40,10 @@ class SurfaceProximity {
   // x moved out of a thick body, or to delta_p from it; unchanged when already clear. Counts
   // the moved nodes in *moved when given.
   Vec3 PushedOut(const Vec3& x, int* moved = nullptr) const;
+  // A sheet has no inside, but a node must not pass through it (a leading-edge vortex rolling
+  // over a thin delta wing): when the step from -> to crosses a sheet panel, the node stops where
+  // it would cross, delta_p off the sheet on the side it came from; `to` otherwise.
+  Vec3 KeptOnSide(const Vec3& from, const Vec3& to, int* moved = nullptr) const;
 
  private:
   const std::vector<Panel>& panels_;

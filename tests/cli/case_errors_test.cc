@@ -105,8 +105,33 @@ std::vector<Malformed> MalformedCases() {
       {"UnknownWingKeySuggestsRootChord", Edit(v, "root_chord: 1", "chord: 1"),
        ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
        "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, thin, "
-       "chordwise_panels, spanwise_panels, chordwise_spacing, spanwise_spacing, sections, got "
-       "unknown key 'chord' (did you mean 'root_chord'?)"},
+       "chordwise_panels, spanwise_panels, chordwise_spacing, spanwise_spacing, sections, "
+       "planform, aspect_ratio, le_sweep_deg, shedding, got unknown key 'chord' (did you mean "
+       "'root_chord'?)"},
+      // Delta planforms and leading-edge shedding.
+      {"AspectRatioNeedsADelta", Edit(v, "root_chord: 1\n", "root_chord: 1\n      aspect_ratio: 1\n"),
+       ":7:21: geometry.0.wing.aspect_ratio: expected no aspect_ratio or le_sweep_deg unless "
+       "planform: delta (use span and sweep_deg), got one"},
+      {"DeltaNeedsAThinWing",
+       Edit(v, "      span: 6\n", "      planform: delta\n      aspect_ratio: 1\n"),
+       ":5:17: geometry.0.wing.planform: expected thin: true with planform: delta (its tips are "
+       "pointed), got delta"},
+      {"DeltaTakesNoSpan", Edit(v, "      span: 6\n", "      span: 6\n      planform: delta\n      thin: true\n"),
+       ":5:13: geometry.0.wing.span: expected no span with planform: delta (aspect_ratio or "
+       "le_sweep_deg and root_chord give it), got one"},
+      {"DeltaNeedsAspectRatioOrSweep",
+       Edit(Edit(v, "naca0012", "flat"), "      span: 6\n", "      planform: delta\n      thin: true\n"),
+       ":3:5: geometry.0.wing.aspect_ratio: expected exactly one of aspect_ratio or le_sweep_deg "
+       "for planform: delta, got neither"},
+      {"PlanformIsTaperedOrDelta", Edit(v, "      span: 6\n", "      span: 6\n      planform: ogee\n"),
+       ":6:17: geometry.0.wing.planform: expected tapered or delta, got 'ogee'"},
+      {"SheddingNeedsTheTrailingEdge",
+       Edit(v, "root_chord: 1\n", "root_chord: 1\n      shedding: [leading_edge]\n"),
+       ":7:7: geometry.0.wing.shedding: expected trailing_edge in the list (a lifting wing always "
+       "sheds from its trailing edge), got a list of 1 item"},
+      {"SheddingKnowsItsEdges",
+       Edit(v, "root_chord: 1\n", "root_chord: 1\n      shedding: [trailing_edge, apex]\n"),
+       ":7:33: geometry.0.wing.shedding.1: expected trailing_edge or leading_edge, got 'apex'"},
       {"MissingNameIsRequired", Edit(v, "name: bad_case\n", ""),
        ":1:1: name: expected a name of letters, digits, '_' and '-', got nothing"},
       {"NameWithSpacesIsRejected", Edit(v, "name: bad_case", "name: bad case!"),

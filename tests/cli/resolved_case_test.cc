@@ -216,5 +216,22 @@ TEST(ResolvedCase, WakeSolverTreeRunsAndMatchesTheDirectSums) {
             InfluenceOptions::Method::kTree);
 }
 
+TEST(ResolvedCase, ADeltaPlanformResolvesToItsSpanAndSweepAndLoadsBackWithItsLeadingEdgeSheets) {
+  const Case first = LoadCase(CaseData("delta_ar1_leading_edge.yaml"));
+  const CaseWing& w = std::get<CaseWing>(first.components[0]);
+  // AR 1, root chord 1: b = AR c / 2, tan(sweep) = 4 / AR.
+  EXPECT_DOUBLE_EQ(w.span, 0.5);
+  EXPECT_DOUBLE_EQ(w.taper, 0.0);
+  EXPECT_NEAR(w.sweep_deg, 75.963756532073521, 1e-12);
+  EXPECT_TRUE(w.shed_leading_edge);
+  ASSERT_EQ(first.mesh.shedding_lines.size(), 3u);
+  const std::string written = Resolved(first);
+  EXPECT_NE(written.find("shedding: [trailing_edge, leading_edge]"), std::string::npos) << written;
+  const Case again = LoadCaseFromString(written, "resolved.yaml");
+  EXPECT_EQ(again.mesh.nodes_body, first.mesh.nodes_body);
+  EXPECT_EQ(again.mesh.shedding_lines.size(), 3u);
+  EXPECT_EQ(Resolved(again), written);
+}
+
 }  // namespace
 }  // namespace upanel

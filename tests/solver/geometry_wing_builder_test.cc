@@ -714,6 +714,58 @@ TEST(ThinWing, AspectRatioOneDeltaComesToAPointAtTheTip) {
   EXPECT_NEAR(strips.back().chord, 0.5 * c / 6.0, 1e-12);
 }
 
+TEST(ThinWing, LeadingEdgeLinesShareTheTipsAndLeaveTheRootEdgesFree) {
+  const double c = 2.0;
+  WingOptions o = ThinDelta(c).ToWingOptions();
+  o.chordwise_intervals = 8;
+  o.spanwise_intervals = {6};
+  o.shed_leading_edge = true;
+  const Mesh m = WingBuilder(o).Build();
+  ASSERT_NO_THROW(CheckMesh(m));
+  ASSERT_EQ(m.shedding_lines.size(), 3u);
+  const SheddingLine& te = m.shedding_lines[0];
+  const SheddingLine& right = m.shedding_lines[1];
+  const SheddingLine& left = m.shedding_lines[2];
+  EXPECT_FALSE(te.separation);
+  EXPECT_TRUE(right.separation && left.separation);
+  EXPECT_EQ(right.name, "delta.le_right");
+  EXPECT_EQ(left.name, "delta.le_left");
+  // Five of the six LE edges a side: the one at the root stays free.
+  ASSERT_EQ(right.upper_panels.size(), 5u);
+  ASSERT_EQ(left.upper_panels.size(), 5u);
+  EXPECT_EQ(right.nodes.front(), te.nodes.back());  // the starboard tip, shared
+  EXPECT_EQ(left.nodes.back(), te.nodes.front());   // the port tip
+  EXPECT_GT(m.nodes_body[right.nodes.back()].y(), 0.0);
+  EXPECT_LT(m.nodes_body[left.nodes.front()].y(), 0.0);
+  const std::vector<Strip>& strips = m.components[0].strips;
+  for (const SheddingLine* line : {&right, &left}) {
+    for (size_t k = 0; k < line->upper_panels.size(); ++k) {
+      EXPECT_EQ(line->lower_panels[k], -1);
+      // The LE panel of its strip, traversing edge k as nodes[k] -> nodes[k+1] (as mesh.h asks).
+      const int q = line->upper_panels[k];
+      bool first_of_strip = false;
+      for (const Strip& s : strips) first_of_strip = first_of_strip || s.panels.front() == q;
+      EXPECT_TRUE(first_of_strip) << line->name << " edge " << k;
+      const auto& n = m.panels[q];
+      bool traverses = false;
+      for (int e = 0; e < 4; ++e)
+        traverses = traverses || (n[e] == line->nodes[k] && n[(e + 1) % 4] == line->nodes[k + 1]);
+      EXPECT_TRUE(traverses) << line->name << " edge " << k;
+      // Mirror images: node k of one side is node (5 - k) of the other, y reversed.
+      const Vec3 a = m.nodes_body[right.nodes[k]], b = m.nodes_body[left.nodes[5 - k]];
+      EXPECT_EQ(a.x(), b.x());
+      EXPECT_EQ(a.y(), -b.y());
+    }
+  }
+  // Unmirrored: one line along the whole LE.
+  WingOptions half = o;
+  half.mirror = false;
+  const Mesh h = WingBuilder(half).Build();
+  ASSERT_EQ(h.shedding_lines.size(), 2u);
+  EXPECT_EQ(h.shedding_lines[1].name, "delta.le");
+  EXPECT_EQ(h.shedding_lines[1].upper_panels.size(), 6u);
+}
+
 TEST(ThinWing, PointedTipOfAnUnmirroredWingMayBeEitherEnd) {
   // Sections described tip (chord 0, y = -2) first, root (y = 0) last: the first station is the
   // point, so its strip's triangles come from TriangleLast's rotation.

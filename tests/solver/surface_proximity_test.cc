@@ -47,5 +47,27 @@ TEST(SurfaceProximity, ASheetKeepsANodeOnItsOwnSide) {
   EXPECT_EQ(near.EvaluationPoint(Vec3(0.5, 0.5, 0.5)), Vec3(0.5, 0.5, 0.5));
 }
 
+TEST(SurfaceProximity, AStepThroughASheetStopsOnTheSideItCameFrom) {
+  const Panel plate = Panel::FromCorners({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)});
+  const std::vector<Panel> panels = {plate};
+  const SurfaceProximity sheet(panels, {false}, 0.2);
+  const double standoff = 0.2;
+  int moved = 0;
+  // Down through the plate at (0.3, 0.6): stopped a standoff above the crossing.
+  const Vec3 kept = sheet.KeptOnSide(Vec3(0.2, 0.6, 0.1), Vec3(0.4, 0.6, -0.1), &moved);
+  EXPECT_EQ(moved, 1);
+  EXPECT_NEAR((kept - Vec3(0.3, 0.6, standoff)).norm(), 0.0, 1e-12);
+  // Up through it from below: stopped below.
+  EXPECT_NEAR(sheet.KeptOnSide(Vec3(0.5, 0.5, -0.05), Vec3(0.5, 0.5, 0.3)).z(), -standoff, 1e-12);
+  // Beside the plate, or not reaching it, or starting on it (a shedding edge's row): untouched.
+  EXPECT_EQ(sheet.KeptOnSide(Vec3(1.2, 0.5, 0.1), Vec3(1.3, 0.5, -0.1), &moved), Vec3(1.3, 0.5, -0.1));
+  EXPECT_EQ(sheet.KeptOnSide(Vec3(0.5, 0.5, 0.3), Vec3(0.5, 0.5, 0.01)), Vec3(0.5, 0.5, 0.01));
+  EXPECT_EQ(sheet.KeptOnSide(Vec3(1.0, 0.5, 0.0), Vec3(1.2, 0.5, -0.1)), Vec3(1.2, 0.5, -0.1));
+  EXPECT_EQ(moved, 1);
+  // A thick body's panels are PushedOut's business, not this.
+  const SurfaceProximity body(panels, {true}, 0.2);
+  EXPECT_EQ(body.KeptOnSide(Vec3(0.2, 0.6, 0.1), Vec3(0.4, 0.6, -0.1)), Vec3(0.4, 0.6, -0.1));
+}
+
 }  // namespace
 }  // namespace upanel
