@@ -102,6 +102,69 @@ if(TARGET upanel)
     FIT pitch-damping --cycles-skip 1 COARSE_FIT
     REFERENCES reference_experiment_CL.csv reference_experiment_Cm.csv)
 
+  # Figs. 14-15: slender delta wings with leading-edge separation.
+  set(delta_views)
+  if(TARGET upanel::render)
+    set(delta_views --vtk --every 20 --images --view front)  # a front-view frame each root chord
+  endif()
+  upanel_gallery_case(14_delta_le_separation
+    COARSE simulation.steps=20 simulation.time_step=0.1 geometry.0.wing.spanwise_panels=6
+    simulation.wake.core_radius=0.04
+    RUN ${delta_views})
+  # Fig. 15, a series until `upanel sweep` can run it (issue 13): the case at alpha 5-40 deg with
+  # and without the leading-edge sheets, each series fitted (polhamus, linear) by `upanel fit`.
+  set(dir 15_delta_lift_curve)
+  set(case ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml)
+  set(out ${UPANEL_GALLERY_OUT}/${dir})
+  set(series_commands)
+  set(separated_runs)
+  set(attached_runs)
+  foreach(alpha 5 10 15 20 25 30 35 40)
+    list(APPEND series_commands
+      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/separated_${alpha} --quiet
+        --set motion.alpha_deg=${alpha}
+      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/attached_${alpha} --quiet
+        --set motion.alpha_deg=${alpha} --set geometry.0.wing.shedding=[trailing_edge])
+    list(APPEND separated_runs ${out}/separated_${alpha})
+    list(APPEND attached_runs ${out}/attached_${alpha})
+  endforeach()
+  set(figure_commands)
+  if(TARGET upanel::render)
+    # The fits' figures go with the 20-deg runs, which `upanel index` gathers.
+    set(figure_commands
+      COMMAND $<TARGET_FILE:upanel> render ${out}/separated_20
+      COMMAND $<TARGET_FILE:upanel> render ${out}/attached_20)
+  endif()
+  add_custom_target(gallery_${dir}
+    ${series_commands}
+    COMMAND $<TARGET_FILE:upanel> fit lift-curve --model polhamus --alpha-max 30 ${separated_runs}
+      --out ${out}/separated_20
+    COMMAND $<TARGET_FILE:upanel> fit lift-curve --model linear --alpha-max 15 ${attached_runs}
+      --out ${out}/attached_20
+    ${figure_commands}
+    DEPENDS upanel
+    COMMENT "gallery: ${dir}"
+    VERBATIM)
+  list(APPEND UPANEL_GALLERY_DIRS ${dir})
+  set(UPANEL_GALLERY_INDEX_${dir} ${dir}/separated_20 ${dir}/attached_20)  # its figure folders
+  if(UPANEL_BUILD_TESTS)
+    set(coarse_out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir})
+    set(coarse --quiet --set simulation.steps=20 --set simulation.time_step=0.1
+      --set geometry.0.wing.spanwise_panels=6 --set simulation.wake.core_radius=0.04)
+    foreach(alpha 10 20 30)
+      add_test(NAME gallery.${dir}.coarse_${alpha}
+        COMMAND $<TARGET_FILE:upanel> run ${case} --out ${coarse_out}/separated_${alpha} ${coarse}
+          --set motion.alpha_deg=${alpha})
+      set_tests_properties(gallery.${dir}.coarse_${alpha} PROPERTIES LABELS gallery TIMEOUT 300
+        FIXTURES_SETUP gallery_${dir})
+    endforeach()
+    add_test(NAME gallery.${dir}.coarse_fit
+      COMMAND $<TARGET_FILE:upanel> fit lift-curve --model polhamus ${coarse_out}/separated_10
+        ${coarse_out}/separated_20 ${coarse_out}/separated_30 --out ${coarse_out})
+    set_tests_properties(gallery.${dir}.coarse_fit PROPERTIES LABELS gallery TIMEOUT 120
+      FIXTURES_REQUIRED gallery_${dir})
+  endif()
+
   # Not a case but a study: the chordwise convergence of thick and thin wings (issue 7), a
   # program of its own until `upanel sweep` can run it (issue 13).
   if(TARGET upanel::render)
@@ -126,7 +189,13 @@ if(TARGET upanel)
   set(index_dirs)
   set(case_targets)
   foreach(d IN LISTS UPANEL_GALLERY_DIRS)
-    list(APPEND index_dirs ${UPANEL_GALLERY_OUT}/${d})
+    if(DEFINED UPANEL_GALLERY_INDEX_${d})
+      foreach(f IN LISTS UPANEL_GALLERY_INDEX_${d})
+        list(APPEND index_dirs ${UPANEL_GALLERY_OUT}/${f})
+      endforeach()
+    else()
+      list(APPEND index_dirs ${UPANEL_GALLERY_OUT}/${d})
+    endif()
     list(APPEND case_targets gallery_${d})
   endforeach()
   if(TARGET upanel::render)

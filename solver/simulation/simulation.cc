@@ -8,6 +8,7 @@
 #include "solver/geometry/mesh_check.h"
 #include "solver/kernels/panel_kernels.h"
 #include "solver/wake/surface_proximity.h"
+#include "solver/simulation/mirror_symmetry.h"
 
 namespace upanel {
 
@@ -127,6 +128,8 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   }
   ResolveDefaults();
   FindRotatingGroups();
+  if (!moving_frames_ && options_.wake.rollup && MirrorSymmetry::MotionIsSymmetric(motion_.options()))
+    symmetry_ = MirrorSymmetry::Find(mesh_);
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
   // Over the first step the flow has no perturbation yet (mu = 0 at rest), so the starting nodes
@@ -551,6 +554,16 @@ StepResult Simulation::Step() {
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) {
     wake_.Shed(l, EdgeNodes(l));
   }
+  // A leading-edge sheet's newest row ends where the body has left its old edge: on an
+  // impulsive start, on the wing. Its far end too is held off the sheet (KeepOffSheets).
+  if (options_.wake.rollup && options_.wake.surface_standoff > 0.0 && !neumann_.empty() &&
+      std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                  [](const SheddingLine& l) { return l.separation; })) {
+    std::vector<Vec3> shed = wake_.Nodes();
+    KeepOffSheets(shed, r.time, &shed);
+    if (symmetry_) Symmetrize(state_, &shed);
+    wake_.SetNodes(shed);
+  }
 
   // 3. Right-hand side.
   auto t0 = Clock::now();
@@ -603,7 +616,9 @@ StepResult Simulation::Step() {
   Eigen::VectorXd mu = system_.Solve(b, u, kutta_);
   r.linear_residual = system_.last_relative_residual();
   {
-    const std::vector<std::vector<double>> shed = KuttaDoublets(mu);
+    if (symmetry_) symmetry_->ApplyToPanels(&mu);
+    std::vector<std::vector<double>> shed = KuttaDoublets(mu);
+    if (symmetry_) symmetry_->ApplyToEdges(&shed);
     for (int l = 0; l < static_cast<int>(shed.size()); ++l) {
       for (double w : shed[l]) r.max_bound_circulation = std::max(r.max_bound_circulation, std::abs(w));
       wake_.SetNewestStrengths(l, shed[l]);
@@ -712,6 +727,8 @@ StepResult Simulation::Step() {
       if (near_surface_rows[i]) nodes[i] = proximity->PushedOut(nodes[i]);
     if (!neumann_.empty()) KeepOffSheets(wake_.Nodes(), r.time + dt, &nodes);
   }
+  // Mirrored in the body axes where the next step finds the body.
+  if (symmetry_) Symmetrize(motion_.At(r.time + dt), &nodes);
   wake_.SetNodes(nodes);
   wake_.Age(dt);
   wake_.Truncate(MaxRowsPerLine());
@@ -719,27 +736,38 @@ StepResult Simulation::Step() {
   return r;
 }
 
+void Simulation::Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const {
+  // No roll or yaw: the body's plane y = 0 stays one plane, and its mirror images stay mirror
+  // images in the inertial frame.
+  for (Vec3& x : *nodes) x = body.body_to_inertial.transpose() * (x - body.origin_inertial);
+  symmetry_->Apply(wake_, nodes);
+  for (Vec3& x : *nodes) x = body.ToInertial(x);
+}
+
 void Simulation::KeepOffSheets(const std::vector<Vec3>& before, double t_next,
                                std::vector<Vec3>* after) const {
-  // Every node but the shedding edges' own (row 0, on the edge) takes part.
-  std::vector<char> off_edge;
-  for (const WakeSheet& sheet : wake_.sheets())
-    for (size_t row = 0; row < sheet.node_rows.size(); ++row)
+  // Every node but the shedding edges' own (row 0, on the edge) takes part; those of a
+  // separation line's sheet are also kept a standoff off the sheet (see below).
+  std::vector<char> off_edge, separated;
+  for (size_t l = 0; l < wake_.sheets().size(); ++l) {
+    const WakeSheet& sheet = wake_.sheets()[l];
+    for (size_t row = 0; row < sheet.node_rows.size(); ++row) {
       off_edge.insert(off_edge.end(), sheet.node_rows[row].size(), row >= 1);
+      separated.insert(separated.end(), sheet.node_rows[row].size(),
+                       row >= 1 && mesh_.shedding_lines[l].separation);
+    }
+  }
   // A crossing is relative to the sheet, which moves during the step: each frame's sheets are
   // tested in that frame, from the node's place relative to them now to its place relative to
   // them at t_next (the motion is prescribed).
   const std::vector<MotionState> next = FrameStates(motion_.At(t_next));
   for (size_t f = 0; f < frames_.size(); ++f) {
-    std::vector<bool> skip(mesh_.PanelCount());
-    bool any = false;
-    for (int i = 0; i < mesh_.PanelCount(); ++i) {
-      skip[i] = !(system_.Neumann(i) && panel_frame_[i] == static_cast<int>(f));
-      any = any || !skip[i];
-    }
-    if (!any) continue;
-    // KeptOnSide tests the panels not flagged thick: here the sheets of this frame.
-    const SurfaceProximity sheets(panels_body_, skip, options_.wake.surface_standoff);
+    std::vector<Panel> panels;
+    for (int i = 0; i < mesh_.PanelCount(); ++i)
+      if (system_.Neumann(i) && panel_frame_[i] == static_cast<int>(f)) panels.push_back(panels_body_[i]);
+    if (panels.empty()) continue;
+    const SurfaceProximity sheets(panels, std::vector<bool>(panels.size(), false),
+                                  options_.wake.surface_standoff);
     const MotionState& now = frame_states_[f];
     const MotionState& then = next[f];
 #pragma omp parallel for schedule(dynamic, 64)
@@ -748,7 +776,12 @@ void Simulation::KeepOffSheets(const std::vector<Vec3>& before, double t_next,
       const Vec3 from = now.body_to_inertial.transpose() * (before[i] - now.origin_inertial);
       const Vec3 to = then.body_to_inertial.transpose() * ((*after)[i] - then.origin_inertial);
       int moved = 0;
-      const Vec3 kept = sheets.KeptOnSide(from, to, &moved);
+      Vec3 kept = sheets.KeptOnSide(from, to, &moved);
+      // A leading-edge sheet leaves the edge over the wing, and at low alpha its first rows would
+      // lie on it: the LE panels' tangency points then see them (uncored, as the Kutta condition
+      // needs) at a few mm, and the solution see-saws until a node is flung off (AR 1 delta at
+      // 5 deg, step 17). Held a standoff off the sheet, the rows stay clear of them.
+      if (separated[i]) kept = sheets.KeptOff(kept, &moved);
       if (moved) (*after)[i] = then.ToInertial(kept);
     }
   }

@@ -45,6 +45,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -62,6 +63,7 @@
 #include "solver/simulation/snapshot.h"
 #include "solver/wake/vortex_cylinder.h"
 #include "solver/wake/wake.h"
+#include "solver/simulation/mirror_symmetry.h"
 
 namespace upanel {
 
@@ -294,6 +296,9 @@ class Simulation {
   // `before` to `after` would pass through a sheet, relative to it (its frame now and at t_next),
   // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide).
   void KeepOffSheets(const std::vector<Vec3>& before, double t_next, std::vector<Vec3>* after) const;
+  // The wake nodes (Wake::Nodes order, inertial) made mirror-symmetric about the plane y = 0 of
+  // the body placed at `body` (symmetry_, which must be set).
+  void Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const;
 
   Mesh mesh_;
   Motion motion_;
@@ -322,6 +327,8 @@ class Simulation {
   bool relative_motion_ = false;  // panels in more than one frame
   std::vector<RotatingGroup> rotating_;
   std::vector<double> far_wake_gamma_;  // per rotating group, as the body sees it (state)
+  // A symmetric body in symmetric motion (MirrorSymmetry): its wake is kept mirror-symmetric.
+  std::optional<MirrorSymmetry> symmetry_;
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.

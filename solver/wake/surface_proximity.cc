@@ -158,6 +158,13 @@ Vec3 SurfaceProximity::PushedOut(const Vec3& x, int* moved) const {
 
 namespace upanel {
 
+Vec3 SurfaceProximity::KeptOff(const Vec3& x, int* moved) const {
+  const Near n = Nearest(x);
+  if (n.panel < 0 || thick_[n.panel]) return x;
+  if (moved) ++*moved;
+  return n.closest + (n.distance < 0.0 ? -1.0 : 1.0) * n.standoff * n.normal;
+}
+
 Vec3 SurfaceProximity::KeptOnSide(const Vec3& from, const Vec3& to, int* moved) const {
   if (panels_.empty()) return to;
   const Vec3 lo = from.cwiseMin(to), hi = from.cwiseMax(to);

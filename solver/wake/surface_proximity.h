@@ -44,6 +44,9 @@ class SurfaceProximity {
   // over a thin delta wing): when the step from -> to crosses a sheet panel, the node stops where
   // it would cross, delta_p off the sheet on the side it came from; `to` otherwise.
   Vec3 KeptOnSide(const Vec3& from, const Vec3& to, int* moved = nullptr) const;
+  // x moved to delta_p off a sheet on its own side when it is closer than that; unchanged
+  // otherwise (and near thick panels, which PushedOut treats).
+  Vec3 KeptOff(const Vec3& x, int* moved = nullptr) const;
 
  private:
   const std::vector<Panel>& panels_;

@@ -67,6 +67,12 @@ TEST(SurfaceProximity, AStepThroughASheetStopsOnTheSideItCameFrom) {
   // A thick body's panels are PushedOut's business, not this.
   const SurfaceProximity body(panels, {true}, 0.2);
   EXPECT_EQ(body.KeptOnSide(Vec3(0.2, 0.6, 0.1), Vec3(0.4, 0.6, -0.1)), Vec3(0.4, 0.6, -0.1));
+  // KeptOff: closer than the standoff to the sheet, a node goes to it on its own side.
+  int off = 0;
+  EXPECT_NEAR((sheet.KeptOff(Vec3(0.3, 0.4, 0.05), &off) - Vec3(0.3, 0.4, standoff)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((sheet.KeptOff(Vec3(0.3, 0.4, -0.05), &off) - Vec3(0.3, 0.4, -standoff)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(sheet.KeptOff(Vec3(0.3, 0.4, 0.25), &off), Vec3(0.3, 0.4, 0.25));
+  EXPECT_EQ(off, 2);
 }
 
 }  // namespace

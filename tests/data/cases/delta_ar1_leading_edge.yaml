@@ -4,7 +4,8 @@
 # impulsively started at alpha 20 deg, sheets shed from the trailing edge and both leading edges
 # and rolled up; 120 steps (6 root chords of travel). Vortex cores 0.02 root chord: the LE
 # sheets roll up tightly over the wing, and the default (a tenth of a shed row, 0.005 m here)
-# lets the inner turns fling nodes off (the run stops at step 11).
+# lets the inner turns fling nodes off (the run stops at step 11). Direct sums: below some
+# thousands of wake panels they are faster than the tree, and, unlike its sums, symmetric.
 name: delta_ar1_leading_edge
 geometry:
   - wing:
@@ -26,3 +27,4 @@ simulation:
   time_step: 0.05
   wake:
     core_radius: 0.02
+    solver: direct
