@@ -178,5 +178,49 @@ TEST(DeltaWing, AttachedFlowStaysOnThePotentialLine) {
   EXPECT_NEAR(kp, 1.34, 0.05 * 1.34);
 }
 
+// Pure roll in attached flow: the roll damping against slender-wing theory, Cl_p = -pi AR / 32
+// per radian of p b / (2V) (Ribner, NACA TN 1423, 1947), and Cl odd in the rate.
+TEST(DeltaWing, RollDampingOfAnAspectRatio071DeltaNearSlenderWingTheory) {
+  const std::string roll = std::string(UPANEL_TEST_DATA_DIR) + "/cases/delta_ar071_roll.yaml";
+  const double span = 0.5 * 0.71 * 1.0;  // b = AR c_root / 2
+  std::vector<double> rates, cl_last;
+  std::vector<std::vector<double>> histories;
+  for (const double rate : {0.05, -0.05, 0.1, -0.1}) {  // p b / (2V), p right wing down
+    // The motion's rate is about the body x axis, which points aft: right wing up positive.
+    const double rate_deg_s = -rate * 2.0 * 1.0 / span / kDeg;
+    const Case c = LoadCase(roll, {"motion.coning.rate_deg_s=" + std::to_string(rate_deg_s)});
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    std::vector<double> cl;
+    for (int n = 0; n < c.simulation_options.steps; ++n) {
+      const StepResult r = sim.Step();
+      ASSERT_TRUE(r.ok) << r.message;
+      cl.push_back(r.total.Cl);
+    }
+    // Settled: the last 20 steps within 0.1 %.
+    const auto [lo, hi] = std::minmax_element(cl.end() - 20, cl.end());
+    EXPECT_LT(*hi - *lo, 1e-3 * std::abs(cl.back())) << "rate " << rate;
+    // The rate actually flown, from the history's own body rate (to_string rounds the degrees).
+    rates.push_back(-sim.motion_state().omega_body.x() * span / 2.0);
+    cl_last.push_back(cl.back());
+    histories.push_back(cl);
+  }
+  // Odd in the rate: the mirror-image runs at every step.
+  for (int pair = 0; pair < 2; ++pair) {
+    const std::vector<double>& a = histories[2 * pair];
+    const std::vector<double>& b = histories[2 * pair + 1];
+    double worst = 0.0;
+    for (size_t n = 0; n < a.size(); ++n) worst = std::max(worst, std::abs(a[n] + b[n]));
+    EXPECT_LT(worst, 1e-8) << "rate pair " << pair;
+  }
+  // The slope through the origin (least squares over the four rates).
+  double sxy = 0.0, sxx = 0.0;
+  for (size_t i = 0; i < rates.size(); ++i) sxy += rates[i] * cl_last[i], sxx += rates[i] * rates[i];
+  const double clp = sxy / sxx;
+  const double slender = -kPi * 0.71 / 32.0;
+  std::printf("AR 0.71 delta, pure roll at alpha 0: Cl_p %.4f against slender theory %.4f (%+.1f %%)\n",
+              clp, slender, 100.0 * (clp / slender - 1.0));
+  EXPECT_NEAR(clp, slender, 0.15 * std::abs(slender));
+}
+
 }  // namespace
 }  // namespace upanel
