@@ -165,6 +165,59 @@ if(TARGET upanel)
       FIXTURES_REQUIRED gallery_${dir})
   endif()
 
+  # Fig. 17, a series too: the AR 0.71 delta coning about the wind at alpha 10, 20, 30 deg and
+  # Omega b / (2V) = -0.15 .. 0.15 (rate_deg_s = -Omega b/(2V) x 2V/b in deg/s: the motion turns
+  # about the wind vector, which points aft), each alpha's rolling moment fitted against the rate.
+  set(dir 17_delta_coning)
+  set(case ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml)
+  set(out ${UPANEL_GALLERY_OUT}/${dir})
+  set(coning_commands)
+  set(coning_index)
+  foreach(alpha 10 20 30)
+    set(runs)
+    set(i 0)
+    foreach(rate 48.419 32.279 16.140 0 -16.140 -32.279 -48.419)
+      list(APPEND coning_commands
+        COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/alpha_${alpha}/rate_${i} --quiet
+          --set motion.alpha_deg=${alpha} --set motion.coning.rate_deg_s=${rate})
+      list(APPEND runs ${out}/alpha_${alpha}/rate_${i})
+      math(EXPR i "${i} + 1")
+    endforeach()
+    list(APPEND coning_commands
+      COMMAND $<TARGET_FILE:upanel> fit rate-slope ${runs} --out ${out}/alpha_${alpha}/rate_3)
+    if(TARGET upanel::render)
+      list(APPEND coning_commands COMMAND $<TARGET_FILE:upanel> render ${out}/alpha_${alpha}/rate_3)
+    endif()
+    list(APPEND coning_index ${dir}/alpha_${alpha}/rate_3)
+  endforeach()
+  add_custom_target(gallery_${dir}
+    ${coning_commands}
+    DEPENDS upanel
+    COMMENT "gallery: ${dir}"
+    VERBATIM)
+  list(APPEND UPANEL_GALLERY_DIRS ${dir})
+  set(UPANEL_GALLERY_INDEX_${dir} ${coning_index})
+  if(UPANEL_BUILD_TESTS)
+    set(coarse_out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir})
+    set(coarse --quiet --set simulation.steps=20 --set simulation.time_step=0.1
+      --set geometry.0.wing.spanwise_panels=6 --set simulation.wake.core_radius=0.04
+      --set motion.alpha_deg=20)
+    set(i 0)
+    foreach(rate 32.279 0 -32.279)
+      add_test(NAME gallery.${dir}.coarse_${i}
+        COMMAND $<TARGET_FILE:upanel> run ${case} --out ${coarse_out}/rate_${i} ${coarse}
+          --set motion.coning.rate_deg_s=${rate})
+      set_tests_properties(gallery.${dir}.coarse_${i} PROPERTIES LABELS gallery TIMEOUT 300
+        FIXTURES_SETUP gallery_${dir})
+      math(EXPR i "${i} + 1")
+    endforeach()
+    add_test(NAME gallery.${dir}.coarse_fit
+      COMMAND $<TARGET_FILE:upanel> fit rate-slope ${coarse_out}/rate_0 ${coarse_out}/rate_1
+        ${coarse_out}/rate_2 --out ${coarse_out})
+    set_tests_properties(gallery.${dir}.coarse_fit PROPERTIES LABELS gallery TIMEOUT 120
+      FIXTURES_REQUIRED gallery_${dir})
+  endif()
+
   # Not a case but a study: the chordwise convergence of thick and thin wings (issue 7), a
   # program of its own until `upanel sweep` can run it (issue 13).
   if(TARGET upanel::render)

@@ -53,7 +53,9 @@
 //   motion: speed (0), alpha_deg, beta_deg (0), pivot, freestream ([0, 0, 0]),
 //           heave: {amplitude [m], reduced_frequency | omega, phase_deg},
 //           pitch: {mean_deg, amplitude_deg, reduced_frequency | omega, phase_deg},
-//           rotation: {rates_deg_s: [p, q, r]} | {rpm, axis (z)}, coning: {rate_deg_s},
+//           rotation: {rates_deg_s: [p, q, r]} | {rpm, axis (z)}, coning: {rate_deg_s, about
+//           (body_x: a roll about the body x axis | wind: about the flight path through the
+//           pivot, alpha and beta kept)},
 //           table: PATH (replaces speed, angles and every law)
 //   reference: area, chord, span, speed (derived), point ([0, 0, 0]); with a rotor, what is not
 //              given comes from the first rotor: area pi R^2, chord the blade's mean chord,
@@ -263,10 +265,15 @@ void ReadMotion3D(const Loader& L, const CaseNode& n, CaseMotion* m) {
   if (n.Has("rotation")) m->rotation = ReadRotation(n["rotation"]);
   if (n.Has("coning")) {
     const CaseNode c = n["coning"];
-    c.RequireMap("a map {rate_deg_s}");
-    c.CheckKeys({"rate_deg_s"});
+    c.RequireMap("a map {rate_deg_s, about}");
+    c.CheckKeys({"rate_deg_s", "about"});
     m->coning = true;
     m->coning_rate_deg_s = c["rate_deg_s"].Number("a number [deg/s]");
+    if (c.Has("about")) {
+      const std::string about = c["about"].String("body_x or wind");
+      if (about != "body_x" && about != "wind") c["about"].Fail("body_x or wind");
+      m->coning_about_wind = about == "wind";
+    }
   }
 }
 
@@ -684,6 +691,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   SetHarmonicLaws(m, &mo);
   mo.rotation_rates = m.rotation.rates_deg_s * kDeg;
   mo.coning_rate = m.coning_rate_deg_s * kDeg;
+  mo.coning_axis = m.coning_about_wind ? MotionOptions::ConingAxis::kWind : MotionOptions::ConingAxis::kBodyX;
   if (!m.table.empty()) {
     const CaseNode at = root["motion"]["table"];
     try {

@@ -146,6 +146,7 @@ struct CaseMotion {
   CaseRotation rotation;             // 3-D
   bool coning = false;
   double coning_rate_deg_s = 0.0;
+  bool coning_about_wind = false;  // coning.about: wind (else body_x)
   std::string table;                 // absolute path of a motion CSV (3-D), or empty
 };
 

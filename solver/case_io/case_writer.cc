@@ -277,6 +277,7 @@ void Write3D(CaseEmitter& e, const Case& c) {
   if (m.coning) {
     e.BeginFlowMap("coning");
     e.Number("rate_deg_s", m.coning_rate_deg_s);
+    e.Text("about", m.coning_about_wind ? "wind" : "body_x");
     e.EndMap();
   }
   e.EndMap();

@@ -1,5 +1,7 @@
 #include "solver/kinematics/motion.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -148,9 +150,24 @@ void Motion::PathAndAttitude(double t, Vec3* path, Vec3* path_rate, Vec3* euler,
     euler->y() += o.pitch_mean + o.pitch_amplitude * std::sin(ph);
     euler_rate->y() += o.pitch_amplitude * o.pitch_omega * std::cos(ph);
   }
-  if (o.coning_rate != 0.0) {
+  if (o.coning_rate != 0.0 && o.coning_axis == MotionOptions::ConingAxis::kBodyX) {
     euler->x() += o.coning_rate * t;
     euler_rate->x() += o.coning_rate;
+  }
+  if (o.coning_rate != 0.0 && o.coning_axis == MotionOptions::ConingAxis::kWind) {
+    // The attitude is the turn about the flight direction d (the body at rest sees the wind
+    // along +d) after the other laws' attitude A: R = Rot(d, rate t) A. Its 3-2-1 angles, and
+    // their rates from the body rate A^T R^T (rate d) (the other laws' rates added in body axes).
+    const Mat3 a = EulerToMatrix(*euler);
+    const Vec3 omega_a = EulerRatesToBodyOmega(*euler, *euler_rate);
+    const Mat3 r = Eigen::AngleAxisd(o.coning_rate * t, dir).toRotationMatrix() * a;
+    const Vec3 omega = omega_a + r.transpose() * (o.coning_rate * dir);
+    const double theta = -std::asin(std::clamp(r(2, 0), -1.0, 1.0));
+    const double phi = std::atan2(r(2, 1), r(2, 2)), psi = std::atan2(r(1, 0), r(0, 0));
+    *euler = Vec3(phi, theta, psi);
+    const double sp = std::sin(phi), cp = std::cos(phi), ct = std::cos(theta), tt = std::tan(theta);
+    const double p = omega.x(), q = omega.y(), rr = omega.z();
+    *euler_rate = Vec3(p + (q * sp + rr * cp) * tt, q * cp - rr * sp, (q * sp + rr * cp) / ct);
   }
 }
 

@@ -76,8 +76,13 @@ struct MotionOptions {
   // rotation: constant Euler-angle rates (phi', theta', psi') [rad/s] and initial angles [rad]
   Vec3 rotation_rates = Vec3::Zero();
   Vec3 initial_euler = Vec3::Zero();
-  // coning: roll rate about the body x axis [rad/s]
+  // coning: a rotation at this rate [rad/s] about the body x axis (kBodyX: a roll, the wind
+  // turning round the body unless alpha and beta are 0), or about the wind (kWind: the body
+  // keeps its alpha and beta and turns about the flight path through the pivot -- steady
+  // coning, the paper's Fig. 17: the rate appears as roll and yaw components in body axes).
   double coning_rate = 0.0;
+  enum class ConingAxis { kBodyX, kWind };
+  ConingAxis coning_axis = ConingAxis::kBodyX;
   // table (empty: none). When present it replaces path and attitude laws above.
   MotionTable table;
 

@@ -125,6 +125,9 @@ std::vector<Malformed> MalformedCases() {
        "for planform: delta, got neither"},
       {"PlanformIsTaperedOrDelta", Edit(v, "      span: 6\n", "      span: 6\n      planform: ogee\n"),
        ":6:17: geometry.0.wing.planform: expected tapered or delta, got 'ogee'"},
+      {"ConingIsAboutBodyXOrTheWind",
+       Edit(v, "  alpha_deg: 5\n", "  alpha_deg: 5\n  coning: {rate_deg_s: 10, about: nose}\n"),
+       ":12:35: motion.coning.about: expected body_x or wind, got 'nose'"},
       {"SheddingNeedsTheTrailingEdge",
        Edit(v, "root_chord: 1\n", "root_chord: 1\n      shedding: [leading_edge]\n"),
        ":7:7: geometry.0.wing.shedding: expected trailing_edge in the list (a lifting wing always "

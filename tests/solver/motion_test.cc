@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <Eigen/Geometry>
+
 #include "solver/kinematics/motion.h"
 
 namespace upanel {
@@ -38,6 +40,32 @@ TEST(Motion, BodyRatesMatchTheDerivativeOfTheRotation) {
   const Mat3 w = m.At(t).body_to_inertial.transpose() * dr;
   const Vec3 omega(w(2, 1), w(0, 2), w(1, 0));
   EXPECT_LT((omega - m.At(t).omega_body).norm(), 1e-8);
+}
+
+TEST(Motion, ConingAboutTheWindKeepsAlphaAndTurnsTheBodyAboutTheFlightPath) {
+  MotionOptions o;
+  o.speed = 2.0;
+  o.alpha = 0.35;
+  o.pivot_body = Vec3(0.6, 0, 0);
+  o.coning_rate = 0.8;
+  o.coning_axis = MotionOptions::ConingAxis::kWind;
+  const Motion m(o);
+  const Vec3 d(std::cos(o.alpha), 0.0, std::sin(o.alpha));  // the wind, body and inertial
+  for (double t : {0.0, 0.9, 3.7, 8.0}) {  // beyond half a turn too
+    const MotionState s = m.At(t);
+    // The attitude is the turn about d; the rate, in body axes, is along d.
+    const Mat3 expected = Eigen::AngleAxisd(o.coning_rate * t, d).toRotationMatrix();
+    EXPECT_LT((s.body_to_inertial - expected).norm(), 1e-12) << t;
+    EXPECT_LT((s.omega_body - o.coning_rate * d).norm(), 1e-12) << t;
+    // The pivot stays on the flight path; the wind it sees keeps alpha and no sideslip.
+    EXPECT_LT((s.ToInertial(o.pivot_body) - (o.pivot_body - o.speed * t * d)).norm(), 1e-12) << t;
+    EXPECT_LT((s.OnsetVelocity(o.pivot_body) - o.speed * d).norm(), 1e-12) << t;
+  }
+  // The Euler rates reported go with the body rate (central differences of the attitude).
+  const double t = 2.3, h = 1e-6;
+  const Mat3 dr = (m.At(t + h).body_to_inertial - m.At(t - h).body_to_inertial) / (2 * h);
+  const Mat3 w = m.At(t).body_to_inertial.transpose() * dr;
+  EXPECT_LT((Vec3(w(2, 1), w(0, 2), w(1, 0)) - m.At(t).omega_body).norm(), 1e-8);
 }
 
 TEST(Motion, PitchAboutAPivotKeepsThePivotOnTheFlightPath) {

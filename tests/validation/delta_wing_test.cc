@@ -222,5 +222,46 @@ TEST(DeltaWing, RollDampingOfAnAspectRatio071DeltaNearSlenderWingTheory) {
   EXPECT_NEAR(clp, slender, 0.15 * std::abs(slender));
 }
 
+// Coning about the wind axis (the paper's Fig. 17): the AR 0.71 delta with its leading-edge
+// sheets at alpha 10, 20, 30 deg, pitched about x/c = 0.6 and turning about the flight path at
+// Omega b / (2V) = +-0.05. The rolling moment about the wind axis against the rate: damping at
+// 10 deg, near the attached-flow value, and turning into a propelling moment as the vortices grow
+// (the slender delta's loss of roll damping behind its wing rock).
+TEST(DeltaWing, ConingSlopeOfAnAspectRatio071DeltaChangesSignWithIncidence) {
+  const std::string roll = std::string(UPANEL_TEST_DATA_DIR) + "/cases/delta_ar071_roll.yaml";
+  const double span = 0.5 * 0.71 * 1.0;
+  std::vector<double> slopes;
+  for (const double alpha_deg : {10.0, 20.0, 30.0}) {
+    double cl[2] = {0.0, 0.0};
+    for (int side = 0; side < 2; ++side) {
+      const double rate = side == 0 ? 0.05 : -0.05;  // Omega b / (2V), about the forward wind axis
+      // coning.rate_deg_s turns about the wind vector d, which points aft: the opposite sense.
+      const double rate_deg_s = -rate * 2.0 / span / kDeg;
+      const Case c = LoadCase(roll, {"motion.alpha_deg=" + std::to_string(alpha_deg),
+                                     "motion.pivot=[0.6, 0, 0]", "motion.coning.about=wind",
+                                     "motion.coning.rate_deg_s=" + std::to_string(rate_deg_s),
+                                     "geometry.0.wing.shedding=[trailing_edge, leading_edge]",
+                                     "simulation.steps=120", "simulation.wake.core_radius=0.02"});
+      Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+      const SimulationSummary summary = sim.Run();
+      ASSERT_EQ(summary.termination, Termination::kCompleted) << summary.message;
+      // The rolling moment about the wind axis (stability axes): Cl cos a + Cn sin a.
+      const double a = alpha_deg * kDeg;
+      cl[side] = summary.last.total.Cl * std::cos(a) + summary.last.total.Cn * std::sin(a);
+    }
+    // Odd in the rate (each side's vortices are the other's mirror image), to 0.1 %.
+    EXPECT_NEAR(cl[0], -cl[1], 1e-3 * std::abs(cl[0])) << "alpha " << alpha_deg;
+    slopes.push_back((cl[0] - cl[1]) / 0.1);
+    std::printf("AR 0.71 delta coning at alpha %.0f deg: dCl/d(Omega b/2V) %.4f\n", alpha_deg,
+                slopes.back());
+  }
+  // Damping at 10 deg within 15 % of the attached roll damping's slender value (-pi AR / 32).
+  EXPECT_NEAR(slopes[0], -kPi * 0.71 / 32.0, 0.15 * kPi * 0.71 / 32.0);
+  // Then less damping with incidence, and a propelling moment at 30 deg.
+  EXPECT_GT(slopes[1], slopes[0]);
+  EXPECT_GT(slopes[2], slopes[1]);
+  EXPECT_GT(slopes[2], 0.0);
+}
+
 }  // namespace
 }  // namespace upanel
