@@ -26,7 +26,11 @@
 //      the pressure jump dCp from the mean velocity of its sides (SurfaceLoads).
 //   6. Observers get a snapshot.
 //   7. Convect: every wake node moves by its local velocity times dt (Eq. 12), induced by the
-//      body and the whole wake (rollup) or by the freestream only (frozen wake); truncation.
+//      body and the whole wake (rollup) or by the freestream only (frozen wake); nodes kept out
+//      of thick bodies and off thin sheets (SurfaceProximity; a leading-edge sheet's a standoff
+//      off the wing, its newest row's far end from step 2 on too); truncation.
+// A mirrored body in symmetric motion (MirrorSymmetry) has its doublets, shed doublets and wake
+// nodes made exactly symmetric after each solve and convection.
 // Components with their own motion (Component::frame, a rotor's hub rotation on the body's G1/G2)
 // are placed, driven and loaded in their own frames: onset velocity, sources, tangency, dmu/dt at
 // the panel fixed in its frame, and surface velocities are per frame; forces and moments are
