@@ -206,7 +206,7 @@ void Simulation::ResolveDefaults() {
     throw std::invalid_argument("simulation: could not derive reference area/span/chord; set them");
   }
   // Time step: a shed row as long as a mean chordwise bound panel at the shedding edges.
-  double row_length = 0.0;
+  double row_length = 0.0, edge_speed = 0.0;
   if (!mesh_.shedding_lines.empty()) {
     double sum = 0.0, weight = 0.0;
     for (const SheddingLine& line : mesh_.shedding_lines) {
@@ -233,13 +233,23 @@ void Simulation::ResolveDefaults() {
         sum += len / speed;
         weight += 1.0;
         row_length += len;
+        edge_speed += speed;
       }
     }
     if (options_.time_step == 0.0) options_.time_step = weight > 0.0 ? sum / weight : 0.0;
-    if (weight > 0.0) row_length /= weight;
+    if (weight > 0.0) row_length /= weight, edge_speed /= weight;
   }
   if (options_.time_step == 0.0) options_.time_step = ref.chord / ref.speed / 10.0;
-  if (options_.wake.core_radius == 0.0) {
+  const bool separation = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                                      [](const SheddingLine& l) { return l.separation; });
+  if (options_.wake.core_radius == 0.0 && separation && edge_speed > 0.0) {
+    // Leading-edge sheets roll up tightly over the wing: with a tenth of a panel the inner turns
+    // fling nodes off (AR 1 delta at 20 deg, 16 spanwise panels: the run stopped at step 11).
+    // With 0.4 of a shed row (the edges' mean onset speed x dt) the AR 1 delta's CL at 20 deg is
+    // 0.714 to 0.757 on 16 and 24 spanwise panels at V dt / c 0.05 and 0.025 (0.705 measured);
+    // the paper's coarse grid, 12 panels at 0.1, gives 0.835.
+    options_.wake.core_radius = 0.4 * edge_speed * options_.time_step;
+  } else if (options_.wake.core_radius == 0.0) {
     options_.wake.core_radius = 0.1 * (row_length > 0.0 ? row_length : ref.chord / 10.0);
   }
 }

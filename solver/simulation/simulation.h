@@ -76,7 +76,9 @@ class SurfaceProximity;
 struct WakeOptions {
   bool rollup = true;            // false: frozen wake (nodes move with the freestream only)
   int max_rows = 0;              // keep at most this many panel rows per sheet (0: no limit)
-  double core_radius = 0.0;      // Vatistas n=2 core [m]; 0 -> 0.1 x (mean shed row length)
+  // Vatistas n=2 core [m]; 0 -> 0.1 x the mean chordwise panel length at the shedding edges, or
+  // with a separation line (a leading-edge sheet) 0.4 x the mean shed row (edge speed x dt).
+  double core_radius = 0.0;
   // The core's growth with a filament's age (VortexCore): rc^2 = core_radius^2 +
   // 4 x 1.25643 x core_growth_viscosity x age, the apparent viscosity nu_t = delta nu [m^2/s].
   // 0: every filament keeps core_radius.

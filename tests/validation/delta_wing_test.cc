@@ -178,6 +178,28 @@ TEST(DeltaWing, AttachedFlowStaysOnThePotentialLine) {
   EXPECT_NEAR(kp, 1.34, 0.05 * 1.34);
 }
 
+// The default core of leading-edge sheets (0.4 of a shed row) on a finer grid and step: 24
+// spanwise panels at V dt / c = 0.025 against the test case's 16 at 0.05.
+TEST(DeltaWing, TheDefaultCoreGivesTheSameLiftOnAFinerGridAndStep) {
+  double cl[2] = {0.0, 0.0};
+  for (int grid = 0; grid < 2; ++grid) {
+    std::vector<std::string> sets = {"simulation.wake.core_radius=0"};
+    if (grid == 1) {
+      sets.insert(sets.end(), {"geometry.0.wing.spanwise_panels=12", "simulation.time_step=0.025",
+                               "simulation.steps=240"});
+    }
+    const Case c = LoadCase(kCase, sets);
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    EXPECT_DOUBLE_EQ(sim.options().wake.core_radius, 0.4 * 1.0 * c.simulation_options.time_step);
+    const SimulationSummary s = sim.Run();
+    ASSERT_EQ(s.termination, Termination::kCompleted) << s.message;
+    cl[grid] = s.last.total.CL;
+  }
+  std::printf("AR 1 delta at 20 deg, default cores: CL %.4f (16 spanwise, V dt/c 0.05), %.4f (24, "
+              "0.025): %+.1f %%\n", cl[0], cl[1], 100.0 * (cl[1] / cl[0] - 1.0));
+  EXPECT_NEAR(cl[1], cl[0], 0.05 * cl[0]);
+}
+
 // Pure roll in attached flow: the roll damping against slender-wing theory, Cl_p = -pi AR / 32
 // per radian of p b / (2V) (Ribner, NACA TN 1423, 1947), and Cl odd in the rate.
 TEST(DeltaWing, RollDampingOfAnAspectRatio071DeltaNearSlenderWingTheory) {
