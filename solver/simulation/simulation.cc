@@ -126,6 +126,8 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     for (size_t i = 0; i < points.size(); ++i) points[i] = lattice_.collocation_body(static_cast<int>(i));
     system_ = BodySystem(panels_body_, options_.far_field_factor, Conditions(mesh_), points, panel_frame_);
   }
+  separates_ = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                           [](const SheddingLine& l) { return l.separation; });
   ResolveDefaults();
   FindRotatingGroups();
   if (!moving_frames_ && options_.wake.rollup && MirrorSymmetry::MotionIsSymmetric(motion_.options()))
@@ -240,9 +242,7 @@ void Simulation::ResolveDefaults() {
     if (weight > 0.0) row_length /= weight, edge_speed /= weight;
   }
   if (options_.time_step == 0.0) options_.time_step = ref.chord / ref.speed / 10.0;
-  const bool separation = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
-                                      [](const SheddingLine& l) { return l.separation; });
-  if (options_.wake.core_radius == 0.0 && separation && edge_speed > 0.0) {
+  if (options_.wake.core_radius == 0.0 && separates_ && edge_speed > 0.0) {
     // Leading-edge sheets roll up tightly over the wing: with a tenth of a panel the inner turns
     // fling nodes off (AR 1 delta at 20 deg, 16 spanwise panels: the run stopped at step 11).
     // With 0.4 of a shed row (the edges' mean onset speed x dt) the AR 1 delta's CL at 20 deg is
@@ -566,11 +566,11 @@ StepResult Simulation::Step() {
   }
   // A leading-edge sheet's newest row ends where the body has left its old edge: on an
   // impulsive start, on the wing. Its far end too is held off the sheet (KeepOffSheets).
+  // The older rows were held off at the end of the last step, for the body where it is now.
   if (options_.wake.rollup && options_.wake.surface_standoff > 0.0 && !neumann_.empty() &&
-      std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
-                  [](const SheddingLine& l) { return l.separation; })) {
+      separates_) {
     std::vector<Vec3> shed = wake_.Nodes();
-    KeepOffSheets(shed, r.time, &shed);
+    KeepOffSheets(shed, r.time, &shed, 1);
     if (symmetry_) Symmetrize(state_, &shed);
     wake_.SetNodes(shed);
   }
@@ -755,16 +755,17 @@ void Simulation::Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) c
 }
 
 void Simulation::KeepOffSheets(const std::vector<Vec3>& before, double t_next,
-                               std::vector<Vec3>* after) const {
-  // Every node but the shedding edges' own (row 0, on the edge) takes part; those of a
-  // separation line's sheet are also kept a standoff off the sheet (see below).
+                               std::vector<Vec3>* after, int last_row) const {
+  // The nodes of rows 1 to last_row take part (row 0 is on the edge); those of a separation
+  // line's sheet are also kept a standoff off the sheet (see below).
   std::vector<char> off_edge, separated;
   for (size_t l = 0; l < wake_.sheets().size(); ++l) {
     const WakeSheet& sheet = wake_.sheets()[l];
     for (size_t row = 0; row < sheet.node_rows.size(); ++row) {
-      off_edge.insert(off_edge.end(), sheet.node_rows[row].size(), row >= 1);
+      const bool in = row >= 1 && static_cast<int>(row) <= last_row;
+      off_edge.insert(off_edge.end(), sheet.node_rows[row].size(), in);
       separated.insert(separated.end(), sheet.node_rows[row].size(),
-                       row >= 1 && mesh_.shedding_lines[l].separation);
+                       in && mesh_.shedding_lines[l].separation);
     }
   }
   // A crossing is relative to the sheet, which moves during the step: each frame's sheets are
@@ -978,9 +979,7 @@ void Simulation::IntegrateLoads(StepResult* r) {
   }
   // The Trefftz plane assumes a wake trailing straight downstream: not a rotor's, nor a
   // leading-edge sheet rolling over the wing.
-  const bool separation = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
-                                      [](const SheddingLine& l) { return l.separation; });
-  if (moving_frames_ || separation) {
+  if (moving_frames_ || separates_) {
     r->trefftz = TrefftzLoads();
     return;
   }

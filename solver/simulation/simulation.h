@@ -48,6 +48,7 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -298,10 +299,12 @@ class Simulation {
   // with r->message when a panel's onset Mach number is 0.9 or more.
   bool CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r);
   std::vector<int> MaxRowsPerLine() const;
-  // The convection's last part on thin sheets: a wake node (rows 1 and older) whose step from
+  // The convection's last part on thin sheets: a wake node (rows 1 to last_row) whose step from
   // `before` to `after` would pass through a sheet, relative to it (its frame now and at t_next),
-  // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide).
-  void KeepOffSheets(const std::vector<Vec3>& before, double t_next, std::vector<Vec3>* after) const;
+  // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide); a separation sheet's
+  // node is also held a standoff off it (KeptOff).
+  void KeepOffSheets(const std::vector<Vec3>& before, double t_next, std::vector<Vec3>* after,
+                     int last_row = std::numeric_limits<int>::max()) const;
   // The wake nodes (Wake::Nodes order, inertial) made mirror-symmetric about the plane y = 0 of
   // the body placed at `body` (symmetry_, which must be set).
   void Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const;
@@ -335,6 +338,7 @@ class Simulation {
   std::vector<double> far_wake_gamma_;  // per rotating group, as the body sees it (state)
   // A symmetric body in symmetric motion (MirrorSymmetry): its wake is kept mirror-symmetric.
   std::optional<MirrorSymmetry> symmetry_;
+  bool separates_ = false;  // some shedding line is a separation line (SheddingLine::separation)
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.

@@ -154,10 +154,6 @@ Vec3 SurfaceProximity::PushedOut(const Vec3& x, int* moved) const {
   return n.closest + n.standoff * n.normal;
 }
 
-}  // namespace upanel
-
-namespace upanel {
-
 Vec3 SurfaceProximity::KeptOff(const Vec3& x, int* moved) const {
   const Near n = Nearest(x);
   if (n.panel < 0 || thick_[n.panel]) return x;
