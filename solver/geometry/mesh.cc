@@ -4,6 +4,17 @@
 
 namespace upanel {
 
+std::array<int, 4> TriangleLast(const std::array<int, 4>& q) {
+  for (int j = 0; j < 4; ++j) {
+    if (q[j] == q[(j + 1) % 4]) {
+      std::array<int, 4> r;
+      for (int k = 0; k < 4; ++k) r[k] = q[(k + j + 2) % 4];
+      return r;
+    }
+  }
+  return q;
+}
+
 void Mesh::Append(const Mesh& other) {
   const int node_offset = NodeCount();
   const int panel_offset = PanelCount();

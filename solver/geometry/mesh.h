@@ -83,4 +83,9 @@ class Mesh {
   void Transform(const Mat3& rotation, const Vec3& pivot, const Vec3& translation);
 };
 
+// Rotates a degenerate quadrilateral (one repeated consecutive node) so that the repeated pair
+// sits in slots 2 and 3, the triangle form named above (i3 == i2); the cyclic order, and so the
+// normal, is unchanged. Other quadrilaterals come back as they are.
+std::array<int, 4> TriangleLast(const std::array<int, 4>& q);
+
 }  // namespace upanel

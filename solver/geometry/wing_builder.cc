@@ -137,20 +137,6 @@ Station Place(const StationSpec& s) {
   return out;
 }
 
-// Rotates a degenerate quadrilateral (one repeated consecutive node) so that the repeated pair
-// sits in slots 2 and 3, the triangle form mesh.h names (i3 == i2); the cyclic order, and so the
-// normal, is unchanged.
-std::array<int, 4> TriangleLast(const std::array<int, 4>& q) {
-  for (int j = 0; j < 4; ++j) {
-    if (q[j] == q[(j + 1) % 4]) {
-      std::array<int, 4> r;
-      for (int k = 0; k < 4; ++k) r[k] = q[(k + j + 2) % 4];
-      return r;
-    }
-  }
-  return q;
-}
-
 // The stations of the whole wing in increasing y, each section profile (contour or mean line)
 // blended linearly between its two sections and placed.
 std::vector<Station> PlaceStations(const WingOptions& o,

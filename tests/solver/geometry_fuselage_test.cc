@@ -1,0 +1,172 @@
+// Fuselage: the section law (superellipse points on the surface, theta's inverse), closure and
+// exact mirror symmetry of the built body with every kind of end, the capsule volume against
+// pi R^2 L + 4/3 pi R^3 at second order, the flat discs' area, cutouts, and option messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/geometry/fuselage.h"
+#include "solver/geometry/mesh_check.h"
+#include "solver/geometry/panel.h"
+
+namespace upanel {
+namespace {
+
+FuselageOptions Capsule(double radius, double length, int axial, int circ) {
+  FuselageOptions o;
+  o.sections = {{0.0, 2 * radius, 2 * radius, 0.0, 2.0}, {length, 2 * radius, 2 * radius, 0.0, 2.0}};
+  o.nose = FuselageEnd::kRounded;
+  o.nose_length = radius;
+  o.base = FuselageEnd::kRounded;
+  o.base_length = radius;
+  o.axial_intervals = axial;
+  o.circumferential_intervals = circ;
+  return o;
+}
+
+FuselageOptions Fighter() {
+  FuselageOptions o;
+  o.sections = {{1.0, 0.6, 0.7, 0.05, 2.0}, {3.0, 0.9, 0.8, 0.0, 3.0}, {6.0, 0.8, 0.7, 0.0, 2.5}};
+  o.nose = FuselageEnd::kPointed;
+  o.nose_length = 1.0;
+  o.base = FuselageEnd::kFlat;
+  o.axial_intervals = 30;
+  o.circumferential_intervals = 20;
+  return o;
+}
+
+// Largest |sum of panel area vectors| over the total area: zero for a closed surface.
+double ClosureResidual(const Mesh& m) {
+  const std::vector<Panel> panels = BuildPanels(m, m.nodes_body);
+  Vec3 sum = Vec3::Zero();
+  double area = 0.0;
+  for (const Panel& p : panels) {
+    sum += p.area * p.normal;
+    area += p.area;
+  }
+  return sum.norm() / area;
+}
+
+TEST(Fuselage, SectionPointsLieOnTheSurfaceAndThetaInvertsThem) {
+  const Fuselage f(Fighter());
+  for (double x : {0.3, 1.0, 2.2, 4.5, 6.0}) {
+    for (double theta : {0.2, 1.0, 1.5707963, 2.5, 3.0, 4.0, 5.9}) {
+      const Vec3 p = f.PointAt(x, theta);
+      EXPECT_NEAR(f.Level(p), 0.0, 1e-12) << x << " " << theta;
+      EXPECT_NEAR(f.ThetaOf(p), theta, 1e-12) << x << " " << theta;
+    }
+  }
+  // Monotone cubic through the sections: the given widths at the sections, the nose a point.
+  EXPECT_DOUBLE_EQ(f.ShapeAt(3.0).a, 0.45);
+  EXPECT_DOUBLE_EQ(f.ShapeAt(3.0).exponent, 3.0);
+  EXPECT_DOUBLE_EQ(f.ShapeAt(0.0).a, 0.0);
+  EXPECT_NEAR(f.ShapeAt(0.5).a, 0.3 * 0.75, 1e-15);  // pointed: f = s (2 - s) at s = 0.5
+  // Inside negative, outside positive.
+  EXPECT_LT(f.Level(Vec3(3.0, 0.1, 0.0)), 0.0);
+  EXPECT_GT(f.Level(Vec3(3.0, 0.5, 0.0)), 0.0);
+  EXPECT_GT(f.Level(Vec3(-1.0, 0.0, 0.0)), 0.0);
+}
+
+TEST(Fuselage, ClosedAndExactlyMirrorSymmetricWithEveryEnd) {
+  for (FuselageEnd nose : {FuselageEnd::kPointed, FuselageEnd::kRounded, FuselageEnd::kFlat}) {
+    for (FuselageEnd base : {FuselageEnd::kPointed, FuselageEnd::kRounded, FuselageEnd::kFlat}) {
+      FuselageOptions o = Fighter();
+      o.nose = nose;
+      o.nose_length = nose == FuselageEnd::kFlat ? 0.0 : 1.0;
+      o.base = base;
+      o.base_length = base == FuselageEnd::kFlat ? 0.0 : 0.8;
+      FuselageLayout layout;
+      const Mesh m = Fuselage(o).Build({}, &layout);
+      SCOPED_TRACE(testing::Message() << "nose " << static_cast<int>(nose) << " base "
+                                      << static_cast<int>(base));
+      ASSERT_NO_THROW(CheckMesh(m));
+      EXPECT_GT(ComponentVolume(m, 0), 0.0);
+      EXPECT_LT(ClosureResidual(m), 1e-14);
+      EXPECT_EQ(layout.nose_disc_panels.empty(), nose != FuselageEnd::kFlat);
+      EXPECT_EQ(layout.base_disc_panels.empty(), base != FuselageEnd::kFlat);
+      // Every node has its mirror image bit for bit (or lies on y = 0 exactly).
+      int on_plane = 0, mirrored = 0;
+      for (const Vec3& p : m.nodes_body) {
+        if (p.y() == 0.0) {
+          ++on_plane;
+          continue;
+        }
+        for (const Vec3& q : m.nodes_body) {
+          if (q.x() == p.x() && q.y() == -p.y() && q.z() == p.z()) {
+            ++mirrored;
+            break;
+          }
+        }
+      }
+      EXPECT_EQ(on_plane + mirrored, m.NodeCount());
+    }
+  }
+}
+
+TEST(Fuselage, CapsuleVolumeConvergesAtSecondOrder) {
+  const double r = 0.5, l = 2.0;
+  const double volume = kPi * r * r * l + 4.0 / 3.0 * kPi * r * r * r;
+  std::vector<double> error;
+  for (int n : {12, 24, 48}) {
+    const Mesh m = Fuselage(Capsule(r, l, 2 * n, n)).Build();
+    ASSERT_NO_THROW(CheckMesh(m));
+    error.push_back(std::abs(ComponentVolume(m, 0) - volume) / volume);
+  }
+  for (size_t k = 1; k < error.size(); ++k) {
+    EXPECT_NEAR(std::log2(error[k - 1] / error[k]), 2.0, 0.25) << "refinement " << k;
+  }
+  // 96 x 48 panels: 0.31 % short, most of it the inscribed 48-gon's (2 pi / 48)^2 / 6 = 0.29 %.
+  EXPECT_LT(error.back(), 3.5e-3);
+}
+
+TEST(Fuselage, FlatBaseDiscClosesTheSection) {
+  FuselageOptions o = Fighter();
+  o.sections.back().exponent = 2.0;
+  o.circumferential_intervals = 64;
+  o.disc_rings = 4;
+  FuselageLayout layout;
+  const Mesh m = Fuselage(o).Build({}, &layout);
+  const std::vector<Panel> panels = BuildPanels(m, m.nodes_body);
+  double area = 0.0;
+  for (int p : layout.base_disc_panels) {
+    EXPECT_NEAR(panels[p].normal.x(), 1.0, 1e-12);
+    area += panels[p].area;
+  }
+  // An inscribed 64-gon of the 0.8 x 0.7 ellipse: pi a b (1 - (2 pi / 64)^2 / 6) to 1e-3.
+  const double exact = kPi * 0.4 * 0.35;
+  EXPECT_NEAR(area / exact, 1.0 - std::pow(2 * kPi / 64, 2) / 6.0, 1e-3);
+  EXPECT_EQ(layout.base_disc_panels.size(), 4u * 64u);
+}
+
+TEST(Fuselage, RejectsInvalidOptionsWithTheField) {
+  auto message = [](FuselageOptions o) {
+    std::string error;
+    EXPECT_FALSE(o.IsValid(&error));
+    return error;
+  };
+  FuselageOptions o = Fighter();
+  o.sections.resize(1);
+  EXPECT_EQ(message(o), "sections: need at least 2, got 1");
+  o = Fighter();
+  o.sections[1].x = 0.5;
+  EXPECT_EQ(message(o),
+            "sections[1].x (0.5) must be strictly greater than the previous section's (1)");
+  o = Fighter();
+  o.sections[2].height = 0.0;
+  EXPECT_EQ(message(o), "sections[2].height must be positive, got 0");
+  o = Fighter();
+  o.nose_length = 0.0;
+  EXPECT_EQ(message(o), "nose_length must be positive for a pointed nose, got 0");
+  o = Fighter();
+  o.base_length = 0.3;
+  EXPECT_EQ(message(o), "base_length must be 0 for a flat base, got 0.3");
+  o = Fighter();
+  o.circumferential_intervals = 15;
+  EXPECT_EQ(message(o), "circumferential_intervals must be even and at least 6, got 15");
+  o = Fighter();
+  o.sections[0].exponent = 0.5;
+  EXPECT_EQ(message(o), "sections[0].exponent must be in [1, 10], got 0.5");
+}
+
+}  // namespace
+}  // namespace upanel
