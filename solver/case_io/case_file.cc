@@ -12,8 +12,10 @@
 #include "solver/case_io/case_loader.h"
 #include "solver/case_io/case_node.h"
 #include "solver/case_io/csv_row.h"
+#include "solver/case_io/fuselage_reader.h"
 #include "solver/case_io/resource_estimate.h"
 #include "solver/case_io/rotor_reader.h"
+#include "solver/case_io/transpiration_reader.h"
 #include "solver/case_io/wing_reader.h"
 #include "solver/geometry/mesh_check.h"
 #include "solver/two_d/body_2d.h"
@@ -39,6 +41,7 @@
 //             aspect_ratio or le_sweep_deg (tan = 4 / AR; apex at position), written resolved as
 //             span, taper 0 and sweep_deg. shedding ([trailing_edge]): add leading_edge for a
 //             leading-edge sheet (separation at a sharp LE: a thin wing's, or a bevelled plate's).
+//             joined_to (none): the fuselage the wing meets (see fuselage).
 //     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
 //             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
 //     - rotor: name (rotor), blades, radius (required), root_cutout (0.2, r/R in [0, 1)), chord
@@ -50,6 +53,17 @@
 //             chordwise_panels (12), spanwise_panels (10, per blade), chordwise_spacing and
 //             spanwise_spacing (cosine). Components <name>.blade1 .. <name>.bladeB; the frames
 //             and conventions are solver/geometry/rotor_builder.h's.
+//     - fuselage: name (fuselage), sections: [{x, width, height, z (0), exponent (2: an
+//             ellipse; a superellipse |y/a|^e + |z/b|^e = 1)}, ...] (at least 2, x increasing;
+//             monotone cubic between), nose ({shape: pointed, length} required unless flat:
+//             pointed | rounded | flat), base ({shape: flat}), position ([0, 0, 0], y = 0),
+//             axial_panels (24), circumferential_panels (24, even), disc_rings (3: of a flat end).
+//             A flat nose or base is the face "nose" or "base" (transpiration). Wings with
+//             joined_to: <fuselage name>, listed right after it, are cut at its side and share
+//             its nodes (solver/geometry/junction_builder.h): mirrored, thick, no LE shedding.
+//   transpiration: [{name (patchN), component, face (a named face) | box: {min, max} (the
+//             component's panels with centroids inside, body axes), velocity_ratio (of
+//             motion.speed) | normal_velocity [m/s]; outward positive: an inlet < 0}, ...]
 //   motion: speed (0), alpha_deg, beta_deg (0), pivot, freestream ([0, 0, 0]),
 //           heave: {amplitude [m], reduced_frequency | omega, phase_deg},
 //           pitch: {mean_deg, amplitude_deg, reduced_frequency | omega, phase_deg},
@@ -322,6 +336,20 @@ void CheckShedRow(double time_step, double speed, double chord, const CaseNode& 
           Short(time_step) + " (a row of " + Short(time_step * speed / chord) + " chords)");
 }
 
+// The case file's key for a component's kind.
+const char* KindKey(const CaseComponent& comp) {
+  if (std::holds_alternative<CaseWing>(comp)) return "wing";
+  if (std::holds_alternative<CaseRotor>(comp)) return "rotor";
+  if (std::holds_alternative<CaseFuselage>(comp)) return "fuselage";
+  return "body";
+}
+
+// Bodies (of revolution, fuselages) are sized by their sections and axial and circumferential
+// counts; lifting surfaces by their chord, span or radius and chordwise and spanwise counts.
+bool IsBody(const CaseComponent& comp) {
+  return std::holds_alternative<CaseBody>(comp) || std::holds_alternative<CaseFuselage>(comp);
+}
+
 void CheckPanelShapes(const Case& c, const CaseNode& geometry, const std::vector<int>& first) {
   const std::vector<Panel> panels = BuildPanels(c.mesh, c.mesh.nodes_body);
   for (size_t i = 0; i + 1 < first.size(); ++i) {
@@ -330,10 +358,8 @@ void CheckPanelShapes(const Case& c, const CaseNode& geometry, const std::vector
       const PanelShape worst = MostElongatedPanel(panels, comp.first_panel, comp.panel_count);
       if (worst.panel < 0 || worst.aspect_ratio <= kMaxPanelAspectRatio) continue;
       const CaseNode item = geometry[static_cast<int>(i)];
-      const char* kind = std::holds_alternative<CaseWing>(c.components[i])    ? "wing"
-                         : std::holds_alternative<CaseRotor>(c.components[i]) ? "rotor"
-                                                                              : "body";
-      const std::string change = std::holds_alternative<CaseBody>(c.components[i])
+      const char* kind = KindKey(c.components[i]);
+      const std::string change = IsBody(c.components[i])
                                      ? "its size or its panel counts"
                                      : "its chord, span or radius, or its panel counts";
       item[kind].Fail("panels of aspect ratio at most " + Short(kMaxPanelAspectRatio) +
@@ -355,6 +381,10 @@ double PanelsAsked(const CaseComponent& comp) {
   if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) {
     return (r->thin ? 1.0 : 2.0) * r->chordwise_panels * r->spanwise_panels * r->blades;
   }
+  if (const CaseFuselage* f = std::get_if<CaseFuselage>(&comp)) {
+    const int discs = (f->nose == FuselageEnd::kFlat) + (f->base == FuselageEnd::kFlat);
+    return static_cast<double>(f->axial_panels + discs * f->disc_rings) * f->circumferential_panels;
+  }
   const CaseBody& b = std::get<CaseBody>(comp);
   return static_cast<double>(b.axial_panels) * b.circumferential_panels;
 }
@@ -372,10 +402,8 @@ void CheckMeshFitsInMemory(const Case& c, const CaseNode& geometry) {
   const double memory = PhysicalMemoryBytes();
   if (!(memory > 0.0) || BodySystemBytes(panels) <= memory) return;
   const CaseComponent& comp = c.components[which];
-  const char* kind = std::holds_alternative<CaseWing>(comp)    ? "wing"
-                     : std::holds_alternative<CaseRotor>(comp) ? "rotor"
-                                                               : "body";
-  const char* counts = std::holds_alternative<CaseBody>(comp)
+  const char* kind = KindKey(comp);
+  const char* counts = IsBody(comp)
                            ? "axial_panels or circumferential_panels"
                            : "chordwise_panels or spanwise_panels";
   geometry[static_cast<int>(which)][kind].Fail(
@@ -597,17 +625,60 @@ void SetHarmonicLaws(const CaseMotion& m, MotionOptionsT* mo) {
   mo->pitch_phase = m.pitch.phase_deg * kDeg;
 }
 
+// A wing's joined_to names a fuselage listed before it, with nothing but that fuselage's other
+// joined wings between them, so the mesh keeps the list's component order.
+void CheckJoinedWings(const Case& c, const CaseNode& geometry) {
+  for (size_t j = 0; j < c.components.size(); ++j) {
+    const CaseWing* w = std::get_if<CaseWing>(&c.components[j]);
+    if (w == nullptr || w->joined_to.empty()) continue;
+    long k = static_cast<long>(j) - 1;
+    for (; k >= 0; --k) {
+      const CaseWing* before = std::get_if<CaseWing>(&c.components[k]);
+      if (before == nullptr || before->joined_to != w->joined_to) break;
+    }
+    const CaseFuselage* f = k >= 0 ? std::get_if<CaseFuselage>(&c.components[k]) : nullptr;
+    if (f != nullptr && f->name == w->joined_to) {
+      // JunctionBuilder cuts both halves of a thick wing at the fuselage's sides.
+      const CaseNode wing = geometry[static_cast<int>(j)]["wing"];
+      if (!w->mirror) wing["mirror"].Fail("mirror: true for a wing joined to a fuselage", "false");
+      if (w->thin) {
+        wing["thin"].Fail("a thick wing (thin: false) when joined to a fuselage (a sheet has no "
+                          "root contour to cut)",
+                          "true");
+      }
+      if (w->shed_leading_edge) {
+        wing["shedding"].Fail("[trailing_edge] for a wing joined to a fuselage",
+                              "leading_edge too");
+      }
+      continue;
+    }
+    std::string fuselages;
+    for (const CaseComponent& comp : c.components) {
+      if (const CaseFuselage* x = std::get_if<CaseFuselage>(&comp)) {
+        fuselages += (fuselages.empty() ? "" : ", ") + x->name;
+      }
+    }
+    geometry[static_cast<int>(j)]["wing"]["joined_to"].Fail(
+        "the name of the fuselage listed just before this wing (or before its other joined "
+        "wings)" + (fuselages.empty() ? std::string("; the case has no fuselage")
+                                      : "; fuselages: " + fuselages),
+        "'" + w->joined_to + "'");
+  }
+}
+
 void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   const CaseNode geometry = root["geometry"];
-  const std::string expected = "a list of components (- wing: ..., - body: ... or - rotor: ...)";
+  const std::string expected =
+      "a list of components (- wing: ..., - body: ..., - fuselage: ... or - rotor: ...)";
   if (!geometry.IsList() || geometry.size() == 0) geometry.Fail(expected);
   std::vector<std::string> names;
   for (int i = 0; i < geometry.size(); ++i) {
     const CaseNode item = geometry[i];
-    if (!item.IsMap() || item.Keys().empty()) item.Fail("a map with one key, wing, body or rotor");
+    if (!item.IsMap() || item.Keys().empty()) item.Fail("a map with one key, wing, body, fuselage or rotor");
     const std::vector<std::string> kinds = item.Keys();
     if (kinds.size() > 1) {
-      item[kinds[1]].Fail("one component per list entry (- wing: ..., - body: ... or - rotor: ...)",
+      item[kinds[1]].Fail("one component per list entry (- wing: ..., - body: ..., - fuselage: ... "
+                          "or - rotor: ...)",
                           "'" + kinds[1] + "' besides '" + kinds[0] + "'");
     }
     const std::string kind = kinds.front();
@@ -618,17 +689,19 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       c->components.push_back(ReadBody(spec));
     } else if (kind == "rotor") {
       c->components.push_back(ReadRotor(L, spec));
+    } else if (kind == "fuselage") {
+      c->components.push_back(ReadFuselage(spec));
     } else {
       const CaseNode key(item.yaml(), spec.path_parts(), spec.path_parts(),
                          item.yaml().begin()->first.Mark(), &L.source);
       std::string got = "'" + kind + "'";
-      const std::vector<std::string> kinds_known = {"wing", "body", "rotor"};
+      const std::vector<std::string> kinds_known = {"wing", "body", "rotor", "fuselage"};
       if (kind == "blade") {
         got += " (blades are a rotor's: - rotor: {blades: ...})";
       } else if (!ClosestName(kind, kinds_known).empty()) {
         got += " (did you mean '" + ClosestName(kind, kinds_known) + "'?)";
       }
-      key.Fail("wing, body or rotor", got);
+      key.Fail("wing, body, fuselage or rotor", got);
     }
     const std::string name = std::visit([](const auto& x) { return x.name; }, c->components.back());
     for (const std::string& other : names) {
@@ -640,6 +713,8 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
     names.push_back(name);
   }
 
+  CheckJoinedWings(*c, geometry);
+
   ReadMotion3D(L, root["motion"], &c->motion);
   ReadReference(root["reference"], true, &c->reference);
   // Before the frequencies resolve: a rotor case's reduced frequencies refer to its chord.
@@ -649,7 +724,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   ReadSimulation(root["simulation"], true, &c->simulation);
   bool has_strips = false;
   for (const CaseComponent& comp : c->components) {
-    has_strips |= !std::holds_alternative<CaseBody>(comp);
+    has_strips |= !IsBody(comp);
   }
   ReadOutputs(root["outputs"], has_strips, c->components, &c->outputs);
   const double chord = c->FrequencyChord();
@@ -664,7 +739,17 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
     const CaseNode item = geometry[static_cast<int>(i)];
     first_mesh_component.push_back(static_cast<int>(c->mesh.components.size()));
     if (const CaseWing* w = std::get_if<CaseWing>(&c->components[i])) {
-      c->mesh.Append(WingMesh(L, *w, item["wing"]));
+      if (w->joined_to.empty()) c->mesh.Append(WingMesh(L, *w, item["wing"]));
+      // A joined wing came with its fuselage (they stand together in the list).
+    } else if (const CaseFuselage* f = std::get_if<CaseFuselage>(&c->components[i])) {
+      std::vector<JoinedWing> joined;
+      for (size_t j = i + 1; j < c->components.size(); ++j) {
+        const CaseWing* w = std::get_if<CaseWing>(&c->components[j]);
+        if (w == nullptr || w->joined_to != f->name) break;
+        const CaseNode at = geometry[static_cast<int>(j)]["wing"];
+        joined.push_back({CaseWingOptions(L, *w, at), at});
+      }
+      c->mesh.Append(FuselageMesh(*f, joined, item["fuselage"]));
     } else if (const CaseRotor* r = std::get_if<CaseRotor>(&c->components[i])) {
       c->mesh.Append(RotorMesh(L, *r, item["rotor"]));
     } else {
@@ -677,6 +762,8 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   } catch (const MeshError& e) {
     geometry.Fail("a consistently oriented panel mesh, closed but for thin sheets", e.what());
   }
+  c->transpiration = ReadTranspiration(root["transpiration"]);
+  ApplyTranspiration(root["transpiration"], c);
   CheckPanelShapes(*c, geometry, first_mesh_component);
   CheckReferenceLengths(*c, root["reference"]);
 
@@ -823,7 +910,8 @@ Case Load(const std::string& text, const std::string& path,
 
   const CaseNode root = CaseNode::Root(tree, &L.source);
   root.RequireMap("a map of case settings (name, geometry, motion, simulation, ...)");
-  root.CheckKeys({"name", "mode", "geometry", "motion", "reference", "simulation", "outputs"});
+  root.CheckKeys({"name", "mode", "geometry", "motion", "reference", "simulation", "outputs",
+                  "transpiration"});
   Case c;
   c.path = path;
   c.name = ReadName(root["name"]);
@@ -841,6 +929,9 @@ Case Load(const std::string& text, const std::string& path,
   if (c.mode == CaseMode::k3D) {
     Load3D(L, root, &c);
   } else {
+    if (root.Has("transpiration")) {
+      root["transpiration"].Fail("no transpiration in mode 2d (a 3-D case's patches)", "a list");
+    }
     Load2D(L, root, &c);
   }
   return c;
@@ -852,6 +943,18 @@ std::vector<std::string> Case::ComponentNames() const {
   std::vector<std::string> names;
   for (const Component& comp : mesh.components) names.push_back(comp.name);
   return names;
+}
+
+double Case::NetTranspirationFlow() const {
+  double net = 0.0;
+  for (const TranspirationPatch& p : transpiration_patches) net += p.flow;
+  return net;
+}
+
+bool Case::TranspirationCloses() const {
+  double in = 0.0, out = 0.0;
+  for (const TranspirationPatch& p : transpiration_patches) (p.flow < 0.0 ? in : out) += std::abs(p.flow);
+  return std::abs(NetTranspirationFlow()) <= 1e-9 * std::max(in, out);
 }
 
 const CaseRotor* Case::FirstRotor() const {

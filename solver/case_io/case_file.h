@@ -19,6 +19,7 @@
 
 #include "solver/case_io/case_error.h"
 #include "solver/geometry/airfoil.h"
+#include "solver/geometry/fuselage.h"
 #include "solver/geometry/mesh.h"
 #include "solver/geometry/rotor_builder.h"
 #include "solver/kinematics/motion.h"
@@ -68,6 +69,9 @@ struct CaseWing {
   Spacing spanwise_spacing = Spacing::kUniform;
   // shedding: [trailing_edge, leading_edge]: a leading-edge sheet too (WingOptions::shed_leading_edge).
   bool shed_leading_edge = false;
+  // The fuselage the wing is joined to (its name), or empty: a free wing. A joined wing's root is
+  // cut at the fuselage's side and shares its nodes (solver/geometry/junction_builder.h).
+  std::string joined_to;
 
   // Chord the reduced frequencies refer to when reference.chord is not given.
   double RootChord() const { return use_sections ? sections.front().chord : root_chord; }
@@ -84,6 +88,21 @@ struct CaseBody {
   Vec3 position = Vec3::Zero();      // profile x = 0 on the axis, or the centre [m]
   int axial_panels = 24;
   int circumferential_panels = 24;
+};
+
+// A fuselage lofted through cross-sections (solver/geometry/fuselage.h), with the wings joined
+// to it. Sections as given; `position` is added to their x and z when the mesh is built.
+struct CaseFuselage {
+  std::string name = "fuselage";
+  std::vector<FuselageSection> sections;
+  FuselageEnd nose = FuselageEnd::kPointed;
+  double nose_length = 0.0;          // [m]; required unless the nose is flat
+  FuselageEnd base = FuselageEnd::kFlat;
+  double base_length = 0.0;          // [m]; required unless the base is flat
+  Vec3 position = Vec3::Zero();      // [m], y must be 0
+  int axial_panels = 24;
+  int circumferential_panels = 24;   // around the full section, even
+  int disc_rings = 3;                // rings of a flat nose or base
 };
 
 // A rotor of `blades` identical blades spinning about `axis` through `hub` (RotorOptions in
@@ -113,7 +132,7 @@ struct CaseRotor {
   Spacing spanwise_spacing = Spacing::kCosine;  // clustered at root and tip
 };
 
-using CaseComponent = std::variant<CaseWing, CaseBody, CaseRotor>;
+using CaseComponent = std::variant<CaseWing, CaseBody, CaseRotor, CaseFuselage>;
 
 // A harmonic law, heave (amplitude in m) or pitch (mean and amplitude in degrees). The frequency
 // is kept as given: a reduced frequency k (omega = 2 k V / c_ref) or omega itself; `omega` is
@@ -195,6 +214,28 @@ struct CaseOutputs {
   int image_width = 1024, image_height = 768;  // [pixels]
 };
 
+// A transpiration patch (Eq. 11b): panels of one component with a prescribed outward normal
+// velocity, an inlet face (negative, the flow drawn in) or an exhaust (positive). The panels are
+// a named face of the component (a fuselage's flat nose or base) or those whose centroids lie in
+// a box (body axes). The velocity as a fraction of motion.speed or in m/s.
+struct CaseTranspiration {
+  std::string name;                  // the patch, in the mass-flow balance
+  std::string component;             // the component's name
+  std::string face;                  // a face of it, or empty when the box is used
+  Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();  // [m, body axes]
+  bool relative = true;              // velocity_ratio (x motion.speed) or normal_velocity [m/s]
+  double value = 0.0;
+};
+
+// A patch as built: its panels, area and the volume flow it carries out of the body.
+struct TranspirationPatch {
+  std::string name;
+  std::vector<int> panels;
+  double area = 0.0;                 // [m^2]
+  double normal_velocity = 0.0;      // [m/s], outward
+  double flow = 0.0;                 // sum of v_N A [m^3/s]: > 0 out of the body
+};
+
 struct CaseGeometry2D {
   CaseAirfoil airfoil;
   int panels = 100;                  // total, split evenly between the two surfaces
@@ -211,14 +252,21 @@ struct Case {
   CaseReference reference;
   CaseSimulation simulation;
   CaseOutputs outputs;
+  std::vector<CaseTranspiration> transpiration;  // 3-D
 
   // Solver inputs, built by LoadCase from the fields above.
-  Mesh mesh;
+  Mesh mesh;                         // mesh.transpiration set from the patches
+  std::vector<TranspirationPatch> transpiration_patches;
   MotionOptions motion_options;
   SimulationOptions simulation_options;
   Airfoil airfoil_2d;
   two_d::Motion2DOptions motion_2d;
   two_d::Simulation2DOptions simulation_2d;
+
+  // Sum of the patches' flows [m^3/s]: zero when the inlets and exhausts balance.
+  double NetTranspirationFlow() const;
+  // Whether the balance closes: |net| <= 1e-9 of the larger of the total inflow and outflow.
+  bool TranspirationCloses() const;
 
   // Names of the components in mesh order (3-D).
   std::vector<std::string> ComponentNames() const;

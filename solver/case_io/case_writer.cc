@@ -118,6 +118,45 @@ void WriteWing(CaseEmitter& e, const CaseWing& w) {
   e.Key("shedding").out() << YAML::Flow << YAML::BeginSeq << "trailing_edge";
   if (w.shed_leading_edge) e.out() << "leading_edge";
   e.out() << YAML::EndSeq;
+  if (!w.joined_to.empty()) e.Text("joined_to", w.joined_to);
+  e.EndMap();
+}
+
+const char* FuselageEndName(FuselageEnd end) {
+  switch (end) {
+    case FuselageEnd::kPointed: return "pointed";
+    case FuselageEnd::kRounded: return "rounded";
+    case FuselageEnd::kFlat: return "flat";
+  }
+  return "flat";
+}
+
+void WriteFuselage(CaseEmitter& e, const CaseFuselage& f) {
+  e.BeginMap("fuselage");
+  e.Text("name", f.name);
+  e.Key("sections").out() << YAML::BeginSeq;
+  for (const FuselageSection& s : f.sections) {
+    e.out() << YAML::Flow << YAML::BeginMap;
+    e.Number("x", s.x);
+    e.Number("width", s.width);
+    e.Number("height", s.height);
+    e.Number("z", s.z);
+    e.Number("exponent", s.exponent);
+    e.EndMap();
+  }
+  e.out() << YAML::EndSeq;
+  const std::pair<const char*, std::pair<FuselageEnd, double>> ends[] = {
+      {"nose", {f.nose, f.nose_length}}, {"base", {f.base, f.base_length}}};
+  for (const auto& [key, end] : ends) {
+    e.BeginFlowMap(key);
+    e.Text("shape", FuselageEndName(end.first));
+    if (end.first != FuselageEnd::kFlat) e.Number("length", end.second);
+    e.EndMap();
+  }
+  e.Vector("position", f.position);
+  e.Integer("axial_panels", f.axial_panels);
+  e.Integer("circumferential_panels", f.circumferential_panels);
+  e.Integer("disc_rings", f.disc_rings);
   e.EndMap();
 }
 
@@ -246,12 +285,33 @@ void Write3D(CaseEmitter& e, const Case& c) {
       WriteWing(e, *w);
     } else if (const CaseRotor* r = std::get_if<CaseRotor>(&comp)) {
       WriteRotor(e, *r);
+    } else if (const CaseFuselage* f = std::get_if<CaseFuselage>(&comp)) {
+      WriteFuselage(e, *f);
     } else {
       WriteBody(e, std::get<CaseBody>(comp));
     }
     e.EndMap();
   }
   e.out() << YAML::EndSeq;
+  if (!c.transpiration.empty()) {
+    e.Key("transpiration").out() << YAML::BeginSeq;
+    for (const CaseTranspiration& t : c.transpiration) {
+      e.out() << YAML::Flow << YAML::BeginMap;
+      e.Text("name", t.name);
+      e.Text("component", t.component);
+      if (!t.face.empty()) {
+        e.Text("face", t.face);
+      } else {
+        e.BeginFlowMap("box");
+        e.Vector("min", t.box_min);
+        e.Vector("max", t.box_max);
+        e.EndMap();
+      }
+      e.Number(t.relative ? "velocity_ratio" : "normal_velocity", t.value);
+      e.EndMap();
+    }
+    e.out() << YAML::EndSeq;
+  }
   e.BeginMap("motion");
   if (!m.table.empty()) {
     e.Text("table", m.table);

@@ -244,6 +244,19 @@ Json SummaryJson(const RunSummary& s, double final_time, bool any_step, bool run
   for (const auto& [name, value] : s.final_coefficients) coefficients[name] = value;
   j["max_linear_residual"] = s.max_linear_residual;
   j["circulation_check"] = CirculationJson(s.circulation);
+  if (!s.transpiration.empty()) {
+    Json patches = Json::array();
+    for (const TranspirationPatch& p : s.transpiration) {
+      patches.push_back({{"name", p.name},
+                         {"panels", p.panels.size()},
+                         {"area_m2", p.area},
+                         {"normal_velocity_m_s", p.normal_velocity},
+                         {"flow_m3_s", p.flow}});
+    }
+    j["transpiration"] = {{"patches", patches},
+                          {"net_flow_m3_s", s.net_transpiration_flow},
+                          {"closes", s.transpiration_closes}};
+  }
   j["files"] = s.files;
   return j;
 }
@@ -504,6 +517,9 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
   s.panels = c.mesh.PanelCount();
   s.time_step = so.time_step;
   s.reference = so.reference;
+  s.transpiration = c.transpiration_patches;
+  s.net_transpiration_flow = c.NetTranspirationFlow();
+  s.transpiration_closes = c.TranspirationCloses();
   const std::vector<std::string> names = c.ComponentNames();
 
   Case resolved = c;

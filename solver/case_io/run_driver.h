@@ -116,6 +116,11 @@ struct RunSummary {
   // The last completed step's coefficients, named as in history.csv; empty if none completed.
   std::vector<std::pair<std::string, double>> final_coefficients;
   std::vector<std::string> files;      // written into out_dir, in order
+  // The case's transpiration patches and their mass-flow balance (Case::NetTranspirationFlow);
+  // empty without patches.
+  std::vector<TranspirationPatch> transpiration;
+  double net_transpiration_flow = 0.0;  // [m^3/s]
+  bool transpiration_closes = true;
 
   // One line: "completed 120 steps ..." or "stopped at step 41: <message>".
   std::string BriefReport() const;

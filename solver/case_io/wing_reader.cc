@@ -71,7 +71,7 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
                "twist_deg", "incidence_deg", "position", "mirror", "thin", "chordwise_panels",
                "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections", "planform",
-               "aspect_ratio", "le_sweep_deg", "shedding"});
+               "aspect_ratio", "le_sweep_deg", "shedding", "joined_to"});
   CaseWing w;
   if (n.Has("name")) w.name = ReadName(n["name"]);
   // Read first: whether a flat section and a pointed tip are allowed depends on it.
@@ -147,10 +147,11 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   w.chordwise_spacing = ReadSpacing(n["chordwise_spacing"], Spacing::kCosine);
   w.spanwise_spacing = ReadSpacing(n["spanwise_spacing"], Spacing::kUniform);
   if (n.Has("shedding")) w.shed_leading_edge = ReadShedding(n["shedding"]);
+  if (n.Has("joined_to")) w.joined_to = ReadName(n["joined_to"]);
   return w;
 }
 
-Mesh WingMesh(const Loader& L, const CaseWing& w, const CaseNode& at) {
+WingOptions CaseWingOptions(const Loader& L, const CaseWing& w, const CaseNode& at) {
   WingOptions o;
   if (w.use_sections) {
     o.name = w.name;
@@ -188,17 +189,17 @@ Mesh WingMesh(const Loader& L, const CaseWing& w, const CaseNode& at) {
   o.chordwise_spacing = w.chordwise_spacing;
   o.spanwise_spacing = w.spanwise_spacing;
   o.shed_leading_edge = w.shed_leading_edge;
+  o.incidence = w.incidence_deg * kDeg;
+  return o;
+}
+
+Mesh WingMesh(const Loader& L, const CaseWing& w, const CaseNode& at) {
+  const WingOptions o = CaseWingOptions(L, w, at);
   Mesh mesh;
   try {
     mesh = WingBuilder(o).Build();
   } catch (const std::exception& e) {
     at.Fail("a wing the builder accepts", e.what());
-  }
-  if (w.incidence_deg != 0.0) {
-    const Vec3 root_le = o.sections.front().leading_edge_body;
-    const Vec3 pivot = root_le + Vec3(0.25 * o.sections.front().chord, 0.0, 0.0);
-    const Mat3 rotation = Eigen::AngleAxisd(w.incidence_deg * kDeg, Vec3::UnitY()).toRotationMatrix();
-    mesh.Transform(rotation, pivot, Vec3::Zero());
   }
   return mesh;
 }

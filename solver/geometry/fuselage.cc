@@ -14,8 +14,8 @@ namespace {
 using option_messages::Fail;
 using option_messages::Num;
 
-// Monotone cubic (Fritsch-Carlson) through (xs, ys) with zero slope at both ends, so that the
-// nose and base laws, which meet the end sections with zero slope, join it smoothly.
+// Monotone cubic (Fritsch-Carlson) through (xs, ys) with zero slope at both ends, so that the nose
+// and base laws, which meet the end sections with zero slope, join it smoothly.
 double Pchip(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
   const size_t n = xs.size();
   if (x <= xs.front()) return ys.front();
@@ -50,24 +50,33 @@ double SignedPower(double v, double p) {
   return std::copysign(std::pow(std::abs(v), p), v);
 }
 
-double Smoothstep(double t) {
+// From 0 at t = 0 to 1 at t >= 1, leaving t = 0 with slope 2 (so the fuselage lines that close on a
+// root's leading or trailing edge open at once, without sliver panels) and t = 1 with slope 0.
+double OpeningBlend(double t) {
   t = std::clamp(t, 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
+  return t * (2.0 - t);
 }
 
 const char* EndName(FuselageEnd e) {
   switch (e) {
-    case FuselageEnd::kPointed: return "pointed";
-    case FuselageEnd::kRounded: return "rounded";
-    case FuselageEnd::kFlat: return "flat";
+    case FuselageEnd::kPointed:
+      return "pointed";
+    case FuselageEnd::kRounded:
+      return "rounded";
+    case FuselageEnd::kFlat:
+      return "flat";
   }
   return "?";
 }
 
 Vec3 MirrorY(const Vec3& x) { return Vec3(x.x(), -x.y(), x.z()); }
 
-// One cutout as the fuselage grid sees it: the lower and upper root lines from LE (m = 0) to TE
-// (m = n), on fuselage lines j_lower and j_lower + 1.
+std::string Who(const std::vector<FuselageCutout>& cutouts, size_t c) {
+  return cutouts[c].name.empty() ? "cutout " + std::to_string(c) : cutouts[c].name;
+}
+
+// One cutout as the fuselage grid sees it: the lower and upper root lines from LE (m = 0) to TE (m
+// = n), on fuselage lines j_lower and j_lower + 1.
 struct CutoutLines {
   int n = 0;
   int j_lower = 0;
@@ -92,7 +101,8 @@ bool FuselageOptions::IsValid(std::string* error) const {
                              ") must be strictly greater than the previous section's (" +
                              Num(sections[k - 1].x) + ")");
     }
-    if (!(s.width > 0.0)) return Fail(error, field + ".width must be positive, got " + Num(s.width));
+    if (!(s.width > 0.0))
+      return Fail(error, field + ".width must be positive, got " + Num(s.width));
     if (!(s.height > 0.0)) {
       return Fail(error, field + ".height must be positive, got " + Num(s.height));
     }
@@ -103,7 +113,8 @@ bool FuselageOptions::IsValid(std::string* error) const {
   auto check_end = [&](FuselageEnd e, double length, const std::string& field) {
     if (e == FuselageEnd::kFlat) {
       if (length != 0.0) {
-        return Fail(error, field + "_length must be 0 for a flat " + field + ", got " + Num(length));
+        return Fail(error,
+                    field + "_length must be 0 for a flat " + field + ", got " + Num(length));
       }
       return true;
     }
@@ -115,7 +126,8 @@ bool FuselageOptions::IsValid(std::string* error) const {
   };
   if (!check_end(nose, nose_length, "nose") || !check_end(base, base_length, "base")) return false;
   if (axial_intervals < 4) {
-    return Fail(error, "axial_intervals must be at least 4, got " + std::to_string(axial_intervals));
+    return Fail(error,
+                "axial_intervals must be at least 4, got " + std::to_string(axial_intervals));
   }
   if (circumferential_intervals < 6 || circumferential_intervals % 2 != 0) {
     return Fail(error, "circumferential_intervals must be even and at least 6, got " +
@@ -142,8 +154,7 @@ FuselageShape Fuselage::ShapeAt(double x) const {
   };
   if (x <= s.front().x) {
     if (options_.nose == FuselageEnd::kFlat) return section_shape(s.front(), 1.0);
-    return section_shape(s.front(),
-                         EndFactor(options_.nose, (x - NoseX()) / options_.nose_length));
+    return section_shape(s.front(), EndFactor(options_.nose, (x - NoseX()) / options_.nose_length));
   }
   if (x >= s.back().x) {
     if (options_.base == FuselageEnd::kFlat) return section_shape(s.back(), 1.0);
@@ -156,8 +167,7 @@ FuselageShape Fuselage::ShapeAt(double x) const {
     b.push_back(0.5 * sec.height);
     z.push_back(sec.z);
   }
-  const size_t k =
-      static_cast<size_t>(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) - 1;
+  const size_t k = static_cast<size_t>(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) - 1;
   const double w = (x - xs[k]) / (xs[k + 1] - xs[k]);
   return FuselageShape{Pchip(xs, a, x), Pchip(xs, b, x), Pchip(xs, z, x),
                        (1.0 - w) * s[k].exponent + w * s[k + 1].exponent};
@@ -200,10 +210,11 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   std::vector<CutoutLines> lines(cutouts.size());
   for (size_t c = 0; c < cutouts.size(); ++c) {
     const std::vector<Vec3>& root = cutouts[c].root_body;
-    const std::string who = "cutout " + std::to_string(c);
+    const std::string who = Who(cutouts, c);
     if (root.size() < 4 || root.size() % 2 != 0) {
-      throw std::invalid_argument(who + ": the root contour needs an even number (>= 4) of "
-                                        "points, got " + std::to_string(root.size()));
+      throw std::invalid_argument(who +
+                                  ": the root contour needs an even number (>= 4) of points, got " +
+                                  std::to_string(root.size()));
     }
     CutoutLines& l = lines[c];
     l.n = static_cast<int>(root.size()) / 2;
@@ -227,14 +238,16 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
       l.x_lower.push_back(lower.x());
       l.x_upper.push_back(upper.x());
       if (m > 0 && !(l.x_lower[m] > l.x_lower[m - 1] && l.x_upper[m] > l.x_upper[m - 1])) {
-        throw std::invalid_argument(who + ": the root contour's x must increase from the leading "
-                                          "to the trailing edge on both surfaces (point " +
+        throw std::invalid_argument(who +
+                                    ": the root contour's x must increase from the leading to the "
+                                    "trailing edge on both surfaces (point " +
                                     std::to_string(m) + " from the LE does not)");
       }
       if (m > 0 && m < n && !(l.theta_lower[m] < l.theta_upper[m])) {
-        throw std::invalid_argument(who + ": the root's lower surface lies above its upper "
-                                          "surface on the fuselage at point " +
-                                    std::to_string(m) + " from the LE");
+        throw std::invalid_argument(
+            who +
+            ": the root's lower surface lies above its upper surface on the fuselage at point " +
+            std::to_string(m) + " from the LE");
       }
     }
     l.x_le = root[n].x();
@@ -256,18 +269,14 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
     const CutoutLines& b = lines[order[k + 1]];
     if (!(a.x_te < b.x_le)) {
       throw std::invalid_argument(
-          "cutouts " + std::to_string(order[k]) + " and " + std::to_string(order[k + 1]) +
-          " overlap in x (" + Num(a.x_le) + " to " + Num(a.x_te) + " and " + Num(b.x_le) + " to " +
-          Num(b.x_te) + "): components on one fuselage need roots one behind the other");
-    }
-    if (a.j_lower == b.j_lower) {
-      // Two roots at about the same height share fuselage lines: fine, they are one behind the
-      // other. Different heights use different lines.
+          Who(cutouts, order[k]) + " and " + Who(cutouts, order[k + 1]) + " overlap in x (" +
+          Num(a.x_le) + " to " + Num(a.x_te) + " and " + Num(b.x_le) + " to " + Num(b.x_te) +
+          ") at their roots: the roots on one fuselage must lie one behind the other");
     }
   }
 
-  // Axial stations: the free gaps (nose to the first root, between roots, last root to the
-  // base), cosine-spaced with a count proportional to their length, and the roots' own points.
+  // Axial stations: the free gaps (nose to the first root, between roots, last root to the base),
+  // cosine-spaced with a count proportional to their length, and the roots' own points.
   struct StationPlan {
     int cutout = -1;  // -1: a free station at x
     int m = 0;
@@ -284,8 +293,8 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   for (size_t g = 0; g < gap_start.size(); ++g) free_length += gap_end[g] - gap_start[g];
   for (size_t g = 0; g < gap_start.size(); ++g) {
     const double len = gap_end[g] - gap_start[g];
-    const int intervals = std::max(
-        2, static_cast<int>(std::lround(o.axial_intervals * len / free_length)));
+    const int intervals =
+        std::max(2, static_cast<int>(std::lround(o.axial_intervals * len / free_length)));
     const std::vector<double> t = SpacingParameters(intervals, Spacing::kCosine);
     const int first = g == 0 ? 0 : 1;
     for (int i = first; i < intervals; ++i) {
@@ -302,9 +311,9 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   plan.front().x = x_nose;
   const int n_stations = static_cast<int>(plan.size());
 
-  // theta of every starboard line at a station: each root's two lines pinned (at its own
-  // stations to the root points; elsewhere blended from its end point to the uniform positions
-  // over a root chord), the lines between pinned ones uniform in theta.
+  // theta of every starboard line at a station: each root's two lines pinned (at its own stations
+  // to the root points; elsewhere blended from its end point to the uniform positions over a root
+  // chord), the lines between pinned ones uniform in theta.
   auto line_thetas = [&](int station) {
     std::vector<std::pair<int, double>> pinned = {{0, 0.0}, {half, kPi}};
     const StationPlan& sp = plan[station];
@@ -318,7 +327,7 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
         const double chord = l.x_te - l.x_le;
         const bool ahead = sp.x < l.x_le;
         const double end_theta = ahead ? l.theta_lower.front() : l.theta_lower.back();
-        const double w = Smoothstep((ahead ? l.x_le - sp.x : sp.x - l.x_te) / chord);
+        const double w = OpeningBlend((ahead ? l.x_le - sp.x : sp.x - l.x_te) / chord);
         lo = end_theta + w * (l.j_lower * dtheta - end_theta);
         up = end_theta + w * ((l.j_lower + 1) * dtheta - end_theta);
       }
@@ -333,14 +342,14 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
       if (ja == jb) {
         if (ta == tb) continue;
         throw std::invalid_argument(
-            "two cutouts claim fuselage line " + std::to_string(ja) + " at x " + Num(sp.x) +
+            "two roots claim fuselage line " + std::to_string(ja) + " at x " + Num(sp.x) +
             ": place the roots further apart in x or height, or use more circumferential panels");
       }
       const bool degenerate_ok = jb == ja + 1 && ta == tb;  // a root's LE or TE point
       if (!(tb > ta) && !degenerate_ok) {
         throw std::invalid_argument(
-            "fuselage lines " + std::to_string(ja) + " and " + std::to_string(jb) +
-            " cross at x " + Num(sp.x) + " (theta " + Num(ta) + " and " + Num(tb) +
+            "fuselage lines " + std::to_string(ja) + " and " + std::to_string(jb) + " cross at x " +
+            Num(sp.x) + " (theta " + Num(ta) + " and " + Num(tb) +
             "): the roots are too close in height; use more circumferential panels");
       }
       for (int j = ja; j <= jb; ++j) theta[j] = ta + (tb - ta) * (j - ja) / (jb - ja);
@@ -400,9 +409,23 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
     }
   }
 
-  // Side panels: (s, j), (s, j+1), (s+1, j+1), (s+1, j) is counter-clockwise seen from outside
-  // (s aft, theta from the bottom through starboard). A root's own strip between its two lines
-  // is left out; a repeated node (a tip, a root's LE or TE point) makes a triangle.
+  // Wake paths: from each root's TE station aft along its lower line, to the base or to the
+  // next root's leading edge (whose own lines that line may be: the edge goes free there).
+  for (size_t c = 0; c < lines.size(); ++c) {
+    const int jl = lines[c].j_lower;
+    std::vector<int> star, port;
+    for (int s = lines[c].first_station + lines[c].n; s < n_stations; ++s) {
+      if (plan[s].cutout >= 0 && plan[s].cutout != static_cast<int>(c)) break;
+      if (star.empty() || star.back() != id[s][jl]) star.push_back(id[s][jl]);
+      if (port.empty() || port.back() != id[s][ring - jl]) port.push_back(id[s][ring - jl]);
+    }
+    out.cutout_starboard_wake_paths.push_back(std::move(star));
+    out.cutout_port_wake_paths.push_back(std::move(port));
+  }
+
+  // Side panels: (s, j), (s, j+1), (s+1, j+1), (s+1, j) is counter-clockwise seen from outside (s
+  // aft, theta from the bottom through starboard). A root's own strip between its two lines is left
+  // out; a repeated node (a tip, a root's LE or TE point) makes a triangle.
   auto add_panel = [&](std::array<int, 4> q) {
     int distinct = 0;
     for (int k = 0; k < 4; ++k) distinct += q[k] != q[(k + 1) % 4] ? 1 : 0;
@@ -461,6 +484,8 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   comp.first_panel = 0;
   comp.panel_count = mesh.PanelCount();
   comp.lifting = false;
+  if (!out.nose_disc_panels.empty()) comp.faces.push_back({"nose", out.nose_disc_panels});
+  if (!out.base_disc_panels.empty()) comp.faces.push_back({"base", out.base_disc_panels});
   mesh.components.push_back(std::move(comp));
   if (layout != nullptr) *layout = std::move(out);
   return mesh;

@@ -22,8 +22,9 @@
 //   starboard ones; axial stations cosine-spaced from nose to base (clustered at both ends).
 // - Panels counter-clockwise seen from outside; a pointed or rounded end is a fan of triangles
 //   about its tip node; a flat end a disc of rings about its centre node.
-// - No strips and no shedding lines. Components named `name`; the nose and base discs' panels
-//   are listed in nose_disc_panels / base_disc_panels of the Layout for transpiration patches.
+// - No strips and no shedding lines. One component named `name`; a flat nose's and base's disc
+//   panels are its faces "nose" and "base" (Component::faces, and FuselageLayout), for inlet and
+//   exhaust transpiration patches.
 #pragma once
 
 #include <string>
@@ -48,12 +49,12 @@ struct FuselageOptions {
   std::string name = "fuselage";
   std::vector<FuselageSection> sections;  // at least two, x strictly increasing
   FuselageEnd nose = FuselageEnd::kPointed;
-  double nose_length = 0.0;               // [m], > 0 unless the nose is flat
+  double nose_length = 0.0;  // [m], > 0 unless the nose is flat
   FuselageEnd base = FuselageEnd::kFlat;
-  double base_length = 0.0;               // [m], > 0 unless the base is flat
-  int axial_intervals = 24;               // nose tip (or face) to base, >= 4
-  int circumferential_intervals = 24;     // around the full section, even, >= 6
-  int disc_rings = 3;                     // rings of a flat end's disc, >= 1
+  double base_length = 0.0;            // [m], > 0 unless the base is flat
+  int axial_intervals = 24;            // nose tip (or face) to base, >= 4
+  int circumferential_intervals = 24;  // around the full section, even, >= 6
+  int disc_rings = 3;                  // rings of a flat end's disc, >= 1
 
   bool IsValid(std::string* error) const;
 };
@@ -63,20 +64,26 @@ struct FuselageShape {
   double a = 0.0, b = 0.0, z0 = 0.0, exponent = 2.0;
 };
 
-// Where a wing's root meets the fuselage, on the starboard side, for Fuselage::Build: the 2n
-// points of the root contour in the wing builder's order (0 the TE, 1 .. n-1 the upper surface
-// TE -> LE, n the LE, n+1 .. 2n-1 the lower surface LE -> TE), each on the fuselage surface. The
-// fuselage takes these points as its nodes (bit for bit, and their mirror images on the port
-// side) and leaves out the panels inside the contour.
+// Where a wing's root meets the fuselage, on the starboard side, for Fuselage::Build: the 2n points
+// of the root contour in the wing builder's order (0 the TE, 1 .. n-1 the upper surface TE -> LE, n
+// the LE, n+1 .. 2n-1 the lower surface LE -> TE), each on the fuselage surface. The fuselage takes
+// these points as its nodes (bit for bit, and their mirror images on the port side) and leaves out
+// the panels inside the contour.
 struct FuselageCutout {
   std::vector<Vec3> root_body;
+  std::string name;  // what messages call it (the wing's name); "cutout <k>" when empty
 };
 
 // Node indices of a built fuselage that other components share.
 struct FuselageLayout {
   // Per cutout, the node index of each root contour point, starboard and port.
   std::vector<std::vector<int>> cutout_starboard_nodes, cutout_port_nodes;
-  std::vector<int> nose_disc_panels, base_disc_panels;  // empty for a pointed or rounded end
+  // Per cutout, the fuselage nodes from its root TE point aft along the fuselage line the root's
+  // lower surface lies on, to the base (its tip, or the edge of a flat base) or to the station
+  // before the next root's leading edge, starboard and port.
+  std::vector<std::vector<int>> cutout_starboard_wake_paths, cutout_port_wake_paths;
+  std::vector<int> nose_disc_panels,
+      base_disc_panels;  // empty for a pointed or rounded end
 };
 
 class Fuselage {
@@ -86,8 +93,8 @@ class Fuselage {
 
   const FuselageOptions& options() const { return options_; }
 
-  double NoseX() const;  // the tip (or face) of the nose [m]
-  double BaseX() const;  // the tip (or face) of the base [m]
+  double NoseX() const;                   // the tip (or face) of the nose [m]
+  double BaseX() const;                   // the tip (or face) of the base [m]
   FuselageShape ShapeAt(double x) const;  // x clamped to [NoseX, BaseX]
   // The surface point at (x, theta), theta in [0, 2 pi) from the bottom through starboard.
   Vec3 PointAt(double x, double theta) const;

@@ -37,10 +37,15 @@ void Mesh::Append(const Mesh& other) {
     for (Strip& s : c.strips) {
       for (int& p : s.panels) p += panel_offset;
     }
+    for (PanelGroup& g : c.faces) {
+      for (int& p : g.panels) p += panel_offset;
+    }
     components.push_back(std::move(c));
   }
   for (SheddingLine line : other.shedding_lines) {
     for (int& n : line.nodes) n += node_offset;
+    for (int& n : line.start_path) n += node_offset;
+    for (int& n : line.end_path) n += node_offset;
     for (int& p : line.upper_panels) p += panel_offset;
     for (int& p : line.lower_panels) {
       if (p >= 0) p += panel_offset;  // -1: a sheet edge has no lower panel

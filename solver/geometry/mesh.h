@@ -38,6 +38,12 @@ struct SheddingLine {
   // A separation line (a leading edge): its sheet rolls over the body instead of trailing
   // downstream from it, so the Trefftz-plane analysis does not apply.
   bool separation = false;
+  // Where the line's first (last) node lies on a thick body of another component (a wing root on a
+  // fuselage, JunctionBuilder): a chain of that body's nodes from it downstream along the surface
+  // (empty: a free end). The wake's edge from that end runs along the chain, as the root's trailing
+  // vorticity does on the body, instead of a free edge vortex grazing the body's collocation
+  // points; past the chain's last node it goes free.
+  std::vector<int> start_path, end_path;
 };
 
 struct Strip {
@@ -47,6 +53,13 @@ struct Strip {
   double width = 0.0;              // spanwise width of the strip [m]
   Vec3 leading_edge_body = Vec3::Zero();
   Vec3 trailing_edge_body = Vec3::Zero();
+};
+
+// A named set of a component's panels: a face a builder marks (a fuselage's flat nose or base) or
+// a physical group of an imported mesh, for transpiration patches and reports.
+struct PanelGroup {
+  std::string name;
+  std::vector<int> panels;  // mesh panel indices
 };
 
 struct Component {
@@ -59,6 +72,10 @@ struct Component {
   // the body frame at t = 0. Fixed in the body by default.
   ComponentFrame frame;
   std::vector<Strip> strips;
+  std::vector<PanelGroup> faces;
+  // Components with the same assembly number (>= 0) share nodes along their junctions and close one
+  // surface together (JunctionBuilder's fuselage and the wings on it); -1: closed on its own.
+  int assembly = -1;
 };
 
 class Mesh {

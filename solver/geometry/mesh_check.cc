@@ -111,11 +111,11 @@ void CheckStructure(const Mesh& mesh) {
         if (q[a] != q[b]) continue;
         const bool last_repeats = (a == 2 && b == 3) || (a == 0 && b == 3);
         if (!last_repeats) {
-          throw MeshError(ComponentLabel(mesh, owner[p]) + ": " + PanelLabel(mesh, p) +
-                          " repeats node " + std::to_string(q[a]) + " in slots " +
-                          std::to_string(a) + " and " + std::to_string(b) +
-                          "; a triangle must repeat its last node (i3 == i2 or i3 == i0) and "
-                          "no other");
+          throw MeshError(
+              ComponentLabel(mesh, owner[p]) + ": " + PanelLabel(mesh, p) + " repeats node " +
+              std::to_string(q[a]) + " in slots " + std::to_string(a) + " and " +
+              std::to_string(b) +
+              "; a triangle must repeat its last node (i3 == i2 or i3 == i0) and no other");
         }
       }
     }
@@ -141,22 +141,30 @@ void CheckAreas(const Mesh& mesh, int c) {
   }
 }
 
-// Items 3-5 of the list in the header: the component must be a closed (a thin one: an open),
-// consistently oriented two-manifold.
-void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
-  const Component& comp = mesh.components[c];
-  const int end = comp.first_panel + comp.panel_count;
+// Items 3-5 of the list in the header: the surface (one component, or the components of one
+// assembly) must be a closed (a thin component: an open), consistently oriented two-manifold.
+void CheckTopology(const Mesh& mesh, const std::vector<int>& group,
+                   const MeshCheckOptions& options) {
+  std::vector<int> panels;
+  for (int c : group) {
+    const Component& comp = mesh.components[c];
+    for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
+      panels.push_back(p);
+    }
+  }
   struct Use {
     int panel;
     int from, to;
   };
   std::unordered_map<std::uint64_t, std::vector<Use>> uses;
-  for (int p = comp.first_panel; p < end; ++p) {
+  for (int p : panels) {
     for (const Edge& e : PanelEdges(mesh.panels[p])) {
       uses[EdgeKey(e.from, e.to)].push_back({p, e.from, e.to});
     }
   }
-  const double plane_tol = 1e-9 * ComponentSize(mesh, comp);
+  double size = 0.0;
+  for (int c : group) size = std::max(size, ComponentSize(mesh, mesh.components[c]));
+  const double plane_tol = 1e-9 * size;
   auto on_symmetry_plane = [&](const Edge& e) {
     return options.symmetry_plane_y0 && std::abs(mesh.nodes_body[e.from].y()) <= plane_tol &&
            std::abs(mesh.nodes_body[e.to].y()) <= plane_tol;
@@ -165,16 +173,17 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
     return "edge " + std::to_string(e.from) + " -> " + std::to_string(e.to);
   };
 
-  // Open and non-manifold edges. A sheet's boundary (leading edge, tips, trailing edge) is open
-  // by design; an edge shared by three panels is wrong on a sheet too.
-  for (int p = comp.first_panel; p < end; ++p) {
+  // Open and non-manifold edges. A sheet's boundary (leading edge, tips, trailing edge) is open by
+  // design; an edge shared by three panels is wrong on a sheet too.
+  for (int p : panels) {
     for (const Edge& e : PanelEdges(mesh.panels[p])) {
       const std::vector<Use>& u = uses[EdgeKey(e.from, e.to)];
-      if (u.size() == 1 && !comp.thin && !on_symmetry_plane(e)) {
+      const int c = mesh.ComponentOf(p);
+      if (u.size() == 1 && !mesh.components[c].thin && !on_symmetry_plane(e)) {
         throw MeshError(ComponentLabel(mesh, c) + ": " + edge_label(e) + " of " +
                         PanelLabel(mesh, p) +
-                        " is used by no other panel; expected a closed surface, every edge "
-                        "shared by exactly two panels (a missing panel, or nodes not shared)");
+                        " is used by no other panel; expected a closed surface, every edge shared "
+                        "by exactly two panels (a missing panel, or nodes not shared)");
       }
       if (u.size() > 2) {
         std::string list;
@@ -192,7 +201,7 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
     if (u.size() != 2) return nullptr;
     return u[0].panel == p ? &u[1] : &u[0];
   };
-  for (int p = comp.first_panel; p < end; ++p) {
+  for (int p : panels) {
     int shared = 0, conflicts = 0;
     std::string list;
     for (const Edge& e : PanelEdges(mesh.panels[p])) {
@@ -203,19 +212,20 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
       list += (list.empty() ? "" : ", ") + std::to_string(n->panel);
     }
     if (shared > 0 && conflicts == shared) {
-      throw MeshError(ComponentLabel(mesh, c) + ": " + PanelLabel(mesh, p) +
+      throw MeshError(ComponentLabel(mesh, mesh.ComponentOf(p)) + ": " + PanelLabel(mesh, p) +
                       " is inverted: it traverses each of its " + std::to_string(shared) +
                       " edges in the same direction as the neighbour across it (panels " + list +
                       "), so its normal disagrees with all of them; expected its nodes "
                       "counter-clockwise seen from the fluid");
     }
   }
-  for (int p = comp.first_panel; p < end; ++p) {
+  for (int p : panels) {
     for (const Edge& e : PanelEdges(mesh.panels[p])) {
       const Use* n = neighbour(p, e);
       if (n != nullptr && n->from == e.from) {
-        throw MeshError(ComponentLabel(mesh, c) + ": panels " + std::to_string(p) + " and " +
-                        std::to_string(n->panel) + " both traverse " + edge_label(e) +
+        throw MeshError(ComponentLabel(mesh, mesh.ComponentOf(p)) + ": panels " +
+                        std::to_string(p) + " and " + std::to_string(n->panel) + " both traverse " +
+                        edge_label(e) +
                         " in the same direction, so their normals are inconsistent; expected "
                         "opposite directions (nodes counter-clockwise seen from the fluid)");
       }
@@ -223,16 +233,19 @@ void CheckTopology(const Mesh& mesh, int c, const MeshCheckOptions& options) {
   }
 }
 
-void CheckVolume(const Mesh& mesh, int c, const MeshCheckOptions& options) {
+void CheckVolume(const Mesh& mesh, const std::vector<int>& group, const MeshCheckOptions& options) {
   // An open sheet encloses nothing; its orientation is checked against its shedding line.
-  if (mesh.components[c].thin) return;
-  const double v = ComponentVolume(mesh, c, options.symmetry_plane_y0);
+  if (mesh.components[group.front()].thin) return;
+  const double v = SurfaceVolume(mesh, group, options.symmetry_plane_y0);
   // A zero-thickness closed sheet encloses no volume; allow its round-off, not a real inversion.
-  const double size = ComponentSize(mesh, mesh.components[c]);
+  double size = 0.0;
+  for (int c : group) size = std::max(size, ComponentSize(mesh, mesh.components[c]));
   if (v < -1e-10 * size * size * size) {
-    throw MeshError(ComponentLabel(mesh, c) + " encloses a negative volume (" + Num(v) +
-                    " m^3): its normals point into the body; expected nodes counter-clockwise "
-                    "seen from the fluid (reverse every panel's node order)");
+    std::string who = ComponentLabel(mesh, group.front());
+    for (size_t k = 1; k < group.size(); ++k) who += " + " + ComponentLabel(mesh, group[k]);
+    throw MeshError(who + " encloses a negative volume (" + Num(v) +
+                    " m^3): its normals point into the body; expected nodes counter-clockwise seen "
+                    "from the fluid (reverse every panel's node order)");
   }
 }
 
@@ -293,10 +306,10 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
                       ", which is not thin; expected the panel below the edge");
     }
     if (lower != -1 && mesh.components[mesh.ComponentOf(lower)].thin) {
-      throw MeshError(where + "lower_panels" + at + " = " + std::to_string(lower) +
-                      " belongs to the thin " + ComponentLabel(mesh, mesh.ComponentOf(lower)) +
-                      "; a sheet panel can only be an upper panel (its normal points to the "
-                      "upper side)");
+      throw MeshError(
+          where + "lower_panels" + at + " = " + std::to_string(lower) + " belongs to the thin " +
+          ComponentLabel(mesh, mesh.ComponentOf(lower)) +
+          "; a sheet panel can only be an upper panel (its normal points to the upper side)");
     }
   }
   for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
@@ -317,8 +330,8 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
                         " traverses the edge as " + std::to_string(to) + " -> " +
                         std::to_string(from) + "; expected " + std::to_string(from) + " -> " +
                         std::to_string(to) +
-                        " so that the wake normal points to the upper side (upper and lower "
-                        "panels swapped, or the nodes reversed)");
+                        " so that the wake normal points to the upper side (upper and lower panels "
+                        "swapped, or the nodes reversed)");
       }
       throw MeshError(where + edge + name + " " + PanelLabel(mesh, p) +
                       " does not contain the edge");
@@ -329,32 +342,60 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
 }  // namespace
 
 double ComponentVolume(const Mesh& mesh, int component, bool about_plane_y0) {
-  const Component& comp = mesh.components.at(component);
-  if (comp.panel_count == 0) return 0.0;
-  // The reference point only matters for an open surface; for a closed one it cancels, and
-  // taking it inside the body keeps the terms small. For a half body open on y = 0 it must lie on
-  // that plane, where the missing face contributes (x - ref) . n = 0.
+  return SurfaceVolume(mesh, {component}, about_plane_y0);
+}
+
+double SurfaceVolume(const Mesh& mesh, const std::vector<int>& components, bool about_plane_y0) {
+  // The reference point only matters for an open surface; for a closed one it cancels, and taking
+  // it inside the body keeps the terms small. For a half body open on y = 0 it must lie on that
+  // plane, where the missing face contributes (x - ref) . n = 0.
   Vec3 ref = Vec3::Zero();
   int count = 0;
-  for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
-    for (int i : mesh.panels[p]) {
-      ref += mesh.nodes_body[i];
-      ++count;
+  for (int c : components) {
+    const Component& comp = mesh.components.at(c);
+    for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
+      for (int i : mesh.panels[p]) {
+        ref += mesh.nodes_body[i];
+        ++count;
+      }
     }
   }
+  if (count == 0) return 0.0;
   ref /= count;
   if (about_plane_y0) ref.y() = 0.0;
   // For a bilinear patch x(u, v) = a + b u + c v + d u v, integral of x . (x_u x x_v) over the
   // unit square equals (mean of the corners) . (d1 x d2) / 2 exactly: both are
   // [a,b,c] + [a,b,d]/2 + [a,d,c]/2 - [b,c,d]/4. So the sum is the exact flux of x / 3.
   double v = 0.0;
-  for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
-    const auto& q = mesh.panels[p];
-    const auto& x = mesh.nodes_body;
-    const Vec3 mean = 0.25 * (x[q[0]] + x[q[1]] + x[q[2]] + x[q[3]]) - ref;
-    v += mean.dot(VectorArea(mesh, p));
+  for (int c : components) {
+    const Component& comp = mesh.components.at(c);
+    for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
+      const auto& q = mesh.panels[p];
+      const auto& x = mesh.nodes_body;
+      const Vec3 mean = 0.25 * (x[q[0]] + x[q[1]] + x[q[2]] + x[q[3]]) - ref;
+      v += mean.dot(VectorArea(mesh, p));
+    }
   }
   return v / 3.0;
+}
+
+std::vector<std::vector<int>> ClosedSurfaces(const Mesh& mesh) {
+  std::vector<std::vector<int>> groups;
+  std::vector<int> assembly_group;
+  for (int c = 0; c < static_cast<int>(mesh.components.size()); ++c) {
+    const int a = mesh.components[c].assembly;
+    if (a < 0) {
+      groups.push_back({c});
+      continue;
+    }
+    if (a >= static_cast<int>(assembly_group.size())) assembly_group.resize(a + 1, -1);
+    if (assembly_group[a] < 0) {
+      assembly_group[a] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[assembly_group[a]].push_back(c);
+  }
+  return groups;
 }
 
 double ComponentArea(const Mesh& mesh, int component) {
@@ -372,8 +413,9 @@ void CheckMesh(const Mesh& mesh, const MeshCheckOptions& options) {
   CheckStructure(mesh);
   const int n_components = static_cast<int>(mesh.components.size());
   for (int c = 0; c < n_components; ++c) CheckAreas(mesh, c);
-  for (int c = 0; c < n_components; ++c) CheckTopology(mesh, c, options);
-  for (int c = 0; c < n_components; ++c) CheckVolume(mesh, c, options);
+  const std::vector<std::vector<int>> surfaces = ClosedSurfaces(mesh);
+  for (const std::vector<int>& g : surfaces) CheckTopology(mesh, g, options);
+  for (const std::vector<int>& g : surfaces) CheckVolume(mesh, g, options);
   for (int l = 0; l < static_cast<int>(mesh.shedding_lines.size()); ++l) {
     CheckSheddingLine(mesh, l);
   }

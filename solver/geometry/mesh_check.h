@@ -25,11 +25,14 @@
 //     upper_panels[k] belongs to a thin component (a sheet edge has one side), and a thin
 //     component's panel is never a lower panel.
 // Components are checked one at a time: a component is a closed body (or a sheet) on its own, so
-// edges shared between components do not close each other.
+// edges shared between components do not close each other; except the components of one
+// assembly (Component::assembly, a wing joined to a fuselage), which items 3-6 check as the one
+// closed surface they form together.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solver/geometry/mesh.h"
 
@@ -56,6 +59,15 @@ void CheckMesh(const Mesh& mesh, const MeshCheckOptions& options);
 // the bilinear surfaces the quadrilaterals span (see the .cc). Meaningful for closed components,
 // or with `about_plane_y0` for a half body open on y = 0.
 double ComponentVolume(const Mesh& mesh, int component, bool about_plane_y0 = false);
+
+// The same for the surface several components close together (an assembly), about one common
+// reference point.
+double SurfaceVolume(const Mesh& mesh, const std::vector<int>& components,
+                     bool about_plane_y0 = false);
+
+// The closed surfaces of a mesh: each component on its own, except that the components of one
+// assembly (Component::assembly >= 0) form one surface, listed in component order.
+std::vector<std::vector<int>> ClosedSurfaces(const Mesh& mesh);
 
 // Sum of the panel areas of a component [m^2] (|d1 x d2| / 2 per panel, as Panel defines it).
 double ComponentArea(const Mesh& mesh, int component);

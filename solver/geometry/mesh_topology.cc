@@ -9,11 +9,15 @@ namespace upanel {
 
 MeshTopology::MeshTopology(const Mesh& mesh) {
   std::set<std::pair<int, int>> shedding;
+  // The doublet jumps across a shedding edge and across an attached wake edge's body path.
   for (const SheddingLine& line : mesh.shedding_lines) {
-    for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
-      shedding.insert(std::minmax(line.nodes[k], line.nodes[k + 1]));
+    for (const std::vector<int>* chain : {&line.nodes, &line.start_path, &line.end_path}) {
+      for (size_t k = 0; k + 1 < chain->size(); ++k) {
+        shedding.insert(std::minmax((*chain)[k], (*chain)[k + 1]));
+      }
     }
   }
+
   std::map<std::pair<int, int>, int> index;  // undirected edge -> position in edges_
   for (int p = 0; p < mesh.PanelCount(); ++p) {
     const auto& ids = mesh.panels[p];

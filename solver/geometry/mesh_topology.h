@@ -1,6 +1,6 @@
 // MeshTopology: which panels share which edges. Built once per Mesh by Simulation; used by the
-// surface-velocity gradient (neighbours across ordinary edges, never across a shedding edge, where
-// the doublet jumps) and by the body's vortex-ring velocity (each edge carries the difference of
+// surface-velocity gradient (neighbours across ordinary edges, never across a shedding edge or an
+// attached wake edge's body path, SheddingLine::start_path / end_path, where the doublet jumps) and by the body's vortex-ring velocity (each edge carries the difference of
 // its two panels' doublets).
 #pragma once
 
@@ -14,7 +14,7 @@ struct MeshEdge {
   int a = 0, b = 0;        // node indices, in panel_left's traversal order
   int panel_left = -1;     // panel that traverses a -> b
   int panel_right = -1;    // panel that traverses b -> a (-1 on an open edge)
-  bool shedding = false;   // lies on a shedding line
+  bool shedding = false;   // lies on a shedding line, or on its wake edge's body path
 };
 
 class MeshTopology {

@@ -527,7 +527,14 @@ Mesh WingBuilder::Build() const {
     }
   }
   const std::vector<Station> stations = PlaceStations(o, profiles);
-  return o.thin ? SheetMesh(o, stations) : ClosedMesh(o, stations);
+  Mesh mesh = o.thin ? SheetMesh(o, stations) : ClosedMesh(o, stations);
+  if (o.incidence != 0.0) {
+    const WingSection& root = o.sections.front();
+    const Vec3 pivot = root.leading_edge_body + Vec3(0.25 * root.chord, 0.0, 0.0);
+    mesh.Transform(Eigen::AngleAxisd(o.incidence, Vec3::UnitY()).toRotationMatrix(), pivot,
+                   Vec3::Zero());
+  }
+  return mesh;
 }
 
 }  // namespace upanel

@@ -84,6 +84,9 @@ struct WingOptions {
   // from its tip to the first LE node off the symmetry plane (the root LE panels keep a free
   // edge; wing_builder.cc says why). Every LE line has SheddingLine::separation set.
   bool shed_leading_edge = false;
+  // The whole wing turned nose-up about the y axis through the first section's quarter chord [rad],
+  // after it is lofted (the case file's incidence_deg).
+  double incidence = 0.0;
 
   // False with a message naming the field when the options cannot be built.
   bool IsValid(std::string* error) const;

@@ -654,13 +654,15 @@ StepResult Simulation::Step() {
   // Nodes of rows 2 and older near the surface take their velocity off it (SurfaceProximity).
   std::vector<char> near_surface_rows;
   const std::unique_ptr<SurfaceProximity> proximity = Proximity(&near_surface_rows);
+  const std::vector<int> attached = AttachedEdgeNodes();
   if (options_.wake.rollup) {
     const size_t first = targets.size();
     targets.insert(targets.end(), nodes.begin(), nodes.end());
     if (proximity) {
 #pragma omp parallel for schedule(dynamic, 64)
       for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
-        if (near_surface_rows[i]) targets[first + i] = proximity->EvaluationPoint(nodes[i]);
+        if (near_surface_rows[i] || attached[i] >= 0)
+          targets[first + i] = proximity->EvaluationPoint(nodes[i]);
     }
   }
   const auto t_field = Clock::now();
@@ -731,10 +733,17 @@ StepResult Simulation::Step() {
     }
     nodes[i] += dx;
   }
+  // An attached edge's nodes stay on their body path (placed where the body will be).
+  const MotionState body_next = motion_.At(r.time + dt);
+  std::vector<char> on_path(nodes.size(), 0);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (attached[i] >= 0) on_path[i] = Attached(attached[i], body_next, &nodes[i]);
+  }
   if (proximity) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
-      if (near_surface_rows[i]) nodes[i] = proximity->PushedOut(nodes[i]);
+      if ((near_surface_rows[i] || attached[i] >= 0) && !on_path[i])
+        nodes[i] = proximity->PushedOut(nodes[i]);
     if (!neumann_.empty()) KeepOffSheets(wake_.Nodes(), r.time + dt, &nodes);
   }
   // Mirrored in the body axes where the next step finds the body.
@@ -744,6 +753,59 @@ StepResult Simulation::Step() {
   wake_.Truncate(MaxRowsPerLine());
   r.timings.rollup = Seconds(t3, Clock::now()) + field_seconds;
   return r;
+}
+
+std::vector<int> Simulation::AttachedEdgeNodes() const {
+  std::vector<int> attached;
+  for (size_t l = 0; l < wake_.sheets().size(); ++l) {
+    const WakeSheet& sheet = wake_.sheets()[l];
+    const SheddingLine& line = mesh_.shedding_lines[l];
+    for (size_t row = 0; row < sheet.node_rows.size(); ++row) {
+      const size_t count = sheet.node_rows[row].size();
+      attached.insert(attached.end(), count, -1);
+      if (row == 0 || count == 0) continue;  // row 0 is on the edge itself
+      if (!line.start_path.empty()) attached[attached.size() - count] = 2 * static_cast<int>(l);
+      if (!line.end_path.empty()) attached.back() = 2 * static_cast<int>(l) + 1;
+    }
+  }
+  return attached;
+}
+
+bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
+  const SheddingLine& line = mesh_.shedding_lines[path / 2];
+  const std::vector<int>& chain = path % 2 == 0 ? line.start_path : line.end_path;
+  // The nearest point of the chain, placed where the body will be; past its last node the edge goes
+  // free.
+  double best = std::numeric_limits<double>::max();
+  Vec3 on = *x;
+  bool past_end = false;
+  for (size_t k = 0; k + 1 < chain.size(); ++k) {
+    const Vec3 a = body.ToInertial(mesh_.nodes_body[chain[k]]);
+    const Vec3 b = body.ToInertial(mesh_.nodes_body[chain[k + 1]]);
+    const Vec3 ab = b - a;
+    const double t = ab.squaredNorm() > 0.0 ? (*x - a).dot(ab) / ab.squaredNorm() : 0.0;
+    const Vec3 p = a + std::clamp(t, 0.0, 1.0) * ab;
+    const double d = (*x - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      on = p;
+      past_end = k + 2 == chain.size() && t > 1.0;
+    }
+  }
+  if (chain.size() < 2) return false;
+  if (past_end) {
+    // A chain that ends on the body's plane of symmetry (a pointed tail) hands the edge over to
+    // that plane: the port and starboard root edges meet there and go on downstream together,
+    // so the two wake halves join into one sheet whose root vortices cancel, instead of two free
+    // edges crossing each other behind the tip.
+    if (mesh_.nodes_body[chain.back()].y() != 0.0) return false;
+    Vec3 x_body = body.body_to_inertial.transpose() * (*x - body.origin_inertial);
+    x_body.y() = 0.0;
+    *x = body.ToInertial(x_body);
+    return true;
+  }
+  *x = on;
+  return true;
 }
 
 void Simulation::Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const {

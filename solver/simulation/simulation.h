@@ -212,7 +212,14 @@ class Simulation {
   VortexCore WakeCore() const;
   // The near-surface treatment of the wake at the body's present placement, null when off;
   // `treated` flags the nodes it applies to (rows 2 and older), in Wake::Nodes order.
-  std::unique_ptr<SurfaceProximity> Proximity(std::vector<char>* treated) const;  // the wake filaments' core at their age (WakeOptions)
+  std::unique_ptr<SurfaceProximity> Proximity(std::vector<char>* treated) const;
+  // Per wake node (Wake::Nodes order): the body path it follows, 2 l for shedding line l's
+  // start_path and 2 l + 1 for its end_path (rows 1 and older of that column), or -1. Attached
+  // moves *x to the nearest point of that path placed with the body state `body`, and returns false
+  // (leaving *x) once the node has passed the path's last node: the edge is free there, unless
+  // that node is on the symmetry plane y = 0 (a pointed tail), which then holds the edge.
+  std::vector<int> AttachedEdgeNodes() const;
+  bool Attached(int path, const MotionState& body, Vec3* x) const;
   const std::vector<Panel>& panels_body() const { return panels_body_; }
   const BodySystem& system() const { return system_; }
   int step() const { return step_; }

@@ -83,9 +83,70 @@ std::string ReplaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
+// A valid wing-body case: 1 name  2 geometry  3 - fuselage  4 sections  5 first  6 second
+// 7 nose  8 circumferential_panels  9 - wing  10 airfoil  11 span  12 root_chord  13 position
+// 14 chordwise_panels  15 spanwise_panels  16 joined_to  17 transpiration  18 - patch
+// 19 motion  20 speed  21 alpha_deg  22 simulation  23 steps
+const char kValidWingBody[] =
+    "name: bad_wing_body\n"
+    "geometry:\n"
+    "  - fuselage:\n"
+    "      sections:\n"
+    "        - {x: 0, width: 1, height: 1}\n"
+    "        - {x: 4, width: 1, height: 1}\n"
+    "      nose: {shape: pointed, length: 1}\n"
+    "      circumferential_panels: 12\n"
+    "  - wing:\n"
+    "      airfoil: naca0012\n"
+    "      span: 6\n"
+    "      root_chord: 1\n"
+    "      position: [1.5, 0, 0]\n"
+    "      chordwise_panels: 4\n"
+    "      spanwise_panels: 2\n"
+    "      joined_to: fuselage\n"
+    "transpiration:\n"
+    "  - {name: exhaust, component: fuselage, face: base, velocity_ratio: 0.5}\n"
+    "motion:\n"
+    "  speed: 10\n"
+    "  alpha_deg: 5\n"
+    "simulation:\n"
+    "  steps: 5\n";
+
 std::vector<Malformed> MalformedCases() {
   const std::string v = kValid3D;
+  const std::string wb = kValidWingBody;
   return {
+      // Fuselages, joined wings and transpiration patches.
+      {"FuselageSectionsIncreaseInX", Edit(wb, "{x: 4, width", "{x: -1, width"),
+       ":6:15: geometry.0.fuselage.sections.1.x: expected an x greater than the previous section's (0), got -1"},
+      {"FuselageEndIsPointedRoundedOrFlat", Edit(wb, "shape: pointed", "shape: blunt"),
+       ":7:21: geometry.0.fuselage.nose.shape: expected pointed, rounded or flat, got 'blunt'"},
+      {"PointedNoseNeedsALength", Edit(wb, "{shape: pointed, length: 1}", "{shape: pointed}"),
+       ":7:7: geometry.0.fuselage.nose.length: expected a number > 0 [m] (the length of a pointed or "
+       "rounded end), got nothing"},
+      {"FuselageCircumferentialPanelsAreEven", Edit(wb, "circumferential_panels: 12", "circumferential_panels: 13"),
+       ":8:31: geometry.0.fuselage.circumferential_panels: expected an even integer >= 6, got 13"},
+      {"JoinedToNamesAFuselage", Edit(wb, "joined_to: fuselage", "joined_to: body"),
+       ":16:18: geometry.1.wing.joined_to: expected the name of the fuselage listed just before this "
+       "wing (or before its other joined wings); fuselages: fuselage, got 'body'"},
+      {"JoinedWingMustBeMirrored", Edit(wb, "      joined_to", "      mirror: false\n      joined_to"),
+       ":16:15: geometry.1.wing.mirror: expected mirror: true for a wing joined to a fuselage, got "
+       "false"},
+      {"JoinedWingMustReachTheBody", Edit(wb, "position: [1.5, 0, 0]", "position: [1.5, 0, 0.8]"),
+       ":9:5: geometry.1.wing: expected a wing that can join fuselage 'fuselage', got root contour "
+       "point 0 at (2.5, 0, 0.8) outside fuselage fuselage (the wing's root section, on y = 0, must "
+       "lie inside the body for the wing to meet its side)"},
+      {"TranspirationNamesAComponent", Edit(wb, "component: fuselage", "component: fuse"),
+       ":18:32: transpiration.0.component: expected a component of the mesh (fuselage, wing), got "
+       "'fuse'"},
+      {"TranspirationFaceMustExist", Edit(wb, "face: base", "face: nose"),
+       ":18:48: transpiration.0.face: expected a face of 'fuselage' (base), got 'nose'"},
+      {"TranspirationNeedsOneVelocity", Edit(wb, "velocity_ratio: 0.5", "velocity_ratio: 0.5, normal_velocity: 3"),
+       ":18:5: transpiration.0: expected exactly one of velocity_ratio (of motion.speed) or "
+       "normal_velocity [m/s], outward positive, got both"},
+      {"TranspirationBoxMustHoldAPanel", Edit(wb, "face: base", "box: {min: [10, 0, 0], max: [11, 1, 1]}"),
+       ":18:42: transpiration.0.box: expected a box holding the centroid of at least one panel of "
+       "'fuselage', got none inside"},
       {"FrameViewMustBeAPreset", Edit(v, "  steps: 5\n", "  steps: 5\noutputs:\n  view: diagonal\n"),
        ":15:9: outputs.view: expected one of iso, top, front, side, got 'diagonal'"},
       {"CameraNeedsSixNineOrTenNumbers",
@@ -97,7 +158,7 @@ std::vector<Malformed> MalformedCases() {
        "pixels, got 8"},
       {"UnknownTopLevelKeySuggestsTheClosest", Edit(v, "simulation:", "simulaton:"),
        ":12:1: simulaton: expected one of name, mode, geometry, motion, reference, simulation, "
-       "outputs, got unknown key 'simulaton' (did you mean 'simulation'?)"},
+       "outputs, transpiration, got unknown key 'simulaton' (did you mean 'simulation'?)"},
       {"UnknownSimulationKeySuggestsSteps", Edit(v, "steps: 5", "stepz: 5"),
        ":13:3: simulation.stepz: expected one of steps, time_step, wake, far_field_factor, "
        "max_node_step_chords, compressibility, speed_of_sound, checkpoint_every, got unknown key "
@@ -106,7 +167,7 @@ std::vector<Malformed> MalformedCases() {
        ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
        "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, thin, "
        "chordwise_panels, spanwise_panels, chordwise_spacing, spanwise_spacing, sections, "
-       "planform, aspect_ratio, le_sweep_deg, shedding, got unknown key 'chord' (did you mean "
+       "planform, aspect_ratio, le_sweep_deg, shedding, joined_to, got unknown key 'chord' (did you mean "
        "'root_chord'?)"},
       // Delta planforms and leading-edge shedding.
       {"AspectRatioNeedsADelta", Edit(v, "root_chord: 1\n", "root_chord: 1\n      aspect_ratio: 1\n"),
@@ -193,9 +254,9 @@ std::vector<Malformed> MalformedCases() {
       {"ModeIs3dOr2d", Edit(v, "name: bad_case\n", "name: bad_case\nmode: 4d\n"),
        ":2:7: mode: expected 3d or 2d, got '4d'"},
       {"MisspelledComponentSuggestsWing", Edit(v, "- wing:", "- wnig:"),
-       ":3:5: geometry.0.wnig: expected wing, body or rotor, got 'wnig' (did you mean 'wing'?)"},
+       ":3:5: geometry.0.wnig: expected wing, body, fuselage or rotor, got 'wnig' (did you mean 'wing'?)"},
       {"BladesBelongToARotor", Edit(v, "- wing:", "- blade:"),
-       ":3:5: geometry.0.blade: expected wing, body or rotor, got 'blade' (blades are a rotor's: "
+       ":3:5: geometry.0.blade: expected wing, body, fuselage or rotor, got 'blade' (blades are a rotor's: "
        "- rotor: {blades: ...})"},
       // Rotors: each setting named, with what it expects.
       {"RotorNeedsARadius", Edit(kValidRotor, "      radius: 1\n", ""),

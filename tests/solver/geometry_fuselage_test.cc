@@ -1,6 +1,6 @@
 // Fuselage: the section law (superellipse points on the surface, theta's inverse), closure and
-// exact mirror symmetry of the built body with every kind of end, the capsule volume against
-// pi R^2 L + 4/3 pi R^3 at second order, the flat discs' area, cutouts, and option messages.
+// exact mirror symmetry of the built body with every kind of end, the capsule volume against pi R^2
+// L + 4/3 pi R^3 at second order, the flat discs' area, cutouts, and option messages.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,13 +8,17 @@
 #include "solver/geometry/fuselage.h"
 #include "solver/geometry/mesh_check.h"
 #include "solver/geometry/panel.h"
+#include "tests/support/closure_residual.h"
 
 namespace upanel {
 namespace {
 
+using testing::ClosureResidual;
+
 FuselageOptions Capsule(double radius, double length, int axial, int circ) {
   FuselageOptions o;
-  o.sections = {{0.0, 2 * radius, 2 * radius, 0.0, 2.0}, {length, 2 * radius, 2 * radius, 0.0, 2.0}};
+  o.sections = {{0.0, 2 * radius, 2 * radius, 0.0, 2.0},
+                {length, 2 * radius, 2 * radius, 0.0, 2.0}};
   o.nose = FuselageEnd::kRounded;
   o.nose_length = radius;
   o.base = FuselageEnd::kRounded;
@@ -33,18 +37,6 @@ FuselageOptions Fighter() {
   o.axial_intervals = 30;
   o.circumferential_intervals = 20;
   return o;
-}
-
-// Largest |sum of panel area vectors| over the total area: zero for a closed surface.
-double ClosureResidual(const Mesh& m) {
-  const std::vector<Panel> panels = BuildPanels(m, m.nodes_body);
-  Vec3 sum = Vec3::Zero();
-  double area = 0.0;
-  for (const Panel& p : panels) {
-    sum += p.area * p.normal;
-    area += p.area;
-  }
-  return sum.norm() / area;
 }
 
 TEST(Fuselage, SectionPointsLieOnTheSurfaceAndThetaInvertsThem) {
@@ -77,8 +69,8 @@ TEST(Fuselage, ClosedAndExactlyMirrorSymmetricWithEveryEnd) {
       o.base_length = base == FuselageEnd::kFlat ? 0.0 : 0.8;
       FuselageLayout layout;
       const Mesh m = Fuselage(o).Build({}, &layout);
-      SCOPED_TRACE(testing::Message() << "nose " << static_cast<int>(nose) << " base "
-                                      << static_cast<int>(base));
+      SCOPED_TRACE(::testing::Message()
+                   << "nose " << static_cast<int>(nose) << " base " << static_cast<int>(base));
       ASSERT_NO_THROW(CheckMesh(m));
       EXPECT_GT(ComponentVolume(m, 0), 0.0);
       EXPECT_LT(ClosureResidual(m), 1e-14);
