@@ -9,13 +9,19 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include "render/atomic_path.h"
 #include "render/snapshot_polydata.h"
+#include "solver/geometry/panel.h"
 
 namespace upanel::render {
 
@@ -220,6 +226,53 @@ bool ReadPvdCollection(const std::string& path, std::vector<PvdEntry>* entries,
     return false;
   }
   return true;
+}
+
+bool WriteMeshVtp(const Mesh& mesh, const std::string& surface_path,
+                  const std::string& lines_path, std::string* error) {
+  SimulationSnapshot s;
+  s.body_nodes_inertial = mesh.nodes_body;
+  s.body_panels = mesh.panels;
+  const std::vector<bool> sheet = mesh.SheetPanels();
+  const std::vector<Panel> panels = BuildPanels(mesh, mesh.nodes_body);
+  for (int p = 0; p < mesh.PanelCount(); ++p) {
+    s.panel_component.push_back(mesh.ComponentOf(p));
+    s.panel_sheet.push_back(sheet[p] ? 1 : 0);
+    s.normal_inertial.push_back(panels[p].normal);
+  }
+  vtkSmartPointer<vtkPolyData> surface = BodySurfacePolyData(s);
+  vtkNew<vtkDoubleArray> vn;
+  vn->SetName("transpiration_m_s");
+  for (int p = 0; p < mesh.PanelCount(); ++p) {
+    vn->InsertNextValue(mesh.transpiration.empty() ? 0.0 : mesh.transpiration[p]);
+  }
+  surface->GetCellData()->AddArray(vn);
+  if (!WritePolyData(surface, surface_path, true, error)) return false;
+
+  vtkNew<vtkPoints> points;
+  for (const Vec3& x : mesh.nodes_body) points->InsertNextPoint(x.x(), x.y(), x.z());
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIntArray> line_index, on_path;
+  line_index->SetName("line");
+  on_path->SetName("path");
+  for (size_t l = 0; l < mesh.shedding_lines.size(); ++l) {
+    const SheddingLine& line = mesh.shedding_lines[l];
+    const std::vector<int>* chains[] = {&line.nodes, &line.start_path, &line.end_path};
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<int>& chain = *chains[k];
+      if (chain.size() < 2) continue;
+      cells->InsertNextCell(static_cast<vtkIdType>(chain.size()));
+      for (int n : chain) cells->InsertCellPoint(n);
+      line_index->InsertNextValue(static_cast<int>(l));
+      on_path->InsertNextValue(k == 0 ? 0 : 1);
+    }
+  }
+  vtkNew<vtkPolyData> lines;
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  lines->GetCellData()->AddArray(line_index);
+  lines->GetCellData()->AddArray(on_path);
+  return WritePolyData(lines, lines_path, true, error);
 }
 
 bool ReadVtkStep(const std::string& surface_path, const std::string& wake_path,

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/geometry/mesh.h"
 #include "solver/simulation/snapshot.h"
 
 namespace upanel::render {
@@ -56,6 +57,14 @@ bool WritePvdCollection(const std::string& path, const std::vector<PvdEntry>& en
 // Reads the entries of a .pvd written by WritePvdCollection (or by ParaView). False with a
 // message when the file is missing or has no DataSet entries.
 bool ReadPvdCollection(const std::string& path, std::vector<PvdEntry>* entries, std::string* error);
+
+// The panel mesh alone, in body axes, before any run (`upanel mesh`): the surface with the cell
+// arrays component, panel, sheet, normal and transpiration_m_s (the outward normal velocity of
+// a transpiration patch, 0 elsewhere), and the shedding lines with their wake paths along the
+// body as a second file of lines (array line: the shedding line's index; path: 0 on the edge, 1
+// on a wake edge's body path). Each written through an AtomicPath. False with a message.
+bool WriteMeshVtp(const Mesh& mesh, const std::string& surface_path,
+                  const std::string& lines_path, std::string* error);
 
 // Reads a step back: the surface .vtp (and the wake .vtp, when `wake_path` is not empty) with
 // VTK's XML reader into a snapshot (geometry, per-panel values, time, step).

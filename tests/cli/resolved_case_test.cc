@@ -87,6 +87,25 @@ TEST(ResolvedCase, EveryValueOfATwoDAndAThreeDCaseLoadsBackBitForBit) {
   }
 }
 
+TEST(ResolvedCase, AWingBodyWithTranspirationLoadsBackToTheSameMesh) {
+  // A rounded base and a flat nose face (an inlet) on the wing-body case.
+  const Case c = LoadCase(CaseData("wing_body.yaml"),
+                          {"geometry.0.fuselage.nose={shape: flat}",
+                           "transpiration=[{name: inlet, component: fuselage, face: nose, "
+                           "velocity_ratio: -1}, {name: bleed, component: wing, box: {min: [1.4, "
+                           "1, -1], max: [2, 2, 1]}, normal_velocity: 0.5}]"});
+  ASSERT_EQ(c.transpiration_patches.size(), 2u);
+  const Case back = LoadCaseFromString(Resolved(c), CaseData("wing_body.yaml"));
+  ASSERT_EQ(back.mesh.NodeCount(), c.mesh.NodeCount());
+  ASSERT_EQ(back.mesh.PanelCount(), c.mesh.PanelCount());
+  for (int i = 0; i < c.mesh.NodeCount(); ++i) {
+    EXPECT_EQ(back.mesh.nodes_body[i], c.mesh.nodes_body[i]) << "node " << i;
+  }
+  EXPECT_EQ(back.mesh.panels, c.mesh.panels);
+  EXPECT_EQ(back.mesh.transpiration, c.mesh.transpiration);
+  EXPECT_EQ(Resolved(back), Resolved(c));
+}
+
 // A thin flat AR 1 delta (taper 0, LE sweep atan(4)) beside a thin cambered wing given by
 // sections, one of them a flat plate.
 const char kThinWings[] =

@@ -1,5 +1,5 @@
 // upanel: the command line of the toolkit. main() only assembles the subcommands, each in its
-// own file (run_command.h, fit_command.h), and maps command-line usage errors to exit status 2.
+// own file (run_command.h, mesh_command.h, fit_command.h), and maps command-line usage errors to exit status 2.
 #include <functional>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +7,7 @@
 #ifdef UPANEL_HAVE_FIT
 #include "tools/cli/fit_command.h"
 #endif
+#include "tools/cli/mesh_command.h"
 #include "tools/cli/run_command.h"
 #ifdef UPANEL_HAVE_RENDER
 #include "tools/cli/render_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
 
   std::function<int()> run;  // set by the subcommand that was parsed
   upanel::AddRunCommand(app, &run);
+  upanel::AddMeshCommand(app, &run);
 #ifdef UPANEL_HAVE_FIT
   upanel::AddFitCommand(app, &run);
 #endif
