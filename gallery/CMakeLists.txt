@@ -63,6 +63,47 @@ if(TARGET upanel)
     FIT indicial --s-min 2
     RUN ${vtk}
     REFERENCES reference_tuck_steady.csv)
+  # Figs. 4-5: the canard-wing-body aircraft. Fig. 4, the impulsive start (per-component CL in
+  # the history charts, frames a wing chord apart); Fig. 5, its panel model from three sides
+  # (one step of the same case) and the mesh for Gmsh and ParaView (`upanel mesh`).
+  set(aircraft_views)
+  if(TARGET upanel::render)
+    set(aircraft_views --vtk --every 20 --images --every 20)
+  endif()
+  upanel_gallery_case(04_aircraft_impulsive_start
+    COARSE simulation.steps=6 geometry.0.fuselage.axial_panels=8
+    geometry.0.fuselage.circumferential_panels=12 geometry.1.wing.chordwise_panels=4
+    geometry.1.wing.spanwise_panels=3 geometry.2.wing.chordwise_panels=4
+    geometry.2.wing.spanwise_panels=3
+    RUN ${aircraft_views})
+  set(dir 05_aircraft_geometry)
+  set(case ${CMAKE_CURRENT_SOURCE_DIR}/04_aircraft_impulsive_start/case.yaml)
+  set(out ${UPANEL_GALLERY_OUT}/${dir})
+  set(view_commands)
+  if(TARGET upanel::render)
+    set(view_commands
+      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/views --quiet
+        --set simulation.steps=1 --vtk --every 1
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view top
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view front
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view side
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view iso)
+    set(UPANEL_GALLERY_INDEX_${dir} ${dir}/views)
+  endif()
+  add_custom_target(gallery_${dir}
+    COMMAND $<TARGET_FILE:upanel> mesh ${case} --out ${out}/mesh
+    ${view_commands}
+    DEPENDS upanel
+    COMMENT "gallery: ${dir}"
+    VERBATIM)
+  list(APPEND UPANEL_GALLERY_DIRS ${dir})
+  if(UPANEL_BUILD_TESTS)
+    add_test(NAME gallery.${dir}.mesh
+      COMMAND $<TARGET_FILE:upanel> mesh ${case} --out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir})
+    set_tests_properties(gallery.${dir}.mesh PROPERTIES LABELS gallery TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "closed surface fuselage \\+ canard \\+ wing")
+  endif()
+
   upanel_gallery_case(06_rotor_start
     COARSE simulation.steps=9 simulation.time_step=0.0013333333333333333
     geometry.0.rotor.chordwise_panels=6 geometry.0.rotor.spanwise_panels=6

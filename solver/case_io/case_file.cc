@@ -954,7 +954,7 @@ double Case::NetTranspirationFlow() const {
 bool Case::TranspirationCloses() const {
   double in = 0.0, out = 0.0;
   for (const TranspirationPatch& p : transpiration_patches) (p.flow < 0.0 ? in : out) += std::abs(p.flow);
-  return std::abs(NetTranspirationFlow()) <= 1e-9 * std::max(in, out);
+  return std::abs(NetTranspirationFlow()) <= 0.01 * std::max(in, out);
 }
 
 const CaseRotor* Case::FirstRotor() const {

@@ -265,7 +265,9 @@ struct Case {
 
   // Sum of the patches' flows [m^3/s]: zero when the inlets and exhausts balance.
   double NetTranspirationFlow() const;
-  // Whether the balance closes: |net| <= 1e-9 of the larger of the total inflow and outflow.
+  // Whether the balance closes: |net| within 1 % of the larger of the total inflow and outflow
+  // (a panelled inlet and exhaust of the same area ratio differ by a few tenths of a per cent
+  // when their rings' panels are spaced differently).
   bool TranspirationCloses() const;
 
   // Names of the components in mesh order (3-D).

@@ -409,13 +409,17 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
     }
   }
 
-  // Wake paths: from each root's TE station aft along its lower line, to the base or to the
-  // next root's leading edge (whose own lines that line may be: the edge goes free there).
+  // Wake paths: from each root's TE station aft along its lower line, to the base, or to the
+  // leading edge of a root further aft whose own lines it is (the edge goes free there).
   for (size_t c = 0; c < lines.size(); ++c) {
     const int jl = lines[c].j_lower;
     std::vector<int> star, port;
     for (int s = lines[c].first_station + lines[c].n; s < n_stations; ++s) {
-      if (plan[s].cutout >= 0 && plan[s].cutout != static_cast<int>(c)) break;
+      const int other = plan[s].cutout;
+      if (other >= 0 && other != static_cast<int>(c) &&
+          (lines[other].j_lower == jl || lines[other].j_lower + 1 == jl)) {
+        break;
+      }
       if (star.empty() || star.back() != id[s][jl]) star.push_back(id[s][jl]);
       if (port.empty() || port.back() != id[s][ring - jl]) port.push_back(id[s][ring - jl]);
     }

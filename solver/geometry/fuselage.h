@@ -80,7 +80,7 @@ struct FuselageLayout {
   std::vector<std::vector<int>> cutout_starboard_nodes, cutout_port_nodes;
   // Per cutout, the fuselage nodes from its root TE point aft along the fuselage line the root's
   // lower surface lies on, to the base (its tip, or the edge of a flat base) or to the station
-  // before the next root's leading edge, starboard and port.
+  // before the leading edge of a root further aft that lies on that line, starboard and port.
   std::vector<std::vector<int>> cutout_starboard_wake_paths, cutout_port_wake_paths;
   std::vector<int> nose_disc_panels,
       base_disc_panels;  // empty for a pointed or rounded end

@@ -42,7 +42,7 @@ struct SheddingLine {
   // fuselage, JunctionBuilder): a chain of that body's nodes from it downstream along the surface
   // (empty: a free end). The wake's edge from that end runs along the chain, as the root's trailing
   // vorticity does on the body, instead of a free edge vortex grazing the body's collocation
-  // points; past the chain's last node it goes free.
+  // points; past the chain's last node it goes on along body x (simulation.cc says why).
   std::vector<int> start_path, end_path;
 };
 

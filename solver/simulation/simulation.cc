@@ -794,13 +794,18 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
   }
   if (chain.size() < 2) return false;
   if (past_end) {
-    // A chain that ends on the body's plane of symmetry (a pointed tail) hands the edge over to
-    // that plane: the port and starboard root edges meet there and go on downstream together,
-    // so the two wake halves join into one sheet whose root vortices cancel, instead of two free
-    // edges crossing each other behind the tip.
-    if (mesh_.nodes_body[chain.back()].y() != 0.0) return false;
+    // Past the body the edge goes on downstream from the chain's last node, parallel to the
+    // body's x axis, instead of as two free root edges that would cross behind the tail and
+    // brush the base panels (at every step's convection, a see-saw of the body's lift):
+    // - from a pointed tail on the plane of symmetry, in that plane, where the port and
+    //   starboard root edges meet, so that the two wake halves join into one sheet whose root
+    //   vortices cancel;
+    // - from the edge of a flat base (an exhaust), along the line through that node, as the
+    //   boundary of the jet or the dead-air region behind the base would carry it.
+    const Vec3& end = mesh_.nodes_body[chain.back()];
     Vec3 x_body = body.body_to_inertial.transpose() * (*x - body.origin_inertial);
-    x_body.y() = 0.0;
+    x_body.y() = end.y();
+    if (end.y() != 0.0) x_body.z() = end.z();
     *x = body.ToInertial(x_body);
     return true;
   }

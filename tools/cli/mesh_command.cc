@@ -86,8 +86,8 @@ int MeshCommand(const MeshCommandOptions& options) {
                   c.TranspirationCloses() ? " (closes)" : "");
       if (!c.TranspirationCloses()) {
         std::fprintf(stderr,
-                     "upanel: warning: the transpiration does not close: %.6g m^3/s net leaves "
-                     "the body (inlets and exhausts unbalanced)\n",
+                     "upanel: warning: the transpiration does not close: the net flow out of the body is "
+                     "%.6g m^3/s (inlets and exhausts unbalanced)\n",
                      c.NetTranspirationFlow());
       }
     }

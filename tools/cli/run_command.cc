@@ -153,8 +153,8 @@ int RunCommand(const RunCommandOptions& options) {
       std::printf(" net %.6g m^3/s\n", s.net_transpiration_flow);
       if (!s.transpiration_closes) {
         std::fprintf(stderr,
-                     "upanel: warning: the transpiration does not close: %.6g m^3/s net leaves "
-                     "the body (inlets and exhausts unbalanced)\n",
+                     "upanel: warning: the transpiration does not close: the net flow out of the body is "
+                     "%.6g m^3/s (inlets and exhausts unbalanced)\n",
                      s.net_transpiration_flow);
       }
     }
