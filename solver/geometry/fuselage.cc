@@ -324,10 +324,14 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
         lo = l.theta_lower[sp.m];
         up = l.theta_upper[sp.m];
       } else {
+        // Over a root chord, or less where the nose or the base is nearer: the lines are back at
+        // their uniform places at both ends, so a flat nose's and base's rings are the same
+        // polygon scaled (an inlet and an exhaust of equal shape balance exactly).
         const double chord = l.x_te - l.x_le;
         const bool ahead = sp.x < l.x_le;
         const double end_theta = ahead ? l.theta_lower.front() : l.theta_lower.back();
-        const double w = OpeningBlend((ahead ? l.x_le - sp.x : sp.x - l.x_te) / chord);
+        const double reach = std::min(chord, ahead ? l.x_le - x_nose : x_base - l.x_te);
+        const double w = OpeningBlend((ahead ? l.x_le - sp.x : sp.x - l.x_te) / reach);
         lo = end_theta + w * (l.j_lower * dtheta - end_theta);
         up = end_theta + w * ((l.j_lower + 1) * dtheta - end_theta);
       }
