@@ -68,7 +68,7 @@ if(TARGET upanel)
   # (one step of the same case) and the mesh for Gmsh and ParaView (`upanel mesh`).
   set(aircraft_views)
   if(TARGET upanel::render)
-    set(aircraft_views --vtk --every 20 --images --every 20)
+    set(aircraft_views --vtk --every 20 --images)
   endif()
   upanel_gallery_case(04_aircraft_impulsive_start
     COARSE simulation.steps=6 geometry.0.fuselage.axial_panels=8

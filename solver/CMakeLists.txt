@@ -18,3 +18,15 @@ target_compile_definitions(upanel_solver PUBLIC UPANEL_VERSION="${PROJECT_VERSIO
 set_source_files_properties(kernels/vortex_segment_arrays.cc influence/taylor_coefficients.cc
   influence/tree_evaluator.cc
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+# Gmsh (Debian libgmsh-dev, no CMake package of its own) reads imported .msh meshes
+# (case_io/msh_reader.h); without it a case's `mesh:` entry is refused with a message.
+find_path(UPANEL_GMSH_INCLUDE_DIR gmsh.h)
+find_library(UPANEL_GMSH_LIBRARY gmsh)
+if(UPANEL_GMSH_INCLUDE_DIR AND UPANEL_GMSH_LIBRARY)
+  target_compile_definitions(upanel_solver PUBLIC UPANEL_HAVE_GMSH)
+  target_include_directories(upanel_solver PRIVATE ${UPANEL_GMSH_INCLUDE_DIR})
+  target_link_libraries(upanel_solver PRIVATE ${UPANEL_GMSH_LIBRARY})
+  message(STATUS "upanel: Gmsh mesh import with ${UPANEL_GMSH_LIBRARY}")
+else()
+  message(STATUS "upanel: no Gmsh (libgmsh-dev): mesh import off")
+endif()

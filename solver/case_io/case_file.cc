@@ -13,6 +13,7 @@
 #include "solver/case_io/case_node.h"
 #include "solver/case_io/csv_row.h"
 #include "solver/case_io/fuselage_reader.h"
+#include "solver/case_io/mesh_file_reader.h"
 #include "solver/case_io/resource_estimate.h"
 #include "solver/case_io/rotor_reader.h"
 #include "solver/case_io/transpiration_reader.h"
@@ -61,6 +62,9 @@
 //             A flat nose or base is the face "nose" or "base" (transpiration). Wings with
 //             joined_to: <fuselage name>, listed right after it, are cut at its side and share
 //             its nodes (solver/geometry/junction_builder.h): mirrored, thick, no LE shedding.
+//     - mesh: {file: PATH}: a Gmsh .msh file (4.1 or 2.2, ASCII or binary) whose physical
+//             groups name its components (surfaces), their faces ("<component>.<face>") and
+//             shedding lines (curves; solver/case_io/msh_reader.h); `upanel mesh` writes one.
 //   transpiration: [{name (patchN), component, face (a named face) | box: {min, max} (the
 //             component's panels with centroids inside, body axes), velocity_ratio (of
 //             motion.speed) | normal_velocity [m/s]; outward positive: an inlet < 0}, ...]
@@ -341,13 +345,15 @@ const char* KindKey(const CaseComponent& comp) {
   if (std::holds_alternative<CaseWing>(comp)) return "wing";
   if (std::holds_alternative<CaseRotor>(comp)) return "rotor";
   if (std::holds_alternative<CaseFuselage>(comp)) return "fuselage";
+  if (std::holds_alternative<CaseMeshFile>(comp)) return "mesh";
   return "body";
 }
 
 // Bodies (of revolution, fuselages) are sized by their sections and axial and circumferential
 // counts; lifting surfaces by their chord, span or radius and chordwise and spanwise counts.
 bool IsBody(const CaseComponent& comp) {
-  return std::holds_alternative<CaseBody>(comp) || std::holds_alternative<CaseFuselage>(comp);
+  return std::holds_alternative<CaseBody>(comp) || std::holds_alternative<CaseFuselage>(comp) ||
+         std::holds_alternative<CaseMeshFile>(comp);
 }
 
 void CheckPanelShapes(const Case& c, const CaseNode& geometry, const std::vector<int>& first) {
@@ -385,6 +391,7 @@ double PanelsAsked(const CaseComponent& comp) {
     const int discs = (f->nose == FuselageEnd::kFlat) + (f->base == FuselageEnd::kFlat);
     return static_cast<double>(f->axial_panels + discs * f->disc_rings) * f->circumferential_panels;
   }
+  if (std::holds_alternative<CaseMeshFile>(comp)) return 0.0;  // known once read (RunCase checks)
   const CaseBody& b = std::get<CaseBody>(comp);
   return static_cast<double>(b.axial_panels) * b.circumferential_panels;
 }
@@ -691,17 +698,19 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       c->components.push_back(ReadRotor(L, spec));
     } else if (kind == "fuselage") {
       c->components.push_back(ReadFuselage(spec));
+    } else if (kind == "mesh") {
+      c->components.push_back(ReadMeshFile(L, spec));
     } else {
       const CaseNode key(item.yaml(), spec.path_parts(), spec.path_parts(),
                          item.yaml().begin()->first.Mark(), &L.source);
       std::string got = "'" + kind + "'";
-      const std::vector<std::string> kinds_known = {"wing", "body", "rotor", "fuselage"};
+      const std::vector<std::string> kinds_known = {"wing", "body", "rotor", "fuselage", "mesh"};
       if (kind == "blade") {
         got += " (blades are a rotor's: - rotor: {blades: ...})";
       } else if (!ClosestName(kind, kinds_known).empty()) {
         got += " (did you mean '" + ClosestName(kind, kinds_known) + "'?)";
       }
-      key.Fail("wing, body, fuselage or rotor", got);
+      key.Fail("wing, body, fuselage, rotor or mesh", got);
     }
     const std::string name = std::visit([](const auto& x) { return x.name; }, c->components.back());
     for (const std::string& other : names) {
@@ -752,6 +761,8 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
       c->mesh.Append(FuselageMesh(*f, joined, item["fuselage"]));
     } else if (const CaseRotor* r = std::get_if<CaseRotor>(&c->components[i])) {
       c->mesh.Append(RotorMesh(L, *r, item["rotor"]));
+    } else if (const CaseMeshFile* m = std::get_if<CaseMeshFile>(&c->components[i])) {
+      c->mesh.Append(MeshFileMesh(*m, item["mesh"]));
     } else {
       c->mesh.Append(BodyMesh(std::get<CaseBody>(c->components[i]), item["body"]));
     }

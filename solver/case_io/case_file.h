@@ -105,6 +105,13 @@ struct CaseFuselage {
   int disc_rings = 3;                // rings of a flat nose or base
 };
 
+// A panel mesh from a Gmsh file (solver/case_io/msh_reader.h): its physical groups are the
+// components, faces and shedding lines.
+struct CaseMeshFile {
+  std::string name;                  // the file's stem (for the case's list of names)
+  std::string file;                  // absolute path
+};
+
 // A rotor of `blades` identical blades spinning about `axis` through `hub` (RotorOptions in
 // solver/geometry/rotor_builder.h states the frames, the azimuth and the pitch law).
 struct CaseRotor {
@@ -132,7 +139,7 @@ struct CaseRotor {
   Spacing spanwise_spacing = Spacing::kCosine;  // clustered at root and tip
 };
 
-using CaseComponent = std::variant<CaseWing, CaseBody, CaseRotor, CaseFuselage>;
+using CaseComponent = std::variant<CaseWing, CaseBody, CaseRotor, CaseFuselage, CaseMeshFile>;
 
 // A harmonic law, heave (amplitude in m) or pitch (mean and amplitude in degrees). The frequency
 // is kept as given: a reduced frequency k (omega = 2 k V / c_ref) or omega itself; `omega` is

@@ -287,6 +287,10 @@ void Write3D(CaseEmitter& e, const Case& c) {
       WriteRotor(e, *r);
     } else if (const CaseFuselage* f = std::get_if<CaseFuselage>(&comp)) {
       WriteFuselage(e, *f);
+    } else if (const CaseMeshFile* m = std::get_if<CaseMeshFile>(&comp)) {
+      e.BeginMap("mesh");
+      e.Text("file", m->file);
+      e.EndMap();
     } else {
       WriteBody(e, std::get<CaseBody>(comp));
     }

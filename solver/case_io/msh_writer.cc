@@ -49,9 +49,17 @@ void WriteMsh(const Mesh& mesh, std::ostream& out) {
       surfaces.push_back({2, {component_tag, static_cast<int>(physical.size())}, g.panels});
     }
   }
-  for (size_t l = 0; l < mesh.shedding_lines.size(); ++l) {
-    physical.push_back({1, mesh.shedding_lines[l].name});
-    curves.push_back({1, {static_cast<int>(physical.size())}, {static_cast<int>(l)}});
+  // Curves: items[0] is the chain's index in `chains` (a line's nodes or a wake path).
+  std::vector<const std::vector<int>*> chains;
+  for (const SheddingLine& line : mesh.shedding_lines) {
+    const std::pair<const char*, const std::vector<int>*> parts[] = {
+        {"", &line.nodes}, {".start_path", &line.start_path}, {".end_path", &line.end_path}};
+    for (const auto& [suffix, chain] : parts) {
+      if (chain->size() < 2) continue;
+      physical.push_back({1, line.name + suffix});
+      curves.push_back({1, {static_cast<int>(physical.size())}, {static_cast<int>(chains.size())}});
+      chains.push_back(chain);
+    }
   }
 
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
@@ -78,7 +86,7 @@ void WriteMsh(const Mesh& mesh, std::ostream& out) {
   };
   out << "$Entities\n0 " << curves.size() << " " << surfaces.size() << " 0\n";
   for (size_t k = 0; k < curves.size(); ++k) {
-    out << k + 1 << " " << box(mesh.shedding_lines[curves[k].items[0]].nodes) << " "
+    out << k + 1 << " " << box(*chains[curves[k].items[0]]) << " "
         << physical_list(curves[k]) << " 0\n";
   }
   for (size_t k = 0; k < surfaces.size(); ++k) {
@@ -121,10 +129,10 @@ void WriteMsh(const Mesh& mesh, std::ostream& out) {
   }
   int tag = mesh.PanelCount();
   for (size_t k = 0; k < curves.size(); ++k) {
-    const SheddingLine& line = mesh.shedding_lines[curves[k].items[0]];
+    const std::vector<int>& chain = *chains[curves[k].items[0]];
     Block edges{1, static_cast<int>(k) + 1, 1, {}};
-    for (size_t e = 0; e + 1 < line.nodes.size(); ++e) {
-      edges.elements.push_back({++tag, {line.nodes[e] + 1, line.nodes[e + 1] + 1}});
+    for (size_t e = 0; e + 1 < chain.size(); ++e) {
+      edges.elements.push_back({++tag, {chain[e] + 1, chain[e + 1] + 1}});
     }
     n_elements += static_cast<int>(edges.elements.size());
     blocks.push_back(std::move(edges));

@@ -9,9 +9,11 @@
 //   in Mesh panel order, element tag = panel index + 1, their nodes in the panel's order (the
 //   normal into the fluid, as mesh.h states).
 // - Curves (dimension 1): one entity per shedding line, its edges as line elements (type 1) in
-//   the line's order (SheddingLine::nodes), tags after the panels'.
+//   the line's order (SheddingLine::nodes), tags after the panels'; and one per wake path along
+//   the body (SheddingLine::start_path / end_path), from the line's end.
 // - Physical groups, named: "<component>" (dimension 2) on a component's entities, "<component>.
-//   <face>" on a face's entity, "<line name>" (dimension 1) on a shedding line's entity.
+//   <face>" on a face's entity, "<line name>" (dimension 1) on a shedding line's entity and
+//   "<line name>.start_path" / ".end_path" on its paths'. msh_reader.h reads it back.
 #pragma once
 
 #include <ostream>

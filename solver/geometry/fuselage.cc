@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -314,12 +315,17 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   // theta of every starboard line at a station: each root's two lines pinned (at its own stations
   // to the root points; elsewhere blended from its end point to the uniform positions over a root
   // chord), the lines between pinned ones uniform in theta.
+  // Roots one behind the other may use the same lines; at a station the nearest root's pins win.
   auto line_thetas = [&](int station) {
-    std::vector<std::pair<int, double>> pinned = {{0, 0.0}, {half, kPi}};
+    std::map<int, std::pair<double, double>> pins = {{0, {-1.0, 0.0}}, {half, {-1.0, kPi}}};
+    auto pin = [&](int j, double distance, double theta) {
+      const auto it = pins.find(j);
+      if (it == pins.end() || distance < it->second.first) pins[j] = {distance, theta};
+    };
     const StationPlan& sp = plan[station];
     for (size_t c = 0; c < lines.size(); ++c) {
       const CutoutLines& l = lines[c];
-      double lo, up;
+      double lo, up, distance = 0.0;
       if (sp.cutout == static_cast<int>(c)) {
         lo = l.theta_lower[sp.m];
         up = l.theta_upper[sp.m];
@@ -331,14 +337,16 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
         const bool ahead = sp.x < l.x_le;
         const double end_theta = ahead ? l.theta_lower.front() : l.theta_lower.back();
         const double reach = std::min(chord, ahead ? l.x_le - x_nose : x_base - l.x_te);
-        const double w = OpeningBlend((ahead ? l.x_le - sp.x : sp.x - l.x_te) / reach);
+        distance = ahead ? l.x_le - sp.x : sp.x - l.x_te;
+        const double w = OpeningBlend(distance / reach);
         lo = end_theta + w * (l.j_lower * dtheta - end_theta);
         up = end_theta + w * ((l.j_lower + 1) * dtheta - end_theta);
       }
-      pinned.push_back({l.j_lower, lo});
-      pinned.push_back({l.j_lower + 1, up});
+      pin(l.j_lower, distance, lo);
+      pin(l.j_lower + 1, distance, up);
     }
-    std::sort(pinned.begin(), pinned.end());
+    std::vector<std::pair<int, double>> pinned;
+    for (const auto& [j, value] : pins) pinned.push_back({j, value.second});
     std::vector<double> theta(half + 1, 0.0);
     for (size_t k = 0; k + 1 < pinned.size(); ++k) {
       const auto [ja, ta] = pinned[k];

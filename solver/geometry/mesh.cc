@@ -1,5 +1,6 @@
 #include "solver/geometry/mesh.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace upanel {
@@ -32,8 +33,12 @@ void Mesh::Append(const Mesh& other) {
                            other.transpiration.end());
     }
   }
+  // The other mesh's assemblies stay apart from this one's.
+  int assembly_offset = 0;
+  for (const Component& c : components) assembly_offset = std::max(assembly_offset, c.assembly + 1);
   for (Component c : other.components) {
     c.first_panel += panel_offset;
+    if (c.assembly >= 0) c.assembly += assembly_offset;
     for (Strip& s : c.strips) {
       for (int& p : s.panels) p += panel_offset;
     }

@@ -254,9 +254,9 @@ std::vector<Malformed> MalformedCases() {
       {"ModeIs3dOr2d", Edit(v, "name: bad_case\n", "name: bad_case\nmode: 4d\n"),
        ":2:7: mode: expected 3d or 2d, got '4d'"},
       {"MisspelledComponentSuggestsWing", Edit(v, "- wing:", "- wnig:"),
-       ":3:5: geometry.0.wnig: expected wing, body, fuselage or rotor, got 'wnig' (did you mean 'wing'?)"},
+       ":3:5: geometry.0.wnig: expected wing, body, fuselage, rotor or mesh, got 'wnig' (did you mean 'wing'?)"},
       {"BladesBelongToARotor", Edit(v, "- wing:", "- blade:"),
-       ":3:5: geometry.0.blade: expected wing, body, fuselage or rotor, got 'blade' (blades are a rotor's: "
+       ":3:5: geometry.0.blade: expected wing, body, fuselage, rotor or mesh, got 'blade' (blades are a rotor's: "
        "- rotor: {blades: ...})"},
       // Rotors: each setting named, with what it expects.
       {"RotorNeedsARadius", Edit(kValidRotor, "      radius: 1\n", ""),

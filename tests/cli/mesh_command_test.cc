@@ -1,6 +1,6 @@
 // `upanel mesh`: the wing-body case's mesh written without a run, as MSH 4.1 whose sections hold
-// every node, every panel (quadrilaterals and triangles) and every shedding-line edge with the
-// components and lines as named physical groups; the report names the closed surface the
+// every node, every panel (quadrilaterals and triangles) and every shedding-line and wake-path
+// edge with the components, lines and paths as named physical groups; the report names the closed surface the
 // fuselage and the wing form together; a malformed case writes nothing.
 #include <gtest/gtest.h>
 
@@ -43,12 +43,18 @@ TEST(MeshCommand, WritesTheWingBodyMeshWithoutRunningIt) {
   EXPECT_EQ(std::stoi(nodes[1]), c.mesh.NodeCount());
   // Elements: every panel and every shedding edge.
   int edges = 0;
-  for (const SheddingLine& l : c.mesh.shedding_lines) edges += static_cast<int>(l.upper_panels.size());
+  for (const SheddingLine& l : c.mesh.shedding_lines) {
+    edges += static_cast<int>(l.upper_panels.size());
+    for (const std::vector<int>* path : {&l.start_path, &l.end_path}) {
+      if (path->size() >= 2) edges += static_cast<int>(path->size()) - 1;
+    }
+  }
   const std::vector<std::string> elements = LineAfter(msh, "$Elements");
   ASSERT_EQ(elements.size(), 4u);
   EXPECT_EQ(std::stoi(elements[1]), c.mesh.PanelCount() + edges);
   for (const char* group : {"2 1 \"fuselage\"", "2 2 \"wing\"", "1 3 \"wing.te_left\"",
-                            "1 4 \"wing.te_right\""}) {
+                            "1 4 \"wing.te_left.end_path\"", "1 5 \"wing.te_right\"",
+                            "1 6 \"wing.te_right.start_path\""}) {
     EXPECT_NE(msh.find(group), std::string::npos) << group;
   }
   EXPECT_TRUE(fs::exists(out / "case.yaml"));
