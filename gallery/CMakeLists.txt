@@ -104,6 +104,54 @@ if(TARGET upanel)
       PASS_REGULAR_EXPRESSION "closed surface fuselage \\+ canard \\+ wing")
   endif()
 
+  # Figs. 11 and 13: the same aircraft in heave (h/c = 0.1, k = 0.5, 28 steps a cycle as the
+  # paper) and pitching about its assumed centre of gravity (the moment point, x = 4.2 m;
+  # 10 +- 2 deg, k = 0.2, 56 steps a cycle), five and four cycles, with their fits.
+  set(aircraft_case ${CMAKE_CURRENT_SOURCE_DIR}/04_aircraft_impulsive_start/case.yaml)
+  set(heave_sets --set "motion.heave={amplitude: 0.2039, reduced_frequency: 0.5}"
+    --set simulation.steps=140 --set simulation.time_step=0.45755053004782775)
+  set(pitch_sets --set "motion.pitch={mean_deg: 0, amplitude_deg: 2, reduced_frequency: 0.2}"
+    --set "motion.pivot=[4.2, 0, 0]" --set simulation.steps=225
+    --set simulation.time_step=0.5719381625597847)
+  set(aircraft_coarse --set simulation.steps=8 --set geometry.0.fuselage.axial_panels=8
+    --set geometry.0.fuselage.circumferential_panels=12 --set geometry.1.wing.chordwise_panels=4
+    --set geometry.1.wing.spanwise_panels=3 --set geometry.2.wing.chordwise_panels=4
+    --set geometry.2.wing.spanwise_panels=3)
+  set(aircraft_columns --column CL_wind --column CL_wind[wing] --column CL_wind[canard]
+    --column CL_wind[fuselage])
+  foreach(figure 11_aircraft_heave 13_aircraft_pitch)
+    set(out ${UPANEL_GALLERY_OUT}/${figure})
+    if(figure STREQUAL 11_aircraft_heave)
+      set(sets ${heave_sets})
+      set(fit_command COMMAND $<TARGET_FILE:upanel> fit heave ${out} ${aircraft_columns}
+        --cycles-skip 2 --amplitude-m 0.2039 --phase-deg 0 --out ${out})
+    else()
+      set(sets ${pitch_sets})
+      set(fit_command COMMAND $<TARGET_FILE:upanel> fit pitch-damping ${out} --cycles-skip 1
+        --out ${out})
+    endif()
+    set(render_command)
+    set(views)
+    if(TARGET upanel::render)
+      set(views --vtk --every 28 --images)
+      set(render_command COMMAND $<TARGET_FILE:upanel> render ${out})
+    endif()
+    add_custom_target(gallery_${figure}
+      COMMAND $<TARGET_FILE:upanel> run ${aircraft_case} --out ${out} --quiet ${sets} ${views}
+      ${fit_command}
+      ${render_command}
+      DEPENDS upanel
+      COMMENT "gallery: ${figure}"
+      VERBATIM)
+    list(APPEND UPANEL_GALLERY_DIRS ${figure})
+    if(UPANEL_BUILD_TESTS)
+      add_test(NAME gallery.${figure}.coarse
+        COMMAND $<TARGET_FILE:upanel> run ${aircraft_case}
+          --out ${PROJECT_BINARY_DIR}/gallery_coarse/${figure} --quiet ${sets} ${aircraft_coarse})
+      set_tests_properties(gallery.${figure}.coarse PROPERTIES LABELS gallery TIMEOUT 300)
+    endif()
+  endforeach()
+
   upanel_gallery_case(06_rotor_start
     COARSE simulation.steps=9 simulation.time_step=0.0013333333333333333
     geometry.0.rotor.chordwise_panels=6 geometry.0.rotor.spanwise_panels=6
