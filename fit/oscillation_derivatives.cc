@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Dense>
+
 #include "fit/fit_error.h"
 
 namespace upanel::fit {
@@ -20,22 +22,34 @@ double WrapDegrees(double degrees) {
 
 HarmonicMotion FitHarmonicMotion(const std::vector<double>& t, const std::vector<double>& x,
                                  double omega, const std::string& what) {
-  OscillationOptions options;
-  options.omega = omega;
-  options.cycles_skip = 0;
-  options.harmonics = 1;
-  const OscillationFit f = FitOscillation(t, x, options);
+  // Linear least squares on 1, t, sin(wt), cos(wt): the prescribed motion plus a steady drift,
+  // which a 3-D history's z0 carries when the body flies at an angle (z0 = V t sin(alpha) +
+  // h sin(wt + phase)); without the drift term its slope leaks into the harmonic (an aircraft in
+  // heave at 10 deg: amplitude 0.905 m for 0.204 m, phase 10 deg off).
+  const size_t n = std::min(t.size(), x.size());
+  if (n < 4) throw FitError(what + ": too few samples (" + std::to_string(n) + ") for a harmonic");
+  const double t0 = t.front(), span = std::max(t[n - 1] - t0, 1e-300);
+  Eigen::MatrixXd a(n, 4);
+  Eigen::VectorXd b(n);
+  for (size_t i = 0; i < n; ++i) {
+    a(i, 0) = 1.0;
+    a(i, 1) = (t[i] - t0) / span;  // scaled, for the conditioning
+    a(i, 2) = std::sin(omega * t[i]);
+    a(i, 3) = std::cos(omega * t[i]);
+    b(i) = x[i];
+  }
+  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(b);
   HarmonicMotion m;
   m.omega = omega;
-  m.mean = f.mean.value;
-  const double a = f.in_phase[0].value, b = f.out_of_phase[0].value;
-  m.amplitude = std::hypot(a, b);
+  m.mean = c(0) + 0.5 * c(1);  // over the window
+  const double in_phase = c(2), out_of_phase = c(3);
+  m.amplitude = std::hypot(in_phase, out_of_phase);
   if (!(m.amplitude > 1e-9 * std::abs(m.mean)) || m.amplitude == 0.0) {
     throw FitError(what + " does not oscillate at omega = " + std::to_string(omega) +
                    " rad/s (fitted amplitude " + std::to_string(m.amplitude) + ")");
   }
   // a sin(wt) + b cos(wt) = A sin(wt + phase), phase = atan2(b, a).
-  m.phase = std::atan2(b, a);
+  m.phase = std::atan2(out_of_phase, in_phase);
   return m;
 }
 

@@ -33,8 +33,9 @@ struct HarmonicMotion {
 };
 
 // Reads the motion's amplitude and phase from its own history column (the motion is prescribed:
-// all whole cycles, no transient, one harmonic). Throws FitError when it does not oscillate
-// (amplitude below 1e-9 of its mean or zero).
+// no transient, one harmonic, plus any steady drift, as z0 has at an angle of attack; the mean
+// is over the window). Throws FitError when it does not oscillate (amplitude below 1e-9 of its
+// mean or zero) or for fewer than 4 samples.
 HarmonicMotion FitHarmonicMotion(const std::vector<double>& t, const std::vector<double>& x,
                                  double omega, const std::string& what);
 

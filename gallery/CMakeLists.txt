@@ -124,7 +124,7 @@ if(TARGET upanel)
     if(figure STREQUAL 11_aircraft_heave)
       set(sets ${heave_sets})
       set(fit_command COMMAND $<TARGET_FILE:upanel> fit heave ${out} ${aircraft_columns}
-        --cycles-skip 2 --amplitude-m 0.2039 --phase-deg 0 --out ${out})
+        --cycles-skip 2 --out ${out})
     else()
       set(sets ${pitch_sets})
       set(fit_command COMMAND $<TARGET_FILE:upanel> fit pitch-damping ${out} --cycles-skip 1

@@ -175,5 +175,15 @@ TEST(OscillationFit, ReadsAMotionsAmplitudeAndPhaseFromItsColumn) {
                        "column 'alpha_deg' does not oscillate"));
 }
 
+TEST(OscillationFit, AMotionColumnWithASteadyDriftKeepsItsAmplitudeAndPhase) {
+  // z0 of a 3-D body heaving while it flies at an angle: h sin(wt + phase) on V t sin(alpha).
+  const auto t = testing::SampleTimes(0.49, 5, 28);
+  std::vector<double> z0 = testing::Sinusoid(t, 0.49, 0.0, 0.2039 * std::cos(0.3), 0.2039 * std::sin(0.3));
+  for (size_t i = 0; i < t.size(); ++i) z0[i] += std::sin(10.0 * kRad) * t[i];
+  const HarmonicMotion m = FitHarmonicMotion(t, z0, 0.49, "z0_m");
+  EXPECT_NEAR(m.amplitude, 0.2039, 1e-10);
+  EXPECT_NEAR(m.phase, 0.3, 1e-10);
+}
+
 }  // namespace
 }  // namespace upanel::fit
