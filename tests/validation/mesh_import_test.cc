@@ -122,6 +122,22 @@ TEST(MeshImport, MalformedMeshesNameTheGroupOrElement) {
   EXPECT_EQ(LoadMessage("face_owner", SquareMsh("wing.flap", "2 4")),
             dir + "face_owner/mesh.msh: no surface physical group; expected one per component, "
                   "named after it");
+  // A second line group of two pieces (the edges 1-3 and 4-6, x = 0 below and x = 1 above).
+  const std::string pieces =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n3\n2 1 \"plate\"\n1 2 "
+      "\"plate.te\"\n1 3 \"plate.le\"\n$EndPhysicalNames\n$Entities\n0 2 1 0\n"
+      "1 0 0 0 1 1 0 1 2 0\n2 0 0 0 1 1 0 1 3 0\n1 0 0 0 1 1 0 1 1 0\n$EndEntities\n"
+      "$Nodes\n1 6 1 6\n2 1 0 6\n1\n2\n3\n4\n5\n6\n0 0 0\n1 0 0\n0 0.5 0\n1 0.5 0\n0 1 0\n"
+      "1 1 0\n$EndNodes\n$Elements\n3 5 1 5\n2 1 3 2\n1 1 2 4 3\n2 3 4 6 5\n1 1 1 1\n3 2 4\n"
+      "1 2 1 2\n4 1 3\n5 4 6\n$EndElements\n";
+  EXPECT_EQ(LoadMessage("pieces", pieces),
+            dir + "pieces/mesh.msh: physical group 'plate.le': its edges are not one open chain (a "
+                  "branch, a closed loop or pieces)");
+  std::string orphan_path = SquareMsh("plate", "2 4");
+  orphan_path.replace(orphan_path.find("\"plate.te\""), 10, "\"wing.te.start_path\"");
+  EXPECT_EQ(LoadMessage("orphan_path", orphan_path),
+            dir + "orphan_path/mesh.msh: physical group 'wing.te.start_path' names no shedding line "
+                  "'wing.te'");
   const std::string garbled = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n2 1 0 2\n1\n";
   const std::string m = LoadMessage("garbled", garbled);
   EXPECT_EQ(m.rfind(dir + "garbled/mesh.msh: Gmsh cannot read it (Error", 0), 0u) << m;
