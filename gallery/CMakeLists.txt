@@ -70,14 +70,17 @@ if(TARGET upanel)
   if(TARGET upanel::render)
     set(aircraft_views --vtk --every 20 --images)
   endif()
-  upanel_gallery_case(04_aircraft_impulsive_start
-    COARSE simulation.steps=6 geometry.0.fuselage.axial_panels=8
+  # 04's case is the aircraft of 05, 11 and 13 too; its coarse mesh is theirs.
+  set(aircraft_case ${CMAKE_CURRENT_SOURCE_DIR}/04_aircraft_impulsive_start/case.yaml)
+  set(aircraft_coarse_mesh geometry.0.fuselage.axial_panels=8
     geometry.0.fuselage.circumferential_panels=12 geometry.1.wing.chordwise_panels=4
     geometry.1.wing.spanwise_panels=3 geometry.2.wing.chordwise_panels=4
-    geometry.2.wing.spanwise_panels=3
+    geometry.2.wing.spanwise_panels=3)
+  upanel_gallery_case(04_aircraft_impulsive_start
+    COARSE simulation.steps=6 ${aircraft_coarse_mesh}
     RUN ${aircraft_views})
   set(dir 05_aircraft_geometry)
-  set(case ${CMAKE_CURRENT_SOURCE_DIR}/04_aircraft_impulsive_start/case.yaml)
+  set(case ${aircraft_case})
   set(out ${UPANEL_GALLERY_OUT}/${dir})
   set(view_commands)
   if(TARGET upanel::render)
@@ -107,16 +110,15 @@ if(TARGET upanel)
   # Figs. 11 and 13: the same aircraft in heave (h/c = 0.1, k = 0.5, 28 steps a cycle as the
   # paper) and pitching about its assumed centre of gravity (the moment point, x = 4.2 m;
   # 10 +- 2 deg, k = 0.2, 56 steps a cycle), five and four cycles, with their fits.
-  set(aircraft_case ${CMAKE_CURRENT_SOURCE_DIR}/04_aircraft_impulsive_start/case.yaml)
   set(heave_sets --set "motion.heave={amplitude: 0.2039, reduced_frequency: 0.5}"
     --set simulation.steps=140 --set simulation.time_step=0.45755053004782775)
   set(pitch_sets --set "motion.pitch={mean_deg: 0, amplitude_deg: 2, reduced_frequency: 0.2}"
     --set "motion.pivot=[4.2, 0, 0]" --set simulation.steps=225
     --set simulation.time_step=0.5719381625597847)
-  set(aircraft_coarse --set simulation.steps=8 --set geometry.0.fuselage.axial_panels=8
-    --set geometry.0.fuselage.circumferential_panels=12 --set geometry.1.wing.chordwise_panels=4
-    --set geometry.1.wing.spanwise_panels=3 --set geometry.2.wing.chordwise_panels=4
-    --set geometry.2.wing.spanwise_panels=3)
+  set(aircraft_coarse --set simulation.steps=8)
+  foreach(s IN LISTS aircraft_coarse_mesh)
+    list(APPEND aircraft_coarse --set ${s})
+  endforeach()
   set(aircraft_columns --column CL_wind --column CL_wind[wing] --column CL_wind[canard]
     --column CL_wind[fuselage])
   foreach(figure 11_aircraft_heave 13_aircraft_pitch)

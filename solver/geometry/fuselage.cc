@@ -143,6 +143,12 @@ bool FuselageOptions::IsValid(std::string* error) const {
 Fuselage::Fuselage(FuselageOptions options) : options_(std::move(options)) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument("FuselageOptions: " + error);
+  for (const FuselageSection& sec : options_.sections) {
+    section_x_.push_back(sec.x);
+    section_a_.push_back(0.5 * sec.width);
+    section_b_.push_back(0.5 * sec.height);
+    section_z_.push_back(sec.z);
+  }
 }
 
 double Fuselage::NoseX() const { return options_.sections.front().x - options_.nose_length; }
@@ -161,17 +167,11 @@ FuselageShape Fuselage::ShapeAt(double x) const {
     if (options_.base == FuselageEnd::kFlat) return section_shape(s.back(), 1.0);
     return section_shape(s.back(), EndFactor(options_.base, (BaseX() - x) / options_.base_length));
   }
-  std::vector<double> xs, a, b, z;
-  for (const FuselageSection& sec : s) {
-    xs.push_back(sec.x);
-    a.push_back(0.5 * sec.width);
-    b.push_back(0.5 * sec.height);
-    z.push_back(sec.z);
-  }
+  const std::vector<double>& xs = section_x_;
   const size_t k = static_cast<size_t>(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) - 1;
   const double w = (x - xs[k]) / (xs[k + 1] - xs[k]);
-  return FuselageShape{Pchip(xs, a, x), Pchip(xs, b, x), Pchip(xs, z, x),
-                       (1.0 - w) * s[k].exponent + w * s[k + 1].exponent};
+  return FuselageShape{Pchip(xs, section_a_, x), Pchip(xs, section_b_, x),
+                       Pchip(xs, section_z_, x), (1.0 - w) * s[k].exponent + w * s[k + 1].exponent};
 }
 
 Vec3 Fuselage::PointAt(double x, double theta) const {

@@ -111,6 +111,9 @@ class Fuselage {
 
  private:
   FuselageOptions options_;
+  // The sections' x, a, b and z0, for ShapeAt's interpolation (asked at every node and every
+  // step of the junction's bisections).
+  std::vector<double> section_x_, section_a_, section_b_, section_z_;
 };
 
 }  // namespace upanel

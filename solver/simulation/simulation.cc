@@ -654,14 +654,16 @@ StepResult Simulation::Step() {
   // Nodes of rows 2 and older near the surface take their velocity off it (SurfaceProximity).
   std::vector<char> near_surface_rows;
   const std::unique_ptr<SurfaceProximity> proximity = Proximity(&near_surface_rows);
+  // Empty unless a shedding line's wake edge follows a body path (a wing root on a fuselage).
   const std::vector<int> attached = AttachedEdgeNodes();
+  auto on_attached_edge = [&](size_t i) { return !attached.empty() && attached[i] >= 0; };
   if (options_.wake.rollup) {
     const size_t first = targets.size();
     targets.insert(targets.end(), nodes.begin(), nodes.end());
     if (proximity) {
 #pragma omp parallel for schedule(dynamic, 64)
       for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
-        if (near_surface_rows[i] || attached[i] >= 0)
+        if (near_surface_rows[i] || on_attached_edge(i))
           targets[first + i] = proximity->EvaluationPoint(nodes[i]);
     }
   }
@@ -733,16 +735,19 @@ StepResult Simulation::Step() {
     }
     nodes[i] += dx;
   }
-  // An attached edge's nodes stay on their body path (placed where the body will be).
-  const MotionState body_next = motion_.At(r.time + dt);
-  std::vector<char> on_path(nodes.size(), 0);
-  for (size_t i = 0; i < nodes.size(); ++i) {
-    if (attached[i] >= 0) on_path[i] = Attached(attached[i], body_next, &nodes[i]);
+  // An attached edge's nodes stay on their body path (placed where the body will be) instead of
+  // being pushed off the surface.
+  std::vector<char> on_path(attached.empty() ? 0 : nodes.size(), 0);
+  if (!attached.empty()) {
+    const MotionState body_next = motion_.At(r.time + dt);
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (attached[i] >= 0) on_path[i] = Attached(attached[i], body_next, &nodes[i]);
+    }
   }
   if (proximity) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (long i = 0; i < static_cast<long>(nodes.size()); ++i)
-      if ((near_surface_rows[i] || attached[i] >= 0) && !on_path[i])
+      if (on_attached_edge(i) ? !on_path[i] : near_surface_rows[i] != 0)
         nodes[i] = proximity->PushedOut(nodes[i]);
     if (!neumann_.empty()) KeepOffSheets(wake_.Nodes(), r.time + dt, &nodes);
   }
@@ -757,6 +762,11 @@ StepResult Simulation::Step() {
 
 std::vector<int> Simulation::AttachedEdgeNodes() const {
   std::vector<int> attached;
+  const bool any = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                               [](const SheddingLine& l) {
+                                 return !l.start_path.empty() || !l.end_path.empty();
+                               });
+  if (!any) return attached;
   for (size_t l = 0; l < wake_.sheets().size(); ++l) {
     const WakeSheet& sheet = wake_.sheets()[l];
     const SheddingLine& line = mesh_.shedding_lines[l];
@@ -774,6 +784,7 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
 bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
   const SheddingLine& line = mesh_.shedding_lines[path / 2];
   const std::vector<int>& chain = path % 2 == 0 ? line.start_path : line.end_path;
+  if (chain.size() < 2) return false;
   // The nearest point of the chain, placed where the body will be; past its last node the edge goes
   // free.
   double best = std::numeric_limits<double>::max();
@@ -792,20 +803,21 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
       past_end = k + 2 == chain.size() && t > 1.0;
     }
   }
-  if (chain.size() < 2) return false;
   if (past_end) {
-    // Past the body the edge goes on downstream from the chain's last node, parallel to the
-    // body's x axis, instead of as two free root edges that would cross behind the tail and
-    // brush the base panels (at every step's convection, a see-saw of the body's lift):
-    // - from a pointed tail on the plane of symmetry, in that plane, where the port and
-    //   starboard root edges meet, so that the two wake halves join into one sheet whose root
-    //   vortices cancel;
-    // - from the edge of a flat base (an exhaust), along the line through that node, as the
-    //   boundary of the jet or the dead-air region behind the base would carry it.
+    // Past the body the edge goes on downstream along the line through the chain's last node
+    // parallel to the body's x axis, instead of as two free root edges that would cross behind
+    // the tail and brush its panels (at every step's convection, a see-saw of the body's lift):
+    // - from a pointed tail on the plane of symmetry, that line is where the port and starboard
+    //   root edges meet, so that the two wake halves join into one sheet whose root vortices
+    //   cancel; left free to move in that plane, the joined edge's rows passed the tail tip's
+    //   small panels at a different height every step (AR 6 wing-body on 12 x 12 panels, 24
+    //   round: the fuselage's CL see-sawed by 5 % at step 87, now 2.4e-4 of CL at most);
+    // - from the edge of a flat base (an exhaust), as the boundary of the jet or the dead-air
+    //   region behind the base would carry it.
     const Vec3& end = mesh_.nodes_body[chain.back()];
     Vec3 x_body = body.body_to_inertial.transpose() * (*x - body.origin_inertial);
     x_body.y() = end.y();
-    if (end.y() != 0.0) x_body.z() = end.z();
+    x_body.z() = end.z();
     *x = body.ToInertial(x_body);
     return true;
   }

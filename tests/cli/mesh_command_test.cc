@@ -64,6 +64,33 @@ TEST(MeshCommand, WritesTheWingBodyMeshWithoutRunningIt) {
 #endif
 }
 
+TEST(MeshCommand, ReportsTheTranspirationBalanceAndWarnsWhenItDoesNotClose) {
+  ScratchDir scratch;
+  // An exhaust on the flat base (3 rings of 16 panels) alone: nothing comes in.
+  const std::string exhaust =
+      "transpiration=[{name: exhaust, component: fuselage, face: base, velocity_ratio: 0.5}]";
+  const CommandResult open = RunUpanel({"mesh", CaseData("wing_body.yaml"), "--out",
+                                        (scratch / "open").string(), "--set",
+                                        "geometry.0.fuselage.base={shape: flat}", "--set", exhaust},
+                                       scratch);
+  ASSERT_EQ(open.exit_code, 0) << open.err;
+  EXPECT_NE(open.out.find("upanel: transpiration exhaust: 48 panels"), std::string::npos) << open.out;
+  EXPECT_NE(open.err.find("upanel: warning: the transpiration does not close"), std::string::npos)
+      << open.err;
+  // A flat nose taking in at the speed the base blows out: nose and base are the same section
+  // (3 rings of 16), so the pair balances.
+  const CommandResult closed = RunUpanel(
+      {"mesh", CaseData("wing_body.yaml"), "--out", (scratch / "closed").string(), "--set",
+       "geometry.0.fuselage.base={shape: flat}", "--set", "geometry.0.fuselage.nose={shape: flat}",
+       "--set",
+       "transpiration=[{name: inlet, component: fuselage, face: nose, velocity_ratio: -0.5}, "
+       "{name: exhaust, component: fuselage, face: base, velocity_ratio: 0.5}]"},
+      scratch);
+  ASSERT_EQ(closed.exit_code, 0) << closed.err;
+  EXPECT_NE(closed.out.find("(closes)"), std::string::npos) << closed.out;
+  EXPECT_EQ(closed.err.find("warning"), std::string::npos) << closed.err;
+}
+
 TEST(MeshCommand, AMalformedCaseWritesNothing) {
   ScratchDir scratch;
   const fs::path bad = scratch / "bad.yaml";

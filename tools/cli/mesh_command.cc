@@ -10,6 +10,7 @@
 #include "solver/case_io/case_file.h"
 #include "solver/case_io/msh_writer.h"
 #include "solver/geometry/mesh_check.h"
+#include "tools/cli/transpiration_report.h"
 #ifdef UPANEL_HAVE_RENDER
 #include "render/vtk_export.h"
 #endif
@@ -77,20 +78,8 @@ int MeshCommand(const MeshCommandOptions& options) {
                   line.start_path.size() + line.end_path.size() > 0 ? ", its wake edge on the body"
                                                                     : "");
     }
-    for (const TranspirationPatch& p : c.transpiration_patches) {
-      std::printf("upanel:   transpiration %s: %zu panels, %.6g m^2, %.6g m/s, %.6g m^3/s\n",
-                  p.name.c_str(), p.panels.size(), p.area, p.normal_velocity, p.flow);
-    }
-    if (!c.transpiration_patches.empty()) {
-      std::printf("upanel:   transpiration net %.6g m^3/s%s\n", c.NetTranspirationFlow(),
-                  c.TranspirationCloses() ? " (closes)" : "");
-      if (!c.TranspirationCloses()) {
-        std::fprintf(stderr,
-                     "upanel: warning: the transpiration does not close: the net flow out of the body is "
-                     "%.6g m^3/s (inlets and exhausts unbalanced)\n",
-                     c.NetTranspirationFlow());
-      }
-    }
+    PrintTranspirationBalance(c.transpiration_patches, c.NetTranspirationFlow(),
+                              c.TranspirationCloses());
     std::printf("upanel: wrote %s in %s\n", written.c_str(), options.out_dir.c_str());
     return 0;
   } catch (const CaseError& e) {

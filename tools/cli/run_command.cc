@@ -11,6 +11,7 @@
 #include "solver/checkpoint/checkpoint_error.h"
 #include "solver/checkpoint/resume_point.h"
 #include "tools/cli/progress_line.h"
+#include "tools/cli/transpiration_report.h"
 
 namespace upanel {
 
@@ -144,20 +145,7 @@ int RunCommand(const RunCommandOptions& options) {
       std::printf("upanel: reference chord %.6g m, speed %.6g m/s, moment point x %.6g m\n",
                   r.chord, r.speed, r.point_body.x());
     }
-    if (!s.transpiration.empty()) {
-      std::printf("upanel: transpiration:");
-      for (const TranspirationPatch& p : s.transpiration) {
-        std::printf(" %s %.6g m^3/s (%.6g m/s on %.6g m^2);", p.name.c_str(), p.flow,
-                    p.normal_velocity, p.area);
-      }
-      std::printf(" net %.6g m^3/s\n", s.net_transpiration_flow);
-      if (!s.transpiration_closes) {
-        std::fprintf(stderr,
-                     "upanel: warning: the transpiration does not close: the net flow out of the body is "
-                     "%.6g m^3/s (inlets and exhausts unbalanced)\n",
-                     s.net_transpiration_flow);
-      }
-    }
+    PrintTranspirationBalance(s.transpiration, s.net_transpiration_flow, s.transpiration_closes);
     std::printf("upanel: %s\n", s.BriefReport().c_str());
     std::printf("upanel: wrote");
     for (const std::string& f : s.files) std::printf(" %s", f.c_str());
