@@ -55,6 +55,14 @@ Eigen::Matrix<double, 2, Eigen::Dynamic> GradientRows(const Eigen::MatrixXd& des
 
 // The largest miss (surface_gradient.h) at which an interior panel keeps Green-Gauss.
 constexpr double kGreenGaussMiss = 0.01;
+// The free-constant quadratic's weights are 1 / (d^2 + kFlatten A): inverse-square beyond about
+// one centroid spacing (d^2 ~ 4 A on triangles), flat within it, so that no close neighbour
+// dominates (4 against 1 or 16: the Gmsh sphere's worst |dCp| 0.139 / 0.163 / 0.130 at 0.10 R,
+// 0.033 / 0.035 / 0.033 at 0.15 R).
+constexpr double kFlatten = 4.0;
+// The smallest cosine between a triangle's normal and its stencil's at which the two-ring
+// quadratic is used (30 degrees; a Gmsh sphere of 708 triangles turns 15 degrees over two rings).
+constexpr double kSmoothCos = 0.866;
 
 }  // namespace
 
@@ -106,10 +114,40 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
       add(j, Unfold(panels[j].centroid, frame(j, ring1_edges[k]), frame(i, ring1_edges[k])));
     }
     const size_t first_ring = ids.size();
-    // Second ring, for the quadratic fit of boundary panels: each edge neighbour's own
-    // neighbours, unfolded into that neighbour's plane and then into this panel's. A panel
-    // reached along two paths keeps the first.
-    for (size_t k = 0; boundary && k < ring1.size(); ++k) {
+    // How far the centroid-to-centroid lines miss the shared edges' midpoints, as a fraction of
+    // the edge (see the header): beyond kGreenGaussMiss the weighted least-squares plane through
+    // the edge neighbours, exact for a linear mu on any mesh, is taken instead of Green-Gauss.
+    double miss = 0.0;
+    for (size_t k = 0; !boundary && k < ring1.size(); ++k) {
+      const MeshEdge& e = edges[ring1_edges[k]];
+      const Vec3 a3 = mesh.nodes_body[e.a] - p.centroid, b3 = mesh.nodes_body[e.b] - p.centroid;
+      const Vec2 a(a3.dot(p.l), a3.dot(p.m)), ab = Vec2(b3.dot(p.l), b3.dot(p.m)) - a;
+      // The neighbour unfolded as `add` placed it (off[] holds each neighbour once, so it need
+      // not line up with ring1 where a panel is a neighbour across two edges).
+      const Vec3 d3 = Unfold(panels[ring1[k]].centroid, frame(ring1[k], ring1_edges[k]),
+                             frame(i, ring1_edges[k])) - p.centroid;
+      const Vec2 d(d3.dot(p.l), d3.dot(p.m));
+      const double cross = d.x() * ab.y() - d.y() * ab.x();  // t d = a + s ab, solved for s
+      if (std::abs(cross) < 1e-12 * d.norm() * ab.norm()) continue;
+      const double s = (d.y() * a.x() - d.x() * a.y()) / cross;
+      miss = std::max(miss, std::abs(s - 0.5));
+    }
+    const bool missing = !boundary && !sheet[i] && miss > kGreenGaussMiss;
+    // A triangle that misses takes the free-constant quadratic over two rings (the header says
+    // why); a quadrilateral's plane through four edge neighbours, which face each other in
+    // pairs, is a central difference already, and the quadratic would overshoot across a coarse
+    // nose as at the boundary panels' (the swept AR 6 wing's lift slope on 8 chordwise panels
+    // fell 7.6 % with it).
+    bool triangle_fit = missing && real_edges == 3;
+    // Second ring, for the quadratic fits: each edge neighbour's own neighbours, unfolded into
+    // that neighbour's plane and then into this panel's. A boundary panel's neighbour reached
+    // along two paths keeps the first; a triangle's takes the mean of the paths' placements,
+    // which does not depend on the order the neighbours are stored in (so a mirror-symmetric
+    // mesh gives mirror-symmetric stencils).
+    std::vector<int> ring2_ids;
+    std::vector<Vec3> ring2_sum;
+    std::vector<int> ring2_count;
+    for (size_t k = 0; (boundary || triangle_fit) && k < ring1.size(); ++k) {
       const int j = ring1[k];
       const EdgeFrame j_side = frame(j, ring1_edges[k]), i_side = frame(i, ring1_edges[k]);
       const std::vector<int>& ring2 = topology.Neighbours(j);
@@ -119,12 +157,37 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
         if (id == i || std::find(ring1.begin(), ring1.end(), id) != ring1.end()) continue;
         const Vec3 in_j = Unfold(panels[id].centroid, frame(id, ring2_edges[q]),
                                  frame(j, ring2_edges[q]));
-        add(id, Unfold(in_j, j_side, i_side));
+        const Vec3 in_i = Unfold(in_j, j_side, i_side);
+        if (boundary) {
+          add(id, in_i);
+          continue;
+        }
+        const auto at = std::find(ring2_ids.begin(), ring2_ids.end(), id);
+        if (at == ring2_ids.end()) {
+          ring2_ids.push_back(id);
+          ring2_sum.push_back(in_i);
+          ring2_count.push_back(1);
+        } else {
+          ring2_sum[at - ring2_ids.begin()] += in_i;
+          ++ring2_count[at - ring2_ids.begin()];
+        }
       }
+    }
+    for (size_t q = 0; q < ring2_ids.size(); ++q) add(ring2_ids[q], ring2_sum[q] / ring2_count[q]);
+    // The quadratic assumes a smooth surface over both rings: a triangle next to a fold (a tip
+    // cap's corner, beside the blade's upper and lower surfaces) keeps the plane of its edge
+    // neighbours, as before the quadratic (so the builder's wings and rotors, whose only
+    // triangles sit there, are unchanged).
+    for (size_t k = 0; triangle_fit && k < ids.size(); ++k) {
+      if (panels[ids[k]].normal.dot(p.normal) < kSmoothCos) triangle_fit = false;
+    }
+    if (!boundary && !triangle_fit) {
+      ids.resize(first_ring);
+      off.resize(first_ring);
     }
 
     auto design_of = [&](size_t count, int cols) {
-      Eigen::MatrixXd a(count, cols);
+      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(count, cols);
       Eigen::VectorXd w(count);
       for (size_t k = 0; k < count; ++k) {
         const Vec2& d = off[k];
@@ -182,27 +245,26 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
       weights_[i] = rows;
       continue;
     }
-    // How far the centroid-to-centroid lines miss the shared edges' midpoints, as a fraction of
-    // the edge (see the header): beyond kGreenGaussMiss the weighted least-squares plane through
-    // the edge neighbours, exact for a linear mu on any mesh, is taken instead of Green-Gauss.
-    double miss = 0.0;
-    for (size_t k = 0; !boundary && k < ring1.size(); ++k) {
-      const MeshEdge& e = edges[ring1_edges[k]];
-      const Vec3 a3 = mesh.nodes_body[e.a] - p.centroid, b3 = mesh.nodes_body[e.b] - p.centroid;
-      const Vec2 a(a3.dot(p.l), a3.dot(p.m)), ab = Vec2(b3.dot(p.l), b3.dot(p.m)) - a;
-      // The neighbour unfolded as `add` placed it (off[] holds each neighbour once, so it need
-      // not line up with ring1 where a panel is a neighbour across two edges).
-      const Vec3 d3 = Unfold(panels[ring1[k]].centroid, frame(ring1[k], ring1_edges[k]),
-                             frame(i, ring1_edges[k])) - p.centroid;
-      const Vec2 d(d3.dot(p.l), d3.dot(p.m));
-      const double cross = d.x() * ab.y() - d.y() * ab.x();  // t d = a + s ab, solved for s
-      if (std::abs(cross) < 1e-12 * d.norm() * ab.norm()) continue;
-      const double s = (d.y() * a.x() - d.x() * a.y()) / cross;
-      miss = std::max(miss, std::abs(s - 0.5));
-    }
     if (!boundary && !ring1.empty() && miss <= kGreenGaussMiss) {
       green_gauss_shared_edges();
+    } else if (triangle_fit && off.size() >= 6) {
+      // A quadratic with its constant free, mu - mu_i = c + g.x + x'Hx/2, through the two rings
+      // and the panel itself: second order, and no single value (a sliver's, which a constant-
+      // strength panel gets least accurately) pins it.
+      const size_t m = off.size();
+      Eigen::MatrixXd a(m + 1, 6);
+      Eigen::VectorXd w(m + 1);
+      a.topLeftCorner(static_cast<Eigen::Index>(m), 5) = design_of(m, 5).first;
+      for (size_t k = 0; k < m; ++k) w(k) = 1.0 / (off[k].squaredNorm() + kFlatten * p.area);
+      a.col(5).setOnes();
+      a.row(static_cast<Eigen::Index>(m)) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
+      w(static_cast<Eigen::Index>(m)) = 1.0 / (kFlatten * p.area);
+      const Eigen::Matrix<double, 2, Eigen::Dynamic> r = GradientRows(a, w, true);
+      // The panel's own row multiplies mu_i - mu_i = 0.
+      if (r.cols() > 0) rows = r.leftCols(static_cast<Eigen::Index>(m));
     } else if (!boundary && ring1.size() >= 3) {
+      ids.resize(first_ring);
+      off.resize(first_ring);
       const auto [a, w] = design_of(first_ring, 2);
       rows = GradientRows(a, w, true);
     } else if (off.size() >= 6) {

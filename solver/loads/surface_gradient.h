@@ -18,13 +18,21 @@
 //   on an AR 8 NACA 0006 wing with 8 chordwise panels it gave a lift slope 5.4 % above the
 //   40-panel one, this form 1.0 % below (and surface Cp closer to the fine-mesh values).
 // - Interior panels whose centroid-to-centroid lines miss a shared edge's midpoint by more than
-//   1 % of the edge (kGreenGaussMiss: an unstructured triangle mesh, a junction, a tip) take the
-//   weighted least-squares plane through their edge neighbours instead: Green-Gauss's edge value
-//   sits where the line crosses, so its gradient of a linear mu is off by about four times the
-//   miss on a triangle. On a sphere meshed by Gmsh (1384 triangles, misses of 1-20 %) Cp was off
-//   by up to 0.40, now 0.074; on the builder's 24 x 24 sphere the worst |dCp| went 0.0103 ->
-//   0.0032 (its pole rows miss by 5-20 %). Structured wing strips miss by under 1 % and keep
-//   Green-Gauss.
+//   1 % of the edge (kGreenGaussMiss: an unstructured triangle mesh, a junction, a tip, a pole)
+//   leave Green-Gauss: its edge value sits where the line crosses, so its gradient of a linear mu
+//   is off by about four times the miss on a triangle. A quadrilateral takes the weighted
+//   least-squares plane through its edge neighbours (which face each other in pairs: a central
+//   difference). A triangle's three neighbours do not face each other, and the plane through
+//   them is first order; it takes a weighted least-squares quadratic over two rings of
+//   neighbours with its constant free (the panel's own value one sample, not a pin). On a sphere
+//   meshed by Gmsh (1384 triangles, misses of 1-20 %) Cp was off by up to 0.40 with Green-Gauss,
+//   0.074 with the plane, 0.033 with the quadratic (rms 0.055 / 0.011 / 0.0077). The free
+//   constant matters at Gmsh's pole slivers, whose own mu a constant-strength panel gets least
+//   accurately (1 % off at 0.10 R). A triangle whose stencil turns by more than 30 degrees (a
+//   tip cap's corner, beside the upper and lower surfaces) keeps the plane: the quadratic assumes
+//   a smooth surface over both rings. Structured wing strips miss by under 1 % and keep
+//   Green-Gauss; the builder's wings and rotors, whose only triangles are cap corners, did not
+//   move.
 // - Boundary panels (an edge without a neighbour: a shedding edge, where mu jumps, or an open
 //   edge) cannot close the edge sum. They use a weighted (1/d^2) least-squares quadratic,
 //   mu - mu_i = g.x + x'Hx/2, over their edge neighbours and those neighbours' neighbours

@@ -4,6 +4,7 @@
 // surface arc), on a stretched grid, on interior and boundary panels alike.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -101,6 +102,59 @@ TEST(SurfaceGradient, BoundaryPanelsUseTheQuadraticFitAndInteriorOnesDoNot) {
     }
   }
   EXPECT_TRUE(found);
+}
+
+
+// A flat square cut into triangles over a jittered grid (no two centroid lines cross an edge at
+// its midpoint): an interior triangle with two full rings of neighbours takes the free-constant
+// quadratic fit, exact for a quadratic field, where the plane through its three edge neighbours
+// (the previous form) is off by the curvature times the stencil's size.
+TEST(SurfaceGradient, InteriorTrianglesAreExactForAQuadraticField) {
+  const int n = 8;
+  Mesh mesh;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const bool edge = i == 0 || j == 0 || i == n || j == n;
+      // A fixed jitter of up to 0.2 of a cell, deterministic in (i, j).
+      const double dx = edge ? 0.0 : 0.2 * std::sin(12.9898 * i + 78.233 * j);
+      const double dy = edge ? 0.0 : 0.2 * std::cos(39.3468 * i + 11.135 * j);
+      mesh.nodes_body.emplace_back((i + dx) / n, (j + dy) / n, 0.0);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + n + 1;  // a, a + 1 along y; b, b + 1 the next x
+      mesh.panels.push_back({a, b, b + 1, b + 1});
+      mesh.panels.push_back({a, b + 1, a + 1, a + 1});
+    }
+  }
+  Component c;
+  c.name = "square";
+  c.panel_count = mesh.PanelCount();
+  mesh.components.push_back(c);
+  const MeshTopology topology(mesh);
+  const std::vector<Panel> panels = BuildPanels(mesh, mesh.nodes_body);
+  const SurfaceGradient gradient(mesh, topology, panels);
+  auto field = [](const Vec3& x) {
+    return 0.3 + 1.5 * x.x() - 0.7 * x.y() + 2.0 * x.x() * x.x() - 1.2 * x.x() * x.y() +
+           0.8 * x.y() * x.y();
+  };
+  Eigen::VectorXd mu(mesh.PanelCount());
+  for (int i = 0; i < mesh.PanelCount(); ++i) mu(i) = field(panels[i].centroid);
+  int fitted = 0;
+  double worst = 0.0;
+  for (int i = 0; i < mesh.PanelCount(); ++i) {
+    const Vec3 x = panels[i].centroid;
+    // Two rings of neighbours all round: away from the square's edges by two cells.
+    if (x.x() < 2.5 / n || x.x() > 1.0 - 2.5 / n || x.y() < 2.5 / n || x.y() > 1.0 - 2.5 / n)
+      continue;
+    ASSERT_GE(gradient.StencilIds(i).size(), 9u) << "panel " << i;
+    const Vec3 exact(1.5 + 4.0 * x.x() - 1.2 * x.y(), -0.7 - 1.2 * x.x() + 1.6 * x.y(), 0.0);
+    worst = std::max(worst, (gradient.At(i, mu) - exact).norm());
+    ++fitted;
+  }
+  EXPECT_EQ(fitted, 18);  // the 3 x 3 cells in the middle
+  EXPECT_LT(worst, 1e-10);
 }
 
 }  // namespace
