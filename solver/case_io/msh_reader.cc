@@ -149,6 +149,7 @@ Mesh ReadMsh(const std::string& path) {
   std::map<std::size_t, int> node_index;
   for (size_t k : order) {
     node_index[node_tags[k]] = mesh.NodeCount();
+    mesh.file_node_tags.push_back(static_cast<long long>(node_tags[k]));
     mesh.nodes_body.emplace_back(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
   }
 
@@ -232,6 +233,7 @@ Mesh ReadMsh(const std::string& path) {
       for (size_t k = 0; k < 4; ++k) q[k] = node_index.at(e.nodes[std::min(k, e.nodes.size() - 1)]);
       panel_of[e.tag] = mesh.PanelCount();
       mesh.panels.push_back(q);
+      mesh.file_element_tags.push_back(static_cast<long long>(e.tag));
     }
     comp.panel_count = mesh.PanelCount() - comp.first_panel;
     mesh.components.push_back(std::move(comp));

@@ -33,6 +33,18 @@ void Mesh::Append(const Mesh& other) {
                            other.transpiration.end());
     }
   }
+  auto append_tags = [](std::vector<long long>* mine, int my_count,
+                        const std::vector<long long>& theirs, int their_count) {
+    if (mine->empty() && theirs.empty()) return;
+    mine->resize(my_count, -1);
+    if (theirs.empty()) {
+      mine->resize(my_count + their_count, -1);
+    } else {
+      mine->insert(mine->end(), theirs.begin(), theirs.end());
+    }
+  };
+  append_tags(&file_element_tags, panel_offset, other.file_element_tags, other.PanelCount());
+  append_tags(&file_node_tags, node_offset, other.file_node_tags, other.NodeCount());
   // The other mesh's assemblies stay apart from this one's.
   int assembly_offset = 0;
   for (const Component& c : components) assembly_offset = std::max(assembly_offset, c.assembly + 1);

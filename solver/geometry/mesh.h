@@ -86,6 +86,11 @@ class Mesh {
   std::vector<SheddingLine> shedding_lines;
   // Optional per-panel transpiration (outward normal velocity) [m/s]; empty means none.
   std::vector<double> transpiration;
+  // Where a mesh read from a file (`mesh: {file}`, ReadMsh) has each panel and node: the file's
+  // element and node tags, so that CheckMesh's messages name what the user can find in the file.
+  // Empty for a built mesh; -1 for the panels and nodes of a built mesh appended to a read one.
+  std::vector<long long> file_element_tags;
+  std::vector<long long> file_node_tags;
 
   int PanelCount() const { return static_cast<int>(panels.size()); }
   int NodeCount() const { return static_cast<int>(nodes_body.size()); }

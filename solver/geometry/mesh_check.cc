@@ -21,10 +21,34 @@ std::string ComponentLabel(const Mesh& mesh, int c) {
   return "component '" + mesh.components[c].name + "' (" + std::to_string(c) + ")";
 }
 
+// A mesh read from a file (Mesh::file_element_tags, file_node_tags) is named by the file's tags,
+// which the user can look up in it; a built mesh by its indices.
+bool FromFile(const Mesh& mesh, int p) {
+  return p >= 0 && p < static_cast<int>(mesh.file_element_tags.size()) &&
+         mesh.file_element_tags[p] >= 0;
+}
+
+std::string NodeNo(const Mesh& mesh, int n) {
+  const bool tagged = n >= 0 && n < static_cast<int>(mesh.file_node_tags.size()) &&
+                      mesh.file_node_tags[n] >= 0;
+  return std::to_string(tagged ? mesh.file_node_tags[n] : n);
+}
+
+// "12", or "12 (element 345)" for a panel read from a file.
+std::string PanelNo(const Mesh& mesh, int p) {
+  if (!FromFile(mesh, p)) return std::to_string(p);
+  return std::to_string(p) + " (element " + std::to_string(mesh.file_element_tags[p]) + ")";
+}
+
 std::string PanelLabel(const Mesh& mesh, int p) {
   const auto& q = mesh.panels[p];
-  return "panel " + std::to_string(p) + " (nodes " + std::to_string(q[0]) + ", " +
-         std::to_string(q[1]) + ", " + std::to_string(q[2]) + ", " + std::to_string(q[3]) + ")";
+  std::string nodes;
+  for (int k = 0; k < 4; ++k) nodes += (k ? ", " : "") + NodeNo(mesh, q[k]);
+  if (FromFile(mesh, p)) {
+    return "panel " + std::to_string(p) + " = element " +
+           std::to_string(mesh.file_element_tags[p]) + " of the mesh file (nodes " + nodes + ")";
+  }
+  return "panel " + std::to_string(p) + " (nodes " + nodes + ")";
 }
 
 std::string LineLabel(const Mesh& mesh, int l) {
@@ -93,7 +117,7 @@ void CheckStructure(const Mesh& mesh) {
     }
     for (int p = comp.first_panel; p < comp.first_panel + comp.panel_count; ++p) {
       if (owner[p] >= 0) {
-        throw MeshError("mesh: panel " + std::to_string(p) + " belongs to " +
+        throw MeshError("mesh: panel " + PanelNo(mesh, p) + " belongs to " +
                         ComponentLabel(mesh, owner[p]) + " and to " + ComponentLabel(mesh, c) +
                         "; expected exactly one component");
       }
@@ -102,7 +126,7 @@ void CheckStructure(const Mesh& mesh) {
   }
   for (int p = 0; p < n_panels; ++p) {
     if (owner[p] < 0) {
-      throw MeshError("mesh: panel " + std::to_string(p) +
+      throw MeshError("mesh: panel " + PanelNo(mesh, p) +
                       " belongs to no component; expected exactly one component");
     }
     const auto& q = mesh.panels[p];
@@ -113,7 +137,7 @@ void CheckStructure(const Mesh& mesh) {
         if (!last_repeats) {
           throw MeshError(
               ComponentLabel(mesh, owner[p]) + ": " + PanelLabel(mesh, p) + " repeats node " +
-              std::to_string(q[a]) + " in slots " + std::to_string(a) + " and " +
+              NodeNo(mesh, q[a]) + " in slots " + std::to_string(a) + " and " +
               std::to_string(b) +
               "; a triangle must repeat its last node (i3 == i2 or i3 == i0) and no other");
         }
@@ -169,8 +193,9 @@ void CheckTopology(const Mesh& mesh, const std::vector<int>& group,
     return options.symmetry_plane_y0 && std::abs(mesh.nodes_body[e.from].y()) <= plane_tol &&
            std::abs(mesh.nodes_body[e.to].y()) <= plane_tol;
   };
-  auto edge_label = [](const Edge& e) {
-    return "edge " + std::to_string(e.from) + " -> " + std::to_string(e.to);
+  auto edge_label = [&](const Edge& e) {
+    return "edge " + NodeNo(mesh, e.from) + " -> " + NodeNo(mesh, e.to) +
+           (mesh.file_node_tags.empty() ? "" : " (the file's node tags)");
   };
 
   // Open and non-manifold edges. A sheet's boundary (leading edge, tips, trailing edge) is open by
@@ -187,7 +212,7 @@ void CheckTopology(const Mesh& mesh, const std::vector<int>& group,
       }
       if (u.size() > 2) {
         std::string list;
-        for (const Use& x : u) list += (list.empty() ? "" : ", ") + std::to_string(x.panel);
+        for (const Use& x : u) list += (list.empty() ? "" : ", ") + PanelNo(mesh, x.panel);
         throw MeshError(ComponentLabel(mesh, c) + ": " + edge_label(e) + " is used by " +
                         std::to_string(u.size()) + " panels (" + list + "); expected exactly two");
       }
@@ -209,7 +234,7 @@ void CheckTopology(const Mesh& mesh, const std::vector<int>& group,
       if (n == nullptr) continue;
       ++shared;
       if (n->from == e.from) ++conflicts;
-      list += (list.empty() ? "" : ", ") + std::to_string(n->panel);
+      list += (list.empty() ? "" : ", ") + PanelNo(mesh, n->panel);
     }
     if (shared > 0 && conflicts == shared) {
       throw MeshError(ComponentLabel(mesh, mesh.ComponentOf(p)) + ": " + PanelLabel(mesh, p) +
@@ -224,7 +249,7 @@ void CheckTopology(const Mesh& mesh, const std::vector<int>& group,
       const Use* n = neighbour(p, e);
       if (n != nullptr && n->from == e.from) {
         throw MeshError(ComponentLabel(mesh, mesh.ComponentOf(p)) + ": panels " +
-                        std::to_string(p) + " and " + std::to_string(n->panel) + " both traverse " +
+                        PanelNo(mesh, p) + " and " + PanelNo(mesh, n->panel) + " both traverse " +
                         edge_label(e) +
                         " in the same direction, so their normals are inconsistent; expected "
                         "opposite directions (nodes counter-clockwise seen from the fluid)");
@@ -295,27 +320,27 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
     const int c = mesh.ComponentOf(upper);
     const bool sheet = mesh.components[c].thin;
     if (sheet && lower != -1) {
-      throw MeshError(where + "upper_panels" + at + " = " + std::to_string(upper) +
+      throw MeshError(where + "upper_panels" + at + " = " + PanelNo(mesh, upper) +
                       " belongs to the thin " + ComponentLabel(mesh, c) + ", but lower_panels" +
-                      at + " = " + std::to_string(lower) +
+                      at + " = " + PanelNo(mesh, lower) +
                       "; expected -1 (a sheet edge has no lower panel)");
     }
     if (!sheet && lower == -1) {
       throw MeshError(where + "lower_panels" + at + " = -1 (a sheet edge), but upper_panels" + at +
-                      " = " + std::to_string(upper) + " belongs to " + ComponentLabel(mesh, c) +
+                      " = " + PanelNo(mesh, upper) + " belongs to " + ComponentLabel(mesh, c) +
                       ", which is not thin; expected the panel below the edge");
     }
     if (lower != -1 && mesh.components[mesh.ComponentOf(lower)].thin) {
       throw MeshError(
-          where + "lower_panels" + at + " = " + std::to_string(lower) + " belongs to the thin " +
+          where + "lower_panels" + at + " = " + PanelNo(mesh, lower) + " belongs to the thin " +
           ComponentLabel(mesh, mesh.ComponentOf(lower)) +
           "; a sheet panel can only be an upper panel (its normal points to the upper side)");
     }
   }
   for (size_t k = 0; k + 1 < line.nodes.size(); ++k) {
     const int a = line.nodes[k], b = line.nodes[k + 1];
-    const std::string edge = "edge " + std::to_string(k) + " (nodes " + std::to_string(a) + " -> " +
-                             std::to_string(b) + "): ";
+    const std::string edge = "edge " + std::to_string(k) + " (nodes " + NodeNo(mesh, a) + " -> " +
+                             NodeNo(mesh, b) + "): ";
     for (int side = 0; side < 2; ++side) {
       const int p = side == 0 ? line.upper_panels[k] : line.lower_panels[k];
       if (p == -1) continue;  // the missing lower side of a sheet edge
@@ -327,9 +352,9 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
       if (Traverses(q, from, to)) continue;
       if (Traverses(q, to, from)) {
         throw MeshError(where + edge + name + " " + PanelLabel(mesh, p) +
-                        " traverses the edge as " + std::to_string(to) + " -> " +
-                        std::to_string(from) + "; expected " + std::to_string(from) + " -> " +
-                        std::to_string(to) +
+                        " traverses the edge as " + NodeNo(mesh, to) + " -> " +
+                        NodeNo(mesh, from) + "; expected " + NodeNo(mesh, from) + " -> " +
+                        NodeNo(mesh, to) +
                         " so that the wake normal points to the upper side (upper and lower panels "
                         "swapped, or the nodes reversed)");
       }

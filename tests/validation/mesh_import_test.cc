@@ -169,6 +169,22 @@ TEST(MeshImport, MalformedMeshesNameTheGroupOrElement) {
                                     "2 3 1 3\n2 1 3 2\n1 1 2 4 3\n2 3 4 6 5\n1 1 1 1\n3 2 4\n")),
             dir + "stray_face/mesh.msh: physical group 'wing.flap' names no component 'wing'; "
                   "expected a face as <component>.<face>");
+  // The upper quadrilateral's nodes reversed: its normal disagrees with the lower one's. The
+  // message names the file's element and node tags (Mesh::file_element_tags).
+  EXPECT_EQ(LoadMessage("reversed",
+                        square_with("0 1 1 0\n1 0 0 0 1 1 0 1 1 0\n",
+                                    "2 3 1 3\n2 1 3 2\n1 1 2 4 3\n2 5 6 4 3\n1 1 1 1\n3 2 4\n")),
+            "component 'plate' (0): panel 0 = element 1 of the mesh file (nodes 1, 2, 4, 3) is "
+            "inverted: it traverses each of its 1 edges in the same direction as the neighbour "
+            "across it (panels 1 (element 2)), so its normal disagrees with all of them; expected "
+            "its nodes counter-clockwise seen from the fluid");
+  // The upper quadrilateral twice (elements 2 and 7): an edge of three panels.
+  EXPECT_EQ(LoadMessage("three_on_an_edge",
+                        square_with("0 1 1 0\n1 0 0 0 1 1 0 1 1 0\n",
+                                    "2 4 1 7\n2 1 3 3\n1 1 2 4 3\n2 3 4 6 5\n7 3 4 6 5\n"
+                                    "1 1 1 1\n3 2 4\n")),
+            "component 'plate' (0): edge 4 -> 3 (the file's node tags) is used by 3 panels (0 "
+            "(element 1), 1 (element 2), 2 (element 7)); expected exactly two");
   const std::string garbled = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n2 1 0 2\n1\n";
   const std::string m = LoadMessage("garbled", garbled);
   EXPECT_EQ(m.rfind(dir + "garbled/mesh.msh: Gmsh cannot read it (Error", 0), 0u) << m;
