@@ -129,5 +129,60 @@ TEST(Transpiration, BalancedInletAndExhaustCloseTheMassFlow) {
   EXPECT_NEAR(unbalanced.NetTranspirationFlow(), -0.05 * 20.0 * out.area, 1e-12);
 }
 
+
+// The force that the inlet and exhaust flows put on the body, against the momentum balance.
+// Steady potential flow round a closed body whose patches carry no net flow: the far field is a
+// doublet and carries no momentum, so the pressure force on the body equals the momentum the
+// patches carry across its surface, F = rho sum over panels of V (V.n) A (V the fluid's velocity
+// at the panel, V.n = v_N; zero off the patches), in coefficients 2 sum V (V.n) A / (V_ref^2 S).
+// The pressure force converges to it with the mesh, as the closed body's (no transpiration)
+// converges to d'Alembert's zero; both oscillate on the way, from the flat faces' sharp rims.
+// Measured, axial force coefficient (momentum estimate -0.0337 / -0.0344 / -0.0345):
+//   24 x 16 panels: flow-through -0.0368 (+9.2 %), closed body -0.0054;
+//   48 x 32:        -0.0330 (-4.1 %), +0.0050;
+//   72 x 48:        -0.0343 (-0.8 %), +0.0012.
+// Asserted on 72 x 48: within 3 % of the momentum estimate, and the closed body's force below a
+// twentieth of it. The normal force (alpha 3 deg) is 0.0011 on the closed body at every mesh
+// (the rims again), against 0.0002 of momentum: not asserted.
+TEST(Transpiration, TheFlowThroughForceMatchesTheMomentumThePatchesCarry) {
+  auto solve = [](const std::string& yaml, Vec3* momentum) {
+    Case c = LoadCaseFromString(yaml, "flow_through.yaml");
+    SimulationOptions so = c.simulation_options;
+    so.steps = 3;  // steady from the third step on: dmu/dt = 0
+    Simulation sim(c.mesh, Motion(c.motion_options), so);
+    StepResult r;
+    for (int k = 0; k < so.steps; ++k) r = sim.Step();
+    EXPECT_TRUE(r.ok) << r.message;
+    const ReferenceValues& ref = sim.options().reference;
+    *momentum = Vec3::Zero();
+    for (int i = 0; i < sim.mesh().PanelCount(); ++i) {
+      const Panel& p = sim.panels_body()[i];
+      const Vec3& v = sim.surface_velocity_body()[i];
+      *momentum += v * v.dot(p.normal) * p.area;
+    }
+    *momentum *= 2.0 / (ref.speed * ref.speed * ref.area);
+    return r.total.force_body;
+  };
+  // The fuselage of FlowThroughFuselage on three times its panels each way.
+  auto fine = [](std::string yaml, bool with_patches) {
+    yaml.replace(yaml.find("axial_panels: 24"), 16, "axial_panels: 72");
+    yaml.replace(yaml.find("circumferential_panels: 16"), 26, "circumferential_panels: 48");
+    if (!with_patches) {
+      yaml = yaml.substr(0, yaml.find("transpiration:")) + yaml.substr(yaml.find("motion:"));
+    }
+    return yaml;
+  };
+  Vec3 m_closed, m_open;
+  const Vec3 f_closed = solve(fine(FlowThroughFuselage(0.55), false), &m_closed);
+  const Vec3 f_open = solve(fine(FlowThroughFuselage(0.55), true), &m_open);
+  std::printf("flow-through fuselage, 72 x 48 panels: axial force coefficient %.5f, momentum "
+              "estimate %.5f (%+.1f %%); closed body %.5f\n",
+              f_open.x(), m_open.x(), 100.0 * (f_open.x() / m_open.x() - 1.0), f_closed.x());
+  EXPECT_LT(m_closed.norm(), 1e-12);  // no patch, no momentum
+  EXPECT_LT(m_open.x(), 0.0);         // the inlet takes in more axial momentum than goes out
+  EXPECT_NEAR(f_open.x(), m_open.x(), 0.03 * std::abs(m_open.x()));
+  EXPECT_LT(std::abs(f_closed.x()), 0.05 * std::abs(m_open.x()));
+}
+
 }  // namespace
 }  // namespace upanel
