@@ -32,7 +32,8 @@
 //   tip cap's corner, beside the upper and lower surfaces) keeps the plane: the quadratic assumes
 //   a smooth surface over both rings. Structured wing strips miss by under 1 % and keep
 //   Green-Gauss; the builder's wings and rotors, whose only triangles are cap corners, did not
-//   move.
+//   move. The builder's sphere, whose poles are fans of thin triangles, moved the other way:
+//   worst |dCp| 0.0032 -> 0.0053 on 24 x 24, 0.0011 -> 0.0014 on 48 x 48 (order 1.9).
 // - Boundary panels (an edge without a neighbour: a shedding edge, where mu jumps, or an open
 //   edge) cannot close the edge sum. They use a weighted (1/d^2) least-squares quadratic,
 //   mu - mu_i = g.x + x'Hx/2, over their edge neighbours and those neighbours' neighbours
