@@ -60,8 +60,9 @@ constexpr double kGreenGaussMiss = 0.01;
 // dominates (4 against 1 or 16: the Gmsh sphere's worst |dCp| 0.139 / 0.163 / 0.130 at 0.10 R,
 // 0.033 / 0.035 / 0.033 at 0.15 R).
 constexpr double kFlatten = 4.0;
-// The smallest cosine between a triangle's normal and its stencil's at which the two-ring
-// quadratic is used (30 degrees; a Gmsh sphere of 708 triangles turns 15 degrees over two rings).
+// The smallest cosine between a triangle's normal and every normal of its stencil at which the
+// two-ring quadratic is used (30 degrees). The Gmsh spheres' errors are the same with and without
+// the rule (at 0.22 R centroids two rings apart are about 15 degrees round the sphere).
 constexpr double kSmoothCos = 0.866;
 
 }  // namespace
@@ -115,8 +116,8 @@ SurfaceGradient::SurfaceGradient(const Mesh& mesh, const MeshTopology& topology,
     }
     const size_t first_ring = ids.size();
     // How far the centroid-to-centroid lines miss the shared edges' midpoints, as a fraction of
-    // the edge (see the header): beyond kGreenGaussMiss the weighted least-squares plane through
-    // the edge neighbours, exact for a linear mu on any mesh, is taken instead of Green-Gauss.
+    // the edge (see the header): beyond kGreenGaussMiss a weighted least-squares fit, exact for a
+    // linear mu on any mesh (the plane, or a triangle's quadratic below), replaces Green-Gauss.
     double miss = 0.0;
     for (size_t k = 0; !boundary && k < ring1.size(); ++k) {
       const MeshEdge& e = edges[ring1_edges[k]];
