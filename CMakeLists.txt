@@ -36,6 +36,13 @@ if(UPANEL_SANITIZE AND NOT UPANEL_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Hidden symbols, so that the libraries' and tests' Eigen instantiations are not exported to
+  # libgmsh, which was built with the same Eigen but without a sanitizer. Under ASan Eigen gives
+  # up trusting malloc's alignment (__SANITIZE_ADDRESS__) and offsets its blocks; a libgmsh call
+  # bound to our instantiation then freed one such block with plain free(), a bad-free ASan caught
+  # in the tests that mesh with the Gmsh library (GmshMadeMesh.*). Builds without a sanitizer
+  # allocate alike on both sides.
+  add_compile_options(-fvisibility=hidden -fvisibility-inlines-hidden)
 endif()
 
 if(UPANEL_FUZZ)
