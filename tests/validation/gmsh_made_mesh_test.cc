@@ -88,8 +88,10 @@ void WriteGmshSphere(const std::string& path, double h) {
 // through 61 cosine-spaced points each, extruded along the span, with flat tip caps. The upper
 // and lower surfaces are transfinite quadrilaterals, `chordwise` per surface ("Bump": refined
 // at the LE and the TE) by `spanwise` along the span (refined at the tips), the caps Gmsh's own
-// triangles; the trailing-edge curve is the shedding line `wing.te`. Each surface is oriented
-// outward by the sign of its elements' normals against the direction from the chord plane.
+// triangles (with `structured` false, the upper and lower surfaces too: Gmsh's unstructured
+// triangles from the same curve spacing); the trailing-edge curve is the shedding line `wing.te`.
+// Each surface is oriented outward by the sign of its elements' normals against the direction
+// from the chord plane.
 void WriteGmshWing(const std::string& path, double thickness, double span, int chordwise,
                    int spanwise, bool structured = true) {
   gmsh::initialize();
