@@ -848,6 +848,72 @@ ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
   return spec;
 }
 
+ChartSpec SpanwiseCpChart(const CsvTable& spanwise, double x_station_m,
+                          const std::vector<ReferenceCurve>& references) {
+  using namespace columns;
+  ChartSpec spec;
+  spec.options.x_title = "y / s(x), span station over the local semispan [-]";
+  spec.options.y_title = "\u2212Cp [-]";
+  const CsvTable last = LastStep(spanwise);
+  const std::string station = NearestValue(last, kXStation.name, x_station_m);
+  const CsvTable at = station.empty() ? last : last.Where(kXStation.name, station);
+  spec.options.title = "spanwise pressure at body x " + (station.empty() ? "?" : station) + " m";
+  const std::vector<std::string> components = at.Distinct(kComponent.name);
+  for (const std::string& component : components) {
+    const CsvTable part = at.Where(kComponent.name, component);
+    for (const char* surface : {"upper", "lower"}) {
+      const CsvTable side = part.Where(kSurface.name, surface);
+      if (side.rows() == 0) continue;
+      ChartSeries s;
+      s.label = (components.size() > 1 ? component + ", " : std::string()) + surface +
+                " surface (upanel)";
+      s.x = side.Numbers(kEtaLocal.name);
+      for (double cp : side.Numbers(kCp.name)) s.y.push_back(-cp);
+      s.style = ChartSeries::Style::kLineAndMarkers;
+      s.marker_size = 6.0;
+      spec.series.push_back(std::move(s));
+    }
+  }
+  AddReferences(references, &spec);
+  return spec;
+}
+
+std::vector<ReferenceCurve> SpanwiseReferences(const CsvTable& table, double x_station_m) {
+  using namespace columns;
+  std::vector<ReferenceCurve> out;
+  for (const char* c : {kXStation.name, kComponent.name, kSurface.name, kEtaLocal.name, kCp.name})
+    if (!table.Has(c)) return out;
+  std::string label = ReferenceLabel(table);
+  bool labelled = false;
+  for (const std::string& c : table.comments()) labelled = labelled || c.rfind("label:", 0) == 0;
+  if (!labelled && !table.comments().empty()) {
+    const std::string& title = table.comments().front();
+    const size_t a = title.find("case '");
+    const size_t b = a == std::string::npos ? a : title.find('\'', a + 6);
+    if (b != std::string::npos) label = title.substr(a + 6, b - a - 6);
+  }
+  const CsvTable last = LastStep(table);
+  const std::vector<double> x = last.Numbers(kXStation.name), eta = last.Numbers(kEtaLocal.name),
+                            cp = last.Numbers(kCp.name);
+  const int component = last.Find(kComponent.name), surface = last.Find(kSurface.name);
+  const std::vector<std::string> components = last.Distinct(kComponent.name);
+  for (const std::string& comp : components) {
+    for (const char* side : {"upper", "lower"}) {
+      ReferenceCurve c;
+      c.label = label + (components.size() > 1 ? ", " + comp : std::string()) + ", " + side;
+      for (int i = 0; i < last.rows(); ++i) {
+        if (std::abs(x[i] - x_station_m) > 1e-6 || last.Text(i, component) != comp ||
+            last.Text(i, surface) != side)
+          continue;
+        c.x.push_back(eta[i]);
+        c.y.push_back(-cp[i]);
+      }
+      if (!c.x.empty()) out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
 ChartSpec RotorChordwiseCpChart(const CsvTable& rotor_chordwise, double r_over_R,
                                 const std::vector<ReferenceCurve>& references) {
   using namespace columns;

@@ -9,6 +9,8 @@
 //   HysteresisChart       CL or Cm against alpha over a pitch/heave cycle
 //   SpanwiseLoadingChart  sections.csv: section cl (or cd, cm) against the span station
 //   ChordwiseCpChart      chordwise.csv at one station: -Cp against x/c, upper and lower
+//   SpanwiseCpChart       spanwise.csv at one body x station: -Cp against y / s(x), upper
+//                         and lower of each wing
 //   RotorChordwiseCpChart rotor_chordwise.csv at one r/R: -Cp on the local speed against x/c,
 //                         upper and lower of each blade
 //   SweepChart            sweep.csv: a coefficient of the completed points against a varied
@@ -176,5 +178,16 @@ ChartSpec SweepChart(const CsvTable& sweep, const std::string& x_column, const s
 // whose r_over_R is within 1e-6 of `r_over_R`, one curve per surface, labelled "LABEL, SURFACE"
 // (LABEL as ReadReferenceCurve takes it). Empty when a column or the station is missing.
 std::vector<ReferenceCurve> RadialStationReferences(const CsvTable& table, double r_over_R);
+
+// -Cp against y / s(x) at the body x station nearest `x_station_m` (spanwise.csv), of the last
+// step: the upper and the lower surface of each component, one line each. `references` are drawn
+// as they come, as -Cp (SpanwiseReferences gives them so).
+ChartSpec SpanwiseCpChart(const CsvTable& spanwise, double x_station_m,
+                          const std::vector<ReferenceCurve>& references = {});
+// Another run's spanwise.csv (another grid or time step) as reference curves at the x station
+// within 1e-6 m of `x_station_m`: one per component and surface, as -Cp against y / s, labelled
+// from the table's "label:" comment, else its case name ("case 'NAME'" in upanel's title line),
+// else the file's stem. Empty when a column or the station is missing.
+std::vector<ReferenceCurve> SpanwiseReferences(const CsvTable& table, double x_station_m);
 
 }  // namespace upanel::render

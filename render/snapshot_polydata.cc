@@ -113,6 +113,8 @@ vtkSmartPointer<vtkPolyData> BodySurfacePolyData(const SimulationSnapshot& s, in
     data->GetCellData()->AddArray(a);
   };
   scalar(array_names::kCp, s.cp);
+  scalar(array_names::kCpUpper, s.cp_upper);
+  scalar(array_names::kCpLower, s.cp_lower);
   scalar(array_names::kMu, s.mu);
   scalar(array_names::kSigma, s.sigma);
   vector(array_names::kVelocity, s.velocity_inertial);
@@ -274,6 +276,8 @@ bool SnapshotFromPolyData(vtkPolyData* surface, vtkPolyData* wake, SimulationSna
     else
       s->panel_component.assign(s->body_panels.size(), 0);
     std::vector<double> sheet;
+    ReadScalars(surface, array_names::kCpUpper, &s->cp_upper);
+    ReadScalars(surface, array_names::kCpLower, &s->cp_lower);
     if (ReadScalars(surface, array_names::kSheet, &sheet))
       for (double v : sheet) s->panel_sheet.push_back(static_cast<int>(v));
     vtkFieldData* field = surface->GetFieldData();

@@ -5,9 +5,11 @@
 // read back (upanel render DIR).
 //
 // Array names carry their units (SI); vectors are in inertial axes:
-//   body cells  Cp [-], mu_m2_s (doublet), sigma_m_s (source), velocity_m_s (surface velocity
-//               relative to the body, 3 components), normal (unit, into the fluid),
-//               component (index), panel (index in the mesh, so a component piece maps back)
+//   body cells  Cp [-] (on a thin sheet the jump dCp), Cp_upper and Cp_lower (each side of a sheet,
+//               only when the mesh has sheets), mu_m2_s (doublet), sigma_m_s (source),
+//               velocity_m_s (surface velocity relative to the body, 3 components), normal (unit,
+//               into the fluid), component (index), panel (index in the mesh, so a component
+//               piece maps back)
 //   wake cells  mu_m2_s (doublet strength), age_s (time since shed)
 //   wake lines  circulation_m2_s (net circulation of the vortex segment, along its direction)
 //   field data  TimeValue [s] (the name ParaView reads a time from), step
@@ -26,6 +28,9 @@ namespace upanel::render {
 
 namespace array_names {
 inline constexpr const char* kCp = "Cp";
+// On a thin sheet, each side's Cp (the normal side is upper); on a thick panel both are Cp.
+inline constexpr const char* kCpUpper = "Cp_upper";
+inline constexpr const char* kCpLower = "Cp_lower";
 inline constexpr const char* kMu = "mu_m2_s";
 inline constexpr const char* kSigma = "sigma_m_s";
 inline constexpr const char* kVelocity = "velocity_m_s";

@@ -94,7 +94,8 @@
 //               [m/s]), checkpoint_every (0: none; steps between the
 //               run's OUT/checkpoint, which `upanel run --resume OUT` continues from)
 //   outputs: sections (false), chordwise_stations ([], span stations [m]: the nearest strip of
-//            any component, Cp on the reference speed), rotor_stations ([], r/R of each rotor's
+//            any component, Cp on the reference speed), spanwise_stations ([], body x [m]:
+//            each wing's Cp on both sides across the span there, spanwise.csv), rotor_stations ([], r/R of each rotor's
 //            own radius, each in [root_cutout, 1] of every rotor: every blade's Cp on the local
 //            section speed, linear between strips; rotor_chordwise.csv), sections_every (0),
 //            view (iso: iso|top|front|side), camera ([] or 6/9/10 numbers: position, focal point,
@@ -635,7 +636,8 @@ void ReadOutputs(const CaseNode& n, bool has_strips, const std::vector<CaseCompo
                  CaseOutputs* o) {
   if (n.missing()) return;
   n.RequireMap("a map of output settings");
-  n.CheckKeys({"sections", "chordwise_stations", "rotor_stations", "sections_every", "view",
+  n.CheckKeys({"sections", "chordwise_stations", "spanwise_stations", "rotor_stations",
+               "sections_every", "view",
                "camera", "image_size", "probes", "fields", "fields_every"});
   ReadFields(n, o);
   if (n.Has("probes")) {
@@ -660,6 +662,11 @@ void ReadOutputs(const CaseNode& n, bool has_strips, const std::vector<CaseCompo
     const CaseNode list = n["chordwise_stations"];
     if (!list.IsList()) list.Fail("a list of span stations [m]");
     for (int i = 0; i < list.size(); ++i) o->chordwise_stations.push_back(list[i].Number(kNumber));
+  }
+  if (n.Has("spanwise_stations")) {
+    const CaseNode list = n["spanwise_stations"];
+    if (!list.IsList()) list.Fail("a list of body x stations [m]");
+    for (int i = 0; i < list.size(); ++i) o->spanwise_stations.push_back(list[i].Number(kNumber));
   }
   if (n.Has("rotor_stations")) {
     // r/R of each rotor's own radius, so one list serves every rotor: each station must lie on
@@ -715,6 +722,7 @@ void ReadOutputs(const CaseNode& n, bool has_strips, const std::vector<CaseCompo
     const std::string why = " (only wings and rotors have section strips)";
     if (o->sections) n["sections"].Fail("false" + why);
     if (!o->chordwise_stations.empty()) n["chordwise_stations"].Fail("no stations" + why);
+    if (!o->spanwise_stations.empty()) n["spanwise_stations"].Fail("no stations" + why);
     if (o->sections_every > 0) n["sections_every"].Fail("0" + why);
   }
 }

@@ -213,6 +213,9 @@ struct CaseSimulation {
 struct CaseOutputs {
   bool sections = false;
   std::vector<double> chordwise_stations;  // [m]
+  // Body x stations [m]: each wing's Cp on both sides across its span there (spanwise.csv;
+  // solver/loads/spanwise_cut.h).
+  std::vector<double> spanwise_stations;
   // r/R of each rotor's own radius: every blade's chordwise Cp on its local speed
   // (rotor_chordwise.csv; solver/loads/blade_chordwise.h).
   std::vector<double> rotor_stations;

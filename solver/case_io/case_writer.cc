@@ -359,6 +359,7 @@ void Write3D(CaseEmitter& e, const Case& c) {
   e.BeginMap("outputs");
   e.Bool("sections", o.sections);
   e.Numbers("chordwise_stations", o.chordwise_stations.data(), o.chordwise_stations.size());
+  e.Numbers("spanwise_stations", o.spanwise_stations.data(), o.spanwise_stations.size());
   e.Numbers("rotor_stations", o.rotor_stations.data(), o.rotor_stations.size());
   e.Integer("sections_every", o.sections_every);
   e.Text("view", o.view);

@@ -44,6 +44,7 @@ const OutputColumn* FindOutputColumn(std::string_view name) {
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),
         std::span<const OutputColumn>(kRotorChordwiseColumns),
+        std::span<const OutputColumn>(kSpanwiseColumns),
         std::span<const OutputColumn>(kWakeVortexColumns)}) {
     for (const OutputColumn& c : table) {
       if (name == c.name) return &c;

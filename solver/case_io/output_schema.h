@@ -37,6 +37,7 @@ inline constexpr const char* kSections = "sections.csv";
 inline constexpr const char* kSectionsHistory = "sections_history.csv";
 inline constexpr const char* kChordwise = "chordwise.csv";
 inline constexpr const char* kRotorChordwise = "rotor_chordwise.csv";
+inline constexpr const char* kSpanwise = "spanwise.csv";
 inline constexpr const char* kWakeVortices = "wake_vortices.csv";
 inline constexpr const char* kProbes = "probes.csv";
 }  // namespace output_files
@@ -130,6 +131,15 @@ inline constexpr OutputColumn kSurface{"surface", "",
                                       "jump Cp_lower - Cp_upper"};
 inline constexpr OutputColumn kXOverC{"x_over_c", "-", "panel centre along the local chord from the LE"};
 inline constexpr OutputColumn kCp{"cp", "-", "pressure coefficient on the reference speed"};
+// spanwise.csv (with kStep, kTime, kComponent, kSpanStation, kSurface, kCp).
+inline constexpr OutputColumn kXStation{"x_station_m", "m", "the body x station asked for"};
+inline constexpr OutputColumn kEtaLocal{"y_over_semispan", "-",
+                                        "span station over the local semispan s(x) at the "
+                                        "station (the leading edges at -1 and 1)"};
+inline constexpr OutputColumn kStationXOverC{"station_x_over_c", "-",
+                                             "the station along the strip's chord from its LE"};
+inline constexpr OutputColumn kSemispan{"semispan_m", "m",
+                                        "the local semispan s(x) on the point's side"};
 // sections.csv and sections_history.csv of a case with a rotor (after the columns above), and
 // rotor_chordwise.csv.
 inline constexpr OutputColumn kROverR{"r_over_R", "-",
@@ -204,6 +214,11 @@ inline constexpr std::array kSectionColumns{
 inline constexpr std::array kChordwiseColumns{
     columns::kStep,    columns::kTime,    columns::kComponent, columns::kStation,
     columns::kStripStation, columns::kSurface, columns::kXOverC, columns::kCp,
+};
+inline constexpr std::array kSpanwiseColumns{
+    columns::kStep,        columns::kTime,     columns::kComponent, columns::kXStation,
+    columns::kSpanStation, columns::kEtaLocal, columns::kSemispan,  columns::kStationXOverC,
+    columns::kSurface,     columns::kCp,
 };
 inline constexpr std::array kRotorChordwiseColumns{
     columns::kStep,        columns::kTime,        columns::kComponent,   columns::kROverR,

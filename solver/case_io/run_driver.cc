@@ -592,6 +592,38 @@ std::vector<std::pair<std::string, double>> Final3D(const StepResult& r,
   return f;
 }
 
+// spanwise.csv: per station asked for, every wing whose strips reach it, a row per strip and side.
+void WriteSpanwise(std::ostream& out, const Case& c, const Simulation& sim,
+                   const std::vector<std::string>& names, const StepResult& last) {
+  using namespace columns;
+  CsvRow row(kSpanwiseColumns);
+  WriteTableHead(out, row,
+                 "spanwise Cp of case '" + c.name +
+                     "' at the last step: both sides of each strip at body x stations",
+                 kSpanwiseColumns,
+                 {"each side linear in x/c between the panel centres that bracket the station; on "
+                  "a thin sheet its two sides (upper: the side its normal points to)"});
+  for (double station : c.outputs.spanwise_stations) {
+    for (const SpanwiseCut& cut : sim.Spanwise(station)) {
+      for (const SpanwisePoint& p : cut.points) {
+        for (const bool upper : {true, false}) {
+          row.Set(kStep, last.step);
+          row.Set(kTime, last.time);
+          row.SetText(kComponent, names[cut.component]);
+          row.Set(kXStation, station);
+          row.Set(kSpanStation, p.y);
+          row.Set(kEtaLocal, p.eta);
+          row.Set(kSemispan, p.y >= 0.0 ? cut.semispan_right : cut.semispan_left);
+          row.Set(kStationXOverC, p.x_over_c);
+          row.SetText(kSurface, upper ? "upper" : "lower");
+          row.Set(kCp, upper ? p.cp_upper : p.cp_lower);
+          row.Write(out);
+        }
+      }
+    }
+  }
+}
+
 // One row of chordwise.csv; 2-D runs write their airfoil's surface Cp with the same columns.
 void WriteChordwiseRow(std::ostream& out, CsvRow& row, int step, double time,
                        const std::string& component, double station, double strip_station,
@@ -834,6 +866,11 @@ RunSummary Run3D(const Case& c, const RunOptions& opt) {
           }
         }
       }
+      folder.Commit(f.get());
+    }
+    if (!c.outputs.spanwise_stations.empty()) {
+      auto f = folder.Open(output_files::kSpanwise);
+      WriteSpanwise(f->stream(), c, *sim, names, last);
       folder.Commit(f.get());
     }
     if (!c.outputs.rotor_stations.empty()) {

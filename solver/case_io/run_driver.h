@@ -38,6 +38,8 @@
 //                      2-D runs kHistory2DColumns
 //   sections.csv, sections_history.csv   kSectionColumns, then r_over_R in a case with a rotor
 //   chordwise.csv      kChordwiseColumns (2-D: the airfoil's surface Cp)
+//   spanwise.csv       kSpanwiseColumns: outputs.spanwise_stations, both sides of every wing's
+//                      strips at body x stations (CutAcrossSpan, solver/loads/spanwise_cut.h)
 //   rotor_chordwise.csv  kRotorChordwiseColumns: outputs.rotor_stations, every blade, Cp on the
 //                      local section speed (BladeChordwise, solver/loads/blade_chordwise.h)
 //   wake_vortices.csv  kWakeVortexColumns (2-D)

@@ -3,9 +3,10 @@
 // simulation.checkpoint_every steps through an AtomicFile (OUT/.checkpoint.tmp, then renamed), so
 // a run killed while writing it keeps the previous one. PrepareResume (resume_point.h) reads it.
 //
-// Format 1 (kFormat), one `KEY VALUES...` line each (CheckpointTextWriter: reals in hex floating
-// point, which read back to the same bits; counts before lists):
-//   upanel-checkpoint 1                  the magic word and the format version
+// Format 2 (kFormat; 2 added the sheets' sides), one `KEY VALUES...` line each
+// (CheckpointTextWriter: reals in hex floating point, which read back to the same bits; counts
+// before lists):
+//   upanel-checkpoint 2                  the magic word and the format version
 //   upanel_version 0.1.0                 the upanel that wrote it; only the same version resumes
 //   case_hash 1f0c...                    FNV-1a 64 (fnv1a64.h) of OUT/case.yaml's bytes
 //   mode 3d | 2d
@@ -38,7 +39,7 @@
 namespace upanel {
 
 struct RunCheckpointHeader {
-  static constexpr int kFormat = 1;
+  static constexpr int kFormat = 2;
   int format = kFormat;
   std::string upanel_version;
   std::string case_hash;    // 16 hex digits

@@ -12,7 +12,7 @@ namespace {
 static_assert(sizeof(MotionState) == 224, "MotionState changed: update simulation_state_io.cc");
 static_assert(sizeof(Coefficients) == 112, "Coefficients changed: update simulation_state_io.cc");
 static_assert(sizeof(WakeSheet) == 72, "WakeSheet changed: update simulation_state_io.cc");
-static_assert(sizeof(SimulationState) == 528, "SimulationState changed: update simulation_state_io.cc");
+static_assert(sizeof(SimulationState) == 600, "SimulationState changed: update simulation_state_io.cc");
 #endif
 
 constexpr int kMaxCount = std::numeric_limits<int>::max();
@@ -77,6 +77,10 @@ void WriteSimulationState(const SimulationState& s, CheckpointTextWriter* out) {
   out->Key("total.alpha_beta").Real(k.alpha).Real(k.beta);
   WriteSheets("steady_wake", s.steady_wake, out);
   out->Reals("far_wake_gamma", s.far_wake_gamma);
+  out->Reals("cp_upper", s.cp_upper);
+  out->Reals("cp_lower", s.cp_lower);
+  out->Key("sheet_phi_history").Int(static_cast<long long>(s.sheet_phi_history.size()));
+  for (const std::vector<double>& phi : s.sheet_phi_history) out->Reals("sheet_phi_previous", phi);
 }
 
 SimulationState ReadSimulationState(CheckpointTextReader* in) {
@@ -118,7 +122,11 @@ SimulationState ReadSimulationState(CheckpointTextReader* in) {
   k.beta = in->Real();
   s.steady_wake = ReadSheets("steady_wake", in);
   s.far_wake_gamma = in->Reals("far_wake_gamma");
+  s.cp_upper = in->Reals("cp_upper");
+  s.cp_lower = in->Reals("cp_lower");
+  const long long phi_history = in->Key("sheet_phi_history").Int(0, 3, "a count of at most 3");
   in->End();
+  for (long long i = 0; i < phi_history; ++i) s.sheet_phi_history.push_back(in->Reals("sheet_phi_previous"));
   return s;
 }
 

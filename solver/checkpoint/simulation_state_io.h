@@ -14,6 +14,8 @@
 //   total.alpha_beta R R
 //   steady_wake N, then its sheets as under wake
 //   far_wake_gamma N R...
+//   cp_upper N R...   cp_lower N R...   (each side of the sheets; N 0 without sheets)
+//   sheet_phi_history N, then N x `sheet_phi_previous N R...` (oldest first)
 // Only the shape of the text is checked here; whether the state fits the mesh is
 // Simulation::Restore's check.
 #pragma once

@@ -61,6 +61,25 @@ void SurfaceLoads::Compute(const std::vector<Vec3>& onset_at_centroids, const Ei
   }
 }
 
+void SurfaceLoads::SheetSides(const std::vector<Vec3>& onset, const Eigen::VectorXd& mu,
+                              const std::vector<Vec3>& velocity, const std::vector<double>& cp,
+                              const std::vector<double>& dmu_dt,
+                              const std::vector<double>& dphi_mean_dt, double v_ref,
+                              std::vector<double>* cp_upper, std::vector<double>* cp_lower) const {
+  *cp_upper = cp;
+  *cp_lower = cp;
+  for (size_t i = 0; i < panels_.size(); ++i) {
+    if (!sheet_[i]) continue;
+    const Vec3 half_jump = 0.5 * gradient_.At(static_cast<int>(i), mu);
+    const double kinematic = onset[i].squaredNorm();
+    const double dphi = dphi_mean_dt.at(i), half_dmu = dmu_dt.empty() ? 0.0 : 0.5 * dmu_dt[i];
+    (*cp_upper)[i] = UnsteadyBernoulliCp(kinematic, (velocity[i] + half_jump).squaredNorm(),
+                                         dphi + half_dmu, v_ref);
+    (*cp_lower)[i] = UnsteadyBernoulliCp(kinematic, (velocity[i] - half_jump).squaredNorm(),
+                                         dphi - half_dmu, v_ref);
+  }
+}
+
 Coefficients SurfaceLoads::Integrate(const MotionState& state, const std::vector<double>& cp,
                                      const ReferenceValues& ref, int first, int count,
                                      const std::vector<Panel>* panels_in_body) const {

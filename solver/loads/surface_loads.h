@@ -88,6 +88,18 @@ class SurfaceLoads {
                const std::vector<Vec3>& sheet_velocity, std::vector<Vec3>* velocity,
                std::vector<double>* cp, std::vector<double>* dmu_dt = nullptr,
                const std::vector<Vec3>& external = {}) const;
+  // Each side's Cp on a sheet, from Compute's velocity (the mean of the sides) and dmu_dt: with
+  // phi_mean the mean of the two sides' perturbation potentials at the centroid (the principal
+  // value, Simulation::SheetPotentials) and its rate dphi_mean_dt at the panel fixed in its
+  // frame, the upper (normal) side has v_mean + grad_s mu / 2 and phi_mean + mu / 2, so
+  //   Cp_upper,lower = (|v_onset|^2 - |v_mean +- grad_s mu / 2|^2
+  //                     - 2 (dphi_mean/dt +- (dmu/dt) / 2)) / V_ref^2,
+  // whose difference lower - upper is Compute's dCp. On a thick panel both are `cp`.
+  // dphi_mean_dt: per panel (read on sheets) [m^2/s^2].
+  void SheetSides(const std::vector<Vec3>& onset, const Eigen::VectorXd& mu,
+                  const std::vector<Vec3>& velocity, const std::vector<double>& cp,
+                  const std::vector<double>& dmu_dt, const std::vector<double>& dphi_mean_dt,
+                  double v_ref, std::vector<double>* cp_upper, std::vector<double>* cp_lower) const;
   // The force of panel i per unit dynamic pressure [m^2]: -Cp n A, or dCp n A on a sheet.
   Vec3 PanelForce(int panel, const std::vector<double>& cp) const;
   bool Sheet(int panel) const { return sheet_[panel]; }

@@ -7,6 +7,7 @@
 
 #include "solver/geometry/mesh_check.h"
 #include "solver/kernels/panel_kernels.h"
+#include "solver/loads/unsteady_bernoulli.h"
 #include "solver/wake/surface_proximity.h"
 #include "solver/simulation/mirror_symmetry.h"
 
@@ -444,7 +445,12 @@ bool Simulation::CorrectForCompressibility(const std::vector<Vec3>& onset, StepR
       r->message = msg.str();
       return false;
     }
-    cp_[i] /= std::sqrt(1.0 - mach * mach);
+    const double scale = 1.0 / std::sqrt(1.0 - mach * mach);
+    cp_[i] *= scale;
+    if (!cp_upper_.empty()) {
+      cp_upper_[i] *= scale;
+      cp_lower_[i] *= scale;
+    }
   }
   return true;
 }
@@ -709,9 +715,11 @@ StepResult Simulation::Step() {
   const std::vector<Vec3> field = targets.empty() ? std::vector<Vec3>() : InducedVelocity(targets);
   const double field_seconds = Seconds(t_field, Clock::now());
   const std::vector<Vec3> onset = OnsetAtCentroids();
+  std::vector<double> dmu_dt;
   loads_.Compute(onset, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
-                 SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_, nullptr,
+                 SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_, &dmu_dt,
                  far_at_centroids);
+  ComputeSheetSides(onset, dmu_dt, dt);
   if (!CorrectForCompressibility(onset, &r)) return r;
   mu_history_.push_back(mu);
   if (mu_history_.size() > 3) mu_history_.erase(mu_history_.begin());
@@ -982,6 +990,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   const std::vector<Vec3> onset = OnsetAtCentroids();
   loads_.Compute(onset, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
                  SheetVelocities(at_sheets), &velocity_, &cp_);
+  ComputeSheetSides(onset, {}, 0.0);
   if (!CorrectForCompressibility(onset, &r)) return r;
   IntegrateLoads(&r);
   return r;
@@ -1086,6 +1095,42 @@ std::vector<Vec3> Simulation::SheetVelocities(std::span<const Vec3> v) const {
   return out;
 }
 
+std::vector<double> Simulation::SheetPotentials() const {
+  std::vector<Vec3> x;
+  x.reserve(2 * neumann_.size());
+  for (int i : neumann_) {
+    const Panel& p = panels_inertial_[i];
+    const Vec3 hair = 1e-6 * p.diameter * p.normal;
+    x.push_back(p.centroid + hair);
+    x.push_back(p.centroid - hair);
+  }
+  const std::vector<double> phi = x.empty() ? std::vector<double>() : PerturbationPotential(x);
+  std::vector<double> mean(neumann_.size());
+  for (size_t r = 0; r < mean.size(); ++r) mean[r] = 0.5 * (phi[2 * r] + phi[2 * r + 1]);
+  return mean;
+}
+
+void Simulation::ComputeSheetSides(const std::vector<Vec3>& onset,
+                                   const std::vector<double>& dmu_dt, double dt) {
+  if (neumann_.empty()) return;
+  const std::vector<double> phi = SheetPotentials();
+  std::vector<double> dphi_dt(mesh_.PanelCount(), 0.0);
+  if (dt > 0.0) {
+    // Following the panel, as dmu/dt: newest first, zero before the start.
+    const int earlier = static_cast<int>(std::min<size_t>(sheet_phi_history_.size(), 3));
+    for (size_t r = 0; r < neumann_.size(); ++r) {
+      double samples[4] = {phi[r], 0.0, 0.0, 0.0};
+      for (int k = 0; k < earlier; ++k)
+        samples[k + 1] = sheet_phi_history_[sheet_phi_history_.size() - 1 - k][r];
+      dphi_dt[neumann_[r]] = BackwardDerivative(samples, std::max(earlier, 1), 3, dt);
+    }
+    sheet_phi_history_.push_back(phi);
+    if (sheet_phi_history_.size() > 3) sheet_phi_history_.erase(sheet_phi_history_.begin());
+  }
+  loads_.SheetSides(onset, mu_, velocity_, cp_, dmu_dt, dphi_dt, options_.reference.speed,
+                    &cp_upper_, &cp_lower_);
+}
+
 void Simulation::IntegrateLoads(StepResult* r) {
   const std::vector<Panel>* placed = moving_frames_ ? &panels_in_body_ : nullptr;
   total_ = loads_.Integrate(state_, cp_, options_.reference, 0, -1, placed);
@@ -1115,6 +1160,9 @@ SimulationState Simulation::State() const {
   s.mu = mu_;
   s.sigma = sigma_;
   s.cp = cp_;
+  s.cp_upper = cp_upper_;
+  s.cp_lower = cp_lower_;
+  s.sheet_phi_history = sheet_phi_history_;
   s.velocity_body = velocity_;
   s.total = total_;
   if (steady_) s.steady_wake = steady_wake_.sheets();
@@ -1137,6 +1185,12 @@ void Simulation::Restore(const SimulationState& s) {
   if (!s.cp.empty() && static_cast<long>(s.cp.size()) != n) fail("cp needs one value per panel");
   if (!s.velocity_body.empty() && static_cast<long>(s.velocity_body.size()) != n)
     fail("velocity_body needs one value per panel");
+  if (s.cp_upper.size() != s.cp_lower.size() ||
+      (!s.cp_upper.empty() && static_cast<long>(s.cp_upper.size()) != n))
+    fail("cp_upper and cp_lower need one value per panel each");
+  if (s.sheet_phi_history.size() > 3) fail("at most three previous sheet potentials");
+  for (const std::vector<double>& h : s.sheet_phi_history)
+    if (h.size() != neumann_.size()) fail("a previous sheet potential needs one value per sheet panel");
   if (!s.far_wake_gamma.empty() && s.far_wake_gamma.size() != rotating_.size())
     fail("far_wake_gamma needs one value per rotor");
   // Sheets that do not fit the mesh throw here, before anything is changed.
@@ -1153,6 +1207,9 @@ void Simulation::Restore(const SimulationState& s) {
   mu_ = s.mu;
   sigma_ = s.sigma;
   cp_ = s.cp;
+  cp_upper_ = s.cp_upper;
+  cp_lower_ = s.cp_lower;
+  sheet_phi_history_ = s.sheet_phi_history;
   velocity_ = s.velocity_body;
   total_ = s.total;
   far_wake_gamma_ = s.far_wake_gamma.empty() ? std::vector<double>(rotating_.size(), 0.0)
@@ -1186,6 +1243,17 @@ std::vector<SectionLoad> Simulation::SectionLoads() const {
   return loads_.Sections(ComponentStates(), cp_, options_.reference);
 }
 
+std::vector<SpanwiseCut> Simulation::Spanwise(double x_station) const {
+  std::vector<SpanwiseCut> out;
+  const std::vector<double>& upper = cp_upper_.empty() ? cp_ : cp_upper_;
+  const std::vector<double>& lower = cp_lower_.empty() ? cp_ : cp_lower_;
+  for (int c = 0; c < static_cast<int>(mesh_.components.size()); ++c) {
+    SpanwiseCut cut = CutAcrossSpan(mesh_, panels_body_, upper, lower, c, x_station);
+    if (!cut.points.empty()) out.push_back(std::move(cut));
+  }
+  return out;
+}
+
 std::vector<ChordwiseCut> Simulation::Chordwise(const std::vector<double>& stations) const {
   return loads_.Chordwise(cp_, stations);
 }
@@ -1207,6 +1275,8 @@ SimulationSnapshot Simulation::Snapshot() const {
   s.mu.assign(mu_.data(), mu_.data() + mu_.size());
   s.sigma.assign(sigma_.data(), sigma_.data() + sigma_.size());
   s.cp = cp_;
+  s.cp_upper = cp_upper_;
+  s.cp_lower = cp_lower_;
   auto rotation = [&](size_t i) -> const Mat3& { return frame_states_[panel_frame_[i]].body_to_inertial; };
   for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rotation(i) * velocity_[i]);
   for (size_t i = 0; i < panels_body_.size(); ++i)

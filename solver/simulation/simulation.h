@@ -62,6 +62,7 @@
 #include "solver/influence/influence_evaluator.h"
 #include "solver/kinematics/motion.h"
 #include "solver/linear_system/body_system.h"
+#include "solver/loads/spanwise_cut.h"
 #include "solver/loads/surface_loads.h"
 #include "solver/loads/trefftz_drag.h"
 #include "solver/simulation/simulation_state.h"
@@ -229,9 +230,16 @@ class Simulation {
   const Eigen::VectorXd& mu() const { return mu_; }
   const Eigen::VectorXd& sigma() const { return sigma_; }
   const std::vector<double>& cp() const { return cp_; }
+  // Per panel, the Cp of each side of a sheet (SurfaceLoads::SheetSides; a thick panel's cp on
+  // both); empty when the mesh has no sheet.
+  const std::vector<double>& cp_upper() const { return cp_upper_; }
+  const std::vector<double>& cp_lower() const { return cp_lower_; }
   const std::vector<Vec3>& surface_velocity_body() const { return velocity_; }
   std::vector<SectionLoad> SectionLoads() const;
   std::vector<ChordwiseCut> Chordwise(const std::vector<double>& stations) const;
+  // The Cp on both sides across the span at body x `x_station` [m] (SpanwiseCut), one cut per
+  // component whose strips reach it.
+  std::vector<SpanwiseCut> Spanwise(double x_station) const;
   SimulationSnapshot Snapshot() const;
 
   // Velocity at inertial points [m/s, inertial axes]: the inertial freestream plus what the body
@@ -285,6 +293,15 @@ class Simulation {
   // at the centroid, relative to the body [m/s, body axes], for the sheet's pressure jump, from
   // the field's velocity at SheetPoints() (InducedVelocity: inertial, with the freestream).
   std::vector<Vec3> SheetVelocities(std::span<const Vec3> field_at_sheet_points) const;
+  // The mean of the two sides' perturbation potentials at each sheet centroid, in neumann_ order
+  // [m^2/s]: PerturbationPotential a hair above and below the centroid (1e-6 of the panel's
+  // size along its normal), averaged, which is the principal value without the kernels having
+  // to decide which side a point on the panel is on.
+  std::vector<double> SheetPotentials() const;
+  // cp_upper_ and cp_lower_ from this solution (Compute's velocity_ and dmu_dt, and the rate of
+  // SheetPotentials following the panel from sheet_phi_history_; dt 0: a steady solution).
+  void ComputeSheetSides(const std::vector<Vec3>& onset, const std::vector<double>& dmu_dt,
+                         double dt);
   void IntegrateLoads(StepResult* r);  // total and per-component coefficients of cp_
   // state_, the frames' states, nodes_inertial_, panels_inertial_; with relative motion also the
   // placement in the body frame and the body system rebuilt for it.
@@ -371,6 +388,9 @@ class Simulation {
   Eigen::VectorXd mu_, sigma_;
   std::vector<Eigen::VectorXd> mu_history_;  // previous three steps, newest last
   std::vector<double> cp_;
+  std::vector<double> cp_upper_, cp_lower_;  // empty without sheets
+  // SheetPotentials of the previous three steps, newest last (empty without sheets).
+  std::vector<std::vector<double>> sheet_phi_history_;
   std::vector<Vec3> velocity_;
   Coefficients total_;
 };

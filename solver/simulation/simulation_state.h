@@ -29,6 +29,10 @@ struct SimulationState {
   // The latest solution (of Step() or of SolveSteady()).
   Eigen::VectorXd mu, sigma;          // [m^2/s], [m/s]
   std::vector<double> cp;
+  // Each side's Cp on sheets (empty without sheets), and the mean potential at the sheets'
+  // centroids of the previous one to three steps, newest last, for its rate.
+  std::vector<double> cp_upper, cp_lower;
+  std::vector<std::vector<double>> sheet_phi_history;
   std::vector<Vec3> velocity_body;    // surface velocity relative to the body, body axes [m/s]
   Coefficients total;
   // When the latest solution is SolveSteady's: its straight trailing wake (one panel row per

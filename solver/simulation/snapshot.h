@@ -25,6 +25,8 @@ struct SimulationSnapshot {
   std::vector<int> panel_component;
   std::vector<int> panel_sheet;                      // 1 on a thin sheet, whose cp is dCp
   std::vector<double> mu, sigma, cp;                 // mu, sigma [m^2/s, m/s]
+  // Each side's Cp of a sheet panel (a thick panel's cp on both); empty without sheets.
+  std::vector<double> cp_upper, cp_lower;
   std::vector<Vec3> velocity_inertial;               // surface velocity relative to the body,
                                                      // expressed in inertial axes [m/s]
   std::vector<Vec3> normal_inertial;

@@ -77,6 +77,31 @@ TEST(OutputSchema, EveryTableOfA3DAndA2DRunIsTheSchemasWithItsComments) {
   ExpectSchemaTable(airfoil / output_files::kWakeVortices, kWakeVortexColumns);
 }
 
+// spanwise.csv of a thick rectangular wing (and a sphere, which has no strips): every strip
+// reaches a mid-chord station, each with an upper and a lower row, the semispan the tip's.
+TEST(OutputSchema, SpanwiseCutOfAThickWingHasBothSidesOfEveryStrip) {
+  ScratchDir scratch;
+  RunOptions options;
+  options.out_dir = (scratch / "wing").string();
+  RunCase(LoadCase(CaseData("coarse_wing.yaml"), {"simulation.steps=3", "outputs.spanwise_stations=[0.5, 7]"}),
+          options);
+  const fs::path file = scratch / "wing" / output_files::kSpanwise;
+  ExpectSchemaTable(file, kSpanwiseColumns);
+  const CsvTable t = CsvTable::Read(file.string());
+  ASSERT_EQ(t.rows(), 2 * 6);  // x = 7 m is behind the wing: no rows
+  const std::vector<double> s = t.NumericColumn(columns::kSemispan.name),
+                            eta = t.NumericColumn(columns::kEtaLocal.name),
+                            y = t.NumericColumn(columns::kSpanStation.name),
+                            cp = t.NumericColumn(columns::kCp.name);
+  for (int i = 0; i < t.rows(); ++i) {
+    EXPECT_EQ(t.Text(i, t.Find(columns::kComponent.name)), "wing");
+    EXPECT_EQ(t.Text(i, t.Find(columns::kSurface.name)), i % 2 == 0 ? "upper" : "lower");
+    EXPECT_NEAR(s[i], 3.0, 1e-9);
+    EXPECT_NEAR(eta[i], y[i] / 3.0, 1e-9);
+    if (i % 2 == 1) EXPECT_GT(cp[i], cp[i - 1]);  // lower over upper at 5 deg
+  }
+}
+
 // A rotor case's section tables end with r_over_R; rotor_chordwise.csv is its own table, whose
 // cp_local is chordwise.csv's cp (on V_ref) rescaled to the local speed: at r/R 1 (outboard of
 // the last strip centre, so that strip alone) and at the tip strip's span station the two files
@@ -138,6 +163,7 @@ TEST(OutputSchema, ColumnsOfOneNameShareTheUnitTheirNameCarries) {
        {std::span<const OutputColumn>(kHistory3DColumns), std::span<const OutputColumn>(kHistory2DColumns),
         std::span<const OutputColumn>(kSectionColumns), std::span<const OutputColumn>(kChordwiseColumns),
         std::span<const OutputColumn>(kRotorChordwiseColumns),
+        std::span<const OutputColumn>(kSpanwiseColumns),
         std::span<const OutputColumn>(kWakeVortexColumns)}) {
     for (const OutputColumn& c : table) {
       const OutputColumn* found = FindOutputColumn(c.name);

@@ -186,6 +186,11 @@ INSTANTIATE_TEST_SUITE_P(
         // of the inflow under the hub, fixed in the body.
         ResumeCase{"Rotor", "coarse_rotor_hover.yaml", {"outputs.probes=[[0, 0.3, -0.1]]"}, 36, 3, 30,
                    {"probes.csv"}},
+        // A thin delta shedding from its leading edges: each side's Cp (spanwise.csv) takes the
+        // rate of the sheets' mean potential, whose history is in the checkpoint.
+        ResumeCase{"DeltaSheets", "delta_ar1_leading_edge.yaml",
+                   {"simulation.steps=40", "outputs.spanwise_stations=[0.5, 0.8]"}, 40, 3, 30,
+                   {"spanwise.csv"}},
         // 2-D: a long enough run (the wake's cost grows with its length) to be caught mid-way.
         ResumeCase{"TwoD", "coarse_2d.yaml", {"simulation.steps=800"}, 800, 20, 400,
                    {"chordwise.csv", "wake_vortices.csv"}}),

@@ -225,6 +225,39 @@ TEST(ChartImage, RotorBladesAgainstRadiusWithTheReferenceAtTheirStation) {
   EXPECT_EQ(cp.options.title, "chordwise pressure at r/R 0.5");
 }
 
+// spanwise.csv at a body x station: each side of each wing as -Cp against y/s; another run's table
+// as references at the same station, labelled by its case name.
+TEST(ChartImage, SpanwiseCpWithAnotherGridAsReference) {
+  const std::string head =
+      "step,time_s,component,x_station_m,span_station_m,y_over_semispan,semispan_m,station_x_over_c,"
+      "surface,cp\n";
+  std::istringstream fine_text(
+      "# upanel 0.1.0 spanwise Cp of case 'fine' at the last step\n" + head +
+      "9,1,delta,0.5,-0.1,-0.8,0.125,0.2,upper,-1.2\n9,1,delta,0.5,-0.1,-0.8,0.125,0.2,lower,0.3\n"
+      "9,1,delta,0.5,0.1,0.8,0.125,0.2,upper,-1.1\n9,1,delta,0.5,0.1,0.8,0.125,0.2,lower,0.25\n"
+      "9,1,delta,0.8,0.1,0.5,0.2,0.4,upper,-0.9\n");
+  const CsvTable fine = CsvTable::Parse(fine_text, "fine/spanwise.csv");
+  std::istringstream coarse_text("# upanel 0.1.0 spanwise Cp of case 'coarse grid' at the last step\n" +
+                                 head + "5,1,delta,0.5,0.08,0.64,0.125,0.3,upper,-1.0\n"
+                                 "5,1,delta,0.5,0.08,0.64,0.125,0.3,lower,0.2\n");
+  const CsvTable coarse = CsvTable::Parse(coarse_text, "coarse/spanwise.csv");
+  const std::vector<ReferenceCurve> refs = SpanwiseReferences(coarse, 0.5);
+  ASSERT_EQ(refs.size(), 2u);
+  EXPECT_EQ(refs[0].label, "coarse grid, upper");
+  EXPECT_EQ(refs[0].x, std::vector<double>{0.64});
+  EXPECT_EQ(refs[0].y, std::vector<double>{1.0});  // as -Cp
+  EXPECT_EQ(refs[1].y, std::vector<double>{-0.2});
+  EXPECT_TRUE(SpanwiseReferences(coarse, 0.8).empty());
+  const ChartSpec cp = SpanwiseCpChart(fine, 0.45, refs);
+  ASSERT_EQ(cp.series.size(), 4u);
+  EXPECT_EQ(cp.series[0].label, "upper surface (upanel)");
+  EXPECT_EQ(cp.series[0].x, (std::vector<double>{-0.8, 0.8}));
+  EXPECT_EQ(cp.series[0].y, (std::vector<double>{1.2, 1.1}));
+  EXPECT_EQ(cp.series[1].y, (std::vector<double>{-0.3, -0.25}));
+  EXPECT_EQ(cp.series[2].label, "coarse grid, upper");
+  EXPECT_EQ(cp.options.title, "spanwise pressure at body x 0.5 m");
+}
+
 TEST(ChartImage, NoDataIsAnErrorNotABlankPicture) {
   ChartSpec spec;
   ChartSeries empty;

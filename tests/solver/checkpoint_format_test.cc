@@ -183,7 +183,7 @@ RunCheckpoint SmallCheckpoint() {
 TEST(RunCheckpointText, ReadsBackWhatWasWritten) {
   const std::string text = RunCheckpointText(SmallCheckpoint());
   EXPECT_EQ(text.substr(0, text.find("run.steps")),
-            std::string("upanel-checkpoint 1\nupanel_version ") + UPANEL_VERSION +
+            std::string("upanel-checkpoint 2\nupanel_version ") + UPANEL_VERSION +
                 "\ncase_hash " + Fnv1a64::ToHex(Fnv1a64::Of("case")) + "\nmode 2d\nthreads 2\n");
   const RunCheckpoint c = ReadRunCheckpoint(text, "OUT/checkpoint");
   EXPECT_EQ(c.steps, 3);
@@ -213,7 +213,7 @@ TEST(RunCheckpointText, RefusesADamagedOrForeignFile) {
               ReadRunCheckpointHeader("upanel-checkpoint 7\nupanel_version 9.0.0\n", "OUT/checkpoint");
             }),
             std::string("OUT/checkpoint: checkpoint format 7 (written by upanel 9.0.0); upanel ") +
-                UPANEL_VERSION + " reads format 1");
+                UPANEL_VERSION + " reads format 2");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -283,6 +284,114 @@ TEST(DeltaWing, ConingSlopeOfAnAspectRatio071DeltaChangesSignWithIncidence) {
   EXPECT_GT(slopes[1], slopes[0]);
   EXPECT_GT(slopes[2], slopes[1]);
   EXPECT_GT(slopes[2], 0.0);
+}
+
+// The suction peak of the upper-surface Cp on the y > 0 side of a spanwise cut: the vertex of
+// the parabola through the lowest point and its two neighbours (the three end points when the
+// lowest is an end point), when it is a minimum within their span; else the lowest point
+// [m, body y].
+double SuctionPeakStation(const SpanwiseCut& cut) {
+  std::vector<std::pair<double, double>> right;
+  for (const SpanwisePoint& p : cut.points)
+    if (p.y > 0.0) right.emplace_back(p.y, p.cp_upper);
+  size_t k = 0;
+  for (size_t i = 1; i < right.size(); ++i)
+    if (right[i].second < right[k].second) k = i;
+  if (right.size() < 3) return right.at(k).first;
+  const size_t mid = std::clamp<size_t>(k, 1, right.size() - 2);
+  const double y0 = right[mid - 1].first, y1 = right[mid].first, y2 = right[mid + 1].first;
+  const double f0 = right[mid - 1].second, f1 = right[mid].second, f2 = right[mid + 1].second;
+  const double num = (y1 - y0) * (y1 - y0) * (f1 - f2) - (y1 - y2) * (y1 - y2) * (f1 - f0);
+  const double den = (y1 - y0) * (f1 - f2) - (y1 - y2) * (f1 - f0);
+  // A minimum: the second divided difference is positive.
+  const double curvature = ((f2 - f1) / (y2 - y1) - (f1 - f0) / (y1 - y0)) / (y2 - y0);
+  if (!(curvature > 0.0)) return right[k].first;
+  const double vertex = y1 - 0.5 * num / den;
+  return vertex >= y0 && vertex <= y2 ? vertex : right[k].first;
+}
+
+// Where the y > 0 leading-edge vortex crosses the body plane x = x_station: the centroid of the
+// streamwise circulation of the separation sheets' vortex lines there. Each ring edge that
+// crosses the plane carries its panel's doublet (signed by its x direction); summed per edge, a
+// shared edge gives its filament's net circulation. The edges on the leading edge itself are
+// left out: there the sheet's rings meet the wing's, and what the filaments carry is the
+// circulation the sheet has taken off the wing [m, body axes].
+Vec3 VortexCentroid(const Simulation& sim, double x_station) {
+  const MotionState& m = sim.motion_state();
+  std::map<std::pair<const Vec3*, const Vec3*>, std::pair<Vec3, double>> filaments;
+  for (size_t l = 0; l < sim.mesh().shedding_lines.size(); ++l) {
+    if (!sim.mesh().shedding_lines[l].separation) continue;
+    const WakeSheet& sheet = sim.wake().sheets()[l];
+    for (int r = 0; r < sheet.PanelRows(); ++r) {
+      for (int k = 0; k < sheet.Edges(); ++k) {
+        const Vec3* ring[4] = {&sheet.node_rows[r][k], &sheet.node_rows[r + 1][k],
+                               &sheet.node_rows[r + 1][k + 1], &sheet.node_rows[r][k + 1]};
+        for (int e = 0; e < 4; ++e) {
+          if (r == 0 && e == 3) continue;  // the shedding edge, node row 0
+          const Vec3 a = m.body_to_inertial.transpose() * (*ring[e] - m.origin_inertial);
+          const Vec3 b = m.body_to_inertial.transpose() * (*ring[(e + 1) % 4] - m.origin_inertial);
+          if ((a.x() - x_station) * (b.x() - x_station) >= 0.0) continue;
+          const Vec3 at = a + (x_station - a.x()) / (b.x() - a.x()) * (b - a);
+          if (at.y() <= 0.0) continue;
+          auto key = std::minmax(ring[e], ring[(e + 1) % 4]);
+          auto& f = filaments[{key.first, key.second}];
+          f.first = at;
+          f.second += sheet.mu[r][k] * (b.x() > a.x() ? 1.0 : -1.0);
+        }
+      }
+    }
+  }
+  Vec3 sum = Vec3::Zero();
+  double weight = 0.0;
+  for (const auto& [edge, f] : filaments) {
+    sum += f.second * f.first;
+    weight += f.second;
+  }
+  return sum / weight;
+}
+
+// Fig. 16: the spanwise Cp at x/c 0.5 at 20 deg on the paper's two grids (16 spanwise panels at
+// V dt / c 0.05, 12 at 0.1), default cores: the upper surface's suction peak, under the
+// leading-edge vortex, at the same span station on both (the test: within 0.05 b/2).
+TEST(DeltaWing, SpanwiseSuctionPeakSitsUnderTheVortexOnBothPaperGrids) {
+  const double half_span = 0.25, x_station = 0.5;
+  double peak[2], cl[2];
+  for (int grid = 0; grid < 2; ++grid) {
+    std::vector<std::string> sets = {"simulation.wake.core_radius=0"};
+    if (grid == 1) {
+      sets.insert(sets.end(), {"geometry.0.wing.spanwise_panels=6", "simulation.time_step=0.1",
+                               "simulation.steps=60"});
+    }
+    const Case c = LoadCase(kCase, sets);
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    const SimulationSummary s = sim.Run();
+    ASSERT_EQ(s.termination, Termination::kCompleted) << s.message;
+    cl[grid] = s.last.total.CL;
+    const std::vector<SpanwiseCut> cuts = sim.Spanwise(x_station);
+    ASSERT_EQ(cuts.size(), 1u);
+    const SpanwiseCut& cut = cuts[0];
+    EXPECT_NEAR(cut.semispan_right, 0.5 * half_span, 1e-12);  // a straight leading edge
+    // Mirror images, and the lower surface under positive pressure.
+    const size_t n = cut.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(cut.points[i].cp_upper, cut.points[n - 1 - i].cp_upper, 1e-9);
+      EXPECT_GT(cut.points[i].cp_lower, 0.0);
+      EXPECT_LT(cut.points[i].cp_upper, cut.points[i].cp_lower);
+    }
+    peak[grid] = SuctionPeakStation(cut);
+    const Vec3 core = VortexCentroid(sim, x_station);
+    double lowest = 0.0;
+    for (const SpanwisePoint& p : cut.points) lowest = std::min(lowest, p.cp_upper);
+    std::printf("grid %d: CL %.4f; at x/c 0.5 suction peak Cp %.3f at y/(b/2) %.3f (y/s %.3f), "
+                "vortex centroid y/(b/2) %.3f, z/(b/2) %.3f\n",
+                grid, cl[grid], lowest, peak[grid] / half_span, peak[grid] / cut.semispan_right,
+                core.y() / half_span, core.z() / half_span);
+    // Under the vortex: within a strip width of its centroid's span station.
+    EXPECT_NEAR(peak[grid], core.y(), c.mesh.components[0].strips[0].width);
+  }
+  std::printf("peak stations differ by %.3f b/2; CL %+.1f %% on the coarse grid\n",
+              std::abs(peak[0] - peak[1]) / half_span, 100 * (cl[1] / cl[0] - 1));
+  EXPECT_NEAR(peak[1], peak[0], 0.05 * half_span);
 }
 
 }  // namespace

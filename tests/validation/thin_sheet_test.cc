@@ -232,6 +232,67 @@ TEST(ThinSheet, HeavingAspectRatioFortyPlateApproachesTheodorsen) {
   EXPECT_LT(std::abs(fine.amplitude - amplitude), std::abs(coarse.amplitude - amplitude));
 }
 
+// Each side of a sheet (SurfaceLoads::SheetSides) against the exact 2-D flat plate with the Kutta
+// condition (Joukowski's mapping): on the plate the speed is U (cos a +- sin a sqrt((c - x) / x)),
+// upper +, so Cp = 1 - (cos a +- sin a sqrt((c - x) / x))^2 (e.g. Katz & Plotkin, Low-Speed
+// Aerodynamics, Sec. 6.6). At midspan of an AR 40 plate the circulation part has the section's
+// effective incidence a_e, from its lift cl = 2 pi sin a_e; the tangential onset keeps cos a.
+// The two sides' mean (the part the jump does not carry) is second order in a: it checks the
+// sheet's mean velocity and the nonlinear Bernoulli on each side, which the jump alone cannot.
+TEST(ThinSheet, FlatPlateSidesMatchTheExactTwoDimensionalPlateAtMidspan) {
+  const double alpha = 8 * kDeg;
+  const Mesh mesh = WingBuilder(ThinRectangle(40.0, Airfoil::FlatPlate(), 20, 20)).Build();
+  MotionOptions mo;
+  mo.speed = 1.0;
+  mo.alpha = alpha;
+  SimulationOptions so;
+  so.steps = 1;
+  Simulation sim(mesh, Motion(mo), so);
+  sim.SolveSteady();
+  ASSERT_EQ(sim.cp_upper().size(), static_cast<size_t>(mesh.PanelCount()));
+  int mid = 0;
+  const std::vector<Strip>& strips = mesh.components[0].strips;
+  for (int s = 0; s < static_cast<int>(strips.size()); ++s)
+    if (std::abs(strips[s].span_station) < std::abs(strips[mid].span_station)) mid = s;
+  double cl = 0.0;
+  for (const SectionLoad& l : sim.SectionLoads())
+    if (l.strip == mid && l.component == 0) cl = l.cl;
+  const double alpha_e = std::asin(cl / (2 * kPi));
+  const Strip& st = strips[mid];
+  // The sides against the exact plate, relative; their mean against the exact mean, and against
+  // the mean the exact relation gives from this sheet's own jump, 1 - cos^2 a - (dCp / 4 cos a)^2
+  // (which isolates the mean velocity from the jump's discretisation error).
+  double worst_side = 0.0, worst_mean = 0.0, worst_own = 0.0, worst_jump = 0.0;
+  for (int id : st.panels) {
+    const Panel& p = sim.panels_body()[id];
+    const Vec3 chord = st.trailing_edge_body - st.leading_edge_body;
+    const double x = (p.centroid - st.leading_edge_body).dot(chord) / chord.squaredNorm();
+    const double up = sim.cp_upper()[id], low = sim.cp_lower()[id], mean = 0.5 * (up + low);
+    worst_jump = std::max(worst_jump, std::abs((low - up) - sim.cp()[id]));
+    if (x < 0.1 || x > 0.9) continue;  // the root singularity and the Kutta edge
+    const double root = std::sin(alpha_e) * std::sqrt((1 - x) / x);
+    const double exact_up = 1 - std::pow(std::cos(alpha) + root, 2);
+    const double exact_low = 1 - std::pow(std::cos(alpha) - root, 2);
+    const double own = 1 - std::pow(std::cos(alpha), 2) - std::pow((low - up) / (4 * std::cos(alpha)), 2);
+    std::printf("x/c %.3f: Cp upper %.4f (exact %.4f), lower %.4f (exact %.4f), mean %.4f (exact "
+                "%.4f, from its jump %.4f)\n",
+                x, up, exact_up, low, exact_low, mean, 0.5 * (exact_up + exact_low), own);
+    worst_side = std::max({worst_side, std::abs(up / exact_up - 1), std::abs(low / exact_low - 1)});
+    worst_mean = std::max(worst_mean, std::abs(mean - 0.5 * (exact_up + exact_low)));
+    worst_own = std::max(worst_own, std::abs(mean - own));
+    EXPECT_LT(up, 0.0);
+    EXPECT_GT(low, 0.0);
+  }
+  std::printf("AR 40 flat plate at 8 deg, midspan (a_e %.3f deg): sides within %.1f %% of exact; "
+              "mean within %.4f of exact, %.4f of its jump's; jump identity %.1e\n",
+              alpha_e / kDeg, 100 * worst_side, worst_mean, worst_own, worst_jump);
+  EXPECT_LT(worst_jump, 1e-12);
+  // Measured 5.3 % (the jump's own error at x/c 0.12 on 20 cosine panels), 0.0123 and 0.0011.
+  EXPECT_LT(worst_side, 0.06);
+  EXPECT_LT(worst_mean, 0.015);
+  EXPECT_LT(worst_own, 0.002);
+}
+
 // A motion the lattice was not tuned on: pitch about the quarter chord, k 0.3, 2 deg, 20 panels,
 // against Theodorsen's CL per radian and phase lead (tests/data/theodorsen_pitch_quarter_chord.csv).
 TEST(ThinSheet, PitchingAspectRatioFortyPlateMatchesTheodorsen) {

@@ -127,6 +127,14 @@ struct References {
     }
     return out;
   }
+  // The curves of every other run's spanwise.csv (SpanwiseReferences) at body x [m].
+  std::vector<render::ReferenceCurve> AtSpanwiseStation(double x_station) const {
+    std::vector<render::ReferenceCurve> out;
+    for (const auto& [path, t] : tables)
+      for (render::ReferenceCurve& c : render::SpanwiseReferences(t, x_station))
+        out.push_back(std::move(c));
+    return out;
+  }
   // The curves of every table with a radial station column (RadialStationReferences) at r/R.
   std::vector<render::ReferenceCurve> AtRadialStation(double r_over_R) const {
     std::vector<render::ReferenceCurve> out;
@@ -677,6 +685,19 @@ int RenderCommand(const RenderCommandOptions& options) {
       spec.options.title = name + ": " + spec.options.title;
       Chart(*charts, spec, out, "chordwise_cp_" + std::to_string(k++) + ".png",
             "-Cp against x/c on the upper and lower surface at span station " + s + " m, last step.",
+            name, &figures);
+    }
+  }
+  if (optional_table(output_files::kSpanwise, &table)) {
+    int k = 0;
+    for (const std::string& s : table.Distinct(schema::kXStation.name)) {
+      const double station = std::strtod(s.c_str(), nullptr);
+      render::ChartSpec spec =
+          render::SpanwiseCpChart(table, station, refs.AtSpanwiseStation(station));
+      spec.options.title = name + ": " + spec.options.title;
+      Chart(*charts, spec, out, "spanwise_cp_" + std::to_string(k++) + ".png",
+            "-Cp on the upper and lower surface against the span station over the local "
+            "semispan at body x " + s + " m, last step.",
             name, &figures);
     }
   }
