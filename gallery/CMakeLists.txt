@@ -243,6 +243,41 @@ if(TARGET upanel)
       FIXTURES_REQUIRED gallery_${dir})
   endif()
 
+  # Fig. 16: the spanwise Cp on both sides at x/c 0.5 (and 0.8) on the paper's two grids (the
+  # case: 16 spanwise panels at V dt / c 0.05; coarse/: 12 at 0.1) and a finer one (finer/: 24 at
+  # 0.025), drawn on one chart per station from the case's own folder.
+  set(dir 16_delta_spanwise_cp)
+  set(case ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml)
+  set(out ${UPANEL_GALLERY_OUT}/${dir})
+  set(figure_commands)
+  set(spanwise_vtk)
+  if(TARGET upanel::render)
+    set(spanwise_vtk --vtk --every 40)  # Cp_upper and Cp_lower on the wing for ParaView
+    set(figure_commands
+      COMMAND $<TARGET_FILE:upanel> render ${out} --reference ${out}/coarse/spanwise.csv
+        --reference ${out}/finer/spanwise.csv)
+  endif()
+  add_custom_target(gallery_${dir}
+    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/coarse --quiet
+      --set name=delta_12_spanwise_dt_0-1 --set geometry.0.wing.spanwise_panels=6
+      --set simulation.time_step=0.1 --set simulation.steps=80
+    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out}/finer --quiet
+      --set name=delta_24_spanwise_dt_0-025 --set geometry.0.wing.spanwise_panels=12
+      --set simulation.time_step=0.025 --set simulation.steps=320
+    COMMAND $<TARGET_FILE:upanel> run ${case} --out ${out} ${spanwise_vtk}
+    ${figure_commands}
+    DEPENDS upanel
+    COMMENT "gallery: ${dir}"
+    VERBATIM)
+  list(APPEND UPANEL_GALLERY_DIRS ${dir})
+  if(UPANEL_BUILD_TESTS)
+    add_test(NAME gallery.${dir}.coarse
+      COMMAND $<TARGET_FILE:upanel> run ${case} --out ${PROJECT_BINARY_DIR}/gallery_coarse/${dir}
+        --quiet --set simulation.steps=20 --set simulation.time_step=0.1
+        --set geometry.0.wing.spanwise_panels=6)
+    set_tests_properties(gallery.${dir}.coarse PROPERTIES LABELS gallery TIMEOUT 300)
+  endif()
+
   # Fig. 17: one `upanel sweep` of the AR 0.71 delta coning about the wind, alpha 10, 20, 30 deg
   # by Omega b / (2V) = 0.15 .. -0.15 (rate_deg_s = -Omega b/(2V) x 2V/b in deg/s: the motion
   # turns about the wind vector, which points aft); each alpha's rolling moment fitted against the

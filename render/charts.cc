@@ -875,6 +875,17 @@ ChartSpec SpanwiseCpChart(const CsvTable& spanwise, double x_station_m,
     }
   }
   AddReferences(references, &spec);
+  // The leading edges at -1 and 1; headroom over the suction peaks for the legend.
+  spec.options.x_range = AxisRange{-1.0, 1.0};
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const ChartSeries& s : spec.series) {
+    for (double y : s.y) {
+      if (!std::isfinite(y)) continue;
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+  }
+  if (lo < hi) spec.options.y_range = AxisRange{lo - 0.05 * (hi - lo), hi + 0.4 * (hi - lo)};
   return spec;
 }
 

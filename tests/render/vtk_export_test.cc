@@ -221,6 +221,22 @@ TEST(VtkSeries, SheetPanelsAreMarked) {
   std::string error;
   ASSERT_TRUE(SnapshotFromPolyData(surface, nullptr, &back, &error)) << error;
   EXPECT_EQ(back.panel_sheet, s.panel_sheet);
+  // Each side's Cp: on the sheet lower - upper is the jump in Cp; on the thick wing both are Cp.
+  const std::vector<double> upper = CellScalars(surface, "Cp_upper"), lower = CellScalars(surface, "Cp_lower"),
+                            cp = CellScalars(surface, "Cp");
+  ASSERT_EQ(upper.size(), sheet.size());
+  ASSERT_EQ(lower.size(), sheet.size());
+  for (size_t i = 0; i < sheet.size(); ++i) {
+    if (sheet[i] == 1.0) {
+      EXPECT_NEAR(lower[i] - upper[i], cp[i], 1e-12 * (1 + std::abs(cp[i]))) << "panel " << i;
+      EXPECT_NE(lower[i], upper[i]) << "panel " << i;
+    } else {
+      EXPECT_EQ(upper[i], cp[i]) << "panel " << i;
+      EXPECT_EQ(lower[i], cp[i]) << "panel " << i;
+    }
+  }
+  EXPECT_EQ(back.cp_upper, s.cp_upper);
+  EXPECT_EQ(back.cp_lower, s.cp_lower);
 }
 
 TEST(VtkSeries, LeavesNoTemporaryFilesBehind) {
