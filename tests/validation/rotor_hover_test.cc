@@ -76,20 +76,27 @@ SimulationOptions Hover(int revolutions) {
   return so;
 }
 
+// The thrust is the mean over the last half revolution (18 steps), one period of the two blades'
+// passages over the vortices each left: the last step alone sits in a blade-vortex encounter
+// (the last three steps give 0.00424, 0.00533, 0.00469), so a single step's CT moves with the
+// step's place in that period rather than with the rotor's mean load.
 TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
   const SimulationOptions so = Hover(2);
   Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
-  double ct = 0.0;
+  const int period = 18;
+  double ct_sum = 0.0, ct_last = 0.0;
   for (int i = 0; i < so.steps; ++i) {
     const StepResult r = sim.Step();
     ASSERT_TRUE(r.ok) << r.message;
-    ct = 0.5 * r.total.force_body.z();
+    ct_last = 0.5 * r.total.force_body.z();
+    if (i >= so.steps - period) ct_sum += ct_last;
     const double t1 = r.components[0].force_body.z(), t2 = r.components[1].force_body.z();
     EXPECT_NEAR(t1, t2, 1e-7 * std::abs(t1)) << "step " << r.step;
   }
-  const double measured = MeasuredCT();
-  std::printf("Caradonna-Tung hover, 2 revolutions: CT %.5f (measured %.5f, %+.1f %%)\n", ct,
-              measured, 100.0 * (ct / measured - 1.0));
+  const double ct = ct_sum / period, measured = MeasuredCT();
+  std::printf("Caradonna-Tung hover, 2 revolutions: CT %.5f over the last half revolution (last "
+              "step %.5f; measured %.5f, %+.1f %%)\n",
+              ct, ct_last, measured, 100.0 * (ct / measured - 1.0));
   EXPECT_NEAR(ct, measured, 0.2 * measured);
 }
 
