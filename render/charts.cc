@@ -817,6 +817,21 @@ std::string NearestValue(const CsvTable& table, const std::string& column, doubl
 
 }  // namespace
 
+namespace {
+
+// upanel's own -Cp as a line with markers.
+ChartSeries MinusCpLine(const std::string& label, std::vector<double> x, const std::vector<double>& cp) {
+  ChartSeries s;
+  s.label = label;
+  s.x = std::move(x);
+  for (double v : cp) s.y.push_back(-v);
+  s.style = ChartSeries::Style::kLineAndMarkers;
+  s.marker_size = 6.0;
+  return s;
+}
+
+}  // namespace
+
 ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
                            const std::vector<ReferenceCurve>& references) {
   using namespace columns;
@@ -829,13 +844,8 @@ ChartSpec ChordwiseCpChart(const CsvTable& chordwise, double station_m,
   spec.options.title = "chordwise pressure at station " + (station.empty() ? "?" : station) + " m";
   for (const char* surface : {"upper", "lower"}) {
     const CsvTable side = at.Where(kSurface.name, surface);
-    ChartSeries s;
-    s.label = std::string(surface) + " surface (upanel)";
-    s.x = side.Numbers(kXOverC.name);
-    for (double cp : side.Numbers(kCp.name)) s.y.push_back(-cp);
-    s.style = ChartSeries::Style::kLineAndMarkers;
-    s.marker_size = 6.0;
-    spec.series.push_back(std::move(s));
+    spec.series.push_back(MinusCpLine(std::string(surface) + " surface (upanel)",
+                                      side.Numbers(kXOverC.name), side.Numbers(kCp.name)));
   }
   for (const ReferenceCurve& r : references) {
     ChartSeries s;
@@ -864,14 +874,9 @@ ChartSpec SpanwiseCpChart(const CsvTable& spanwise, double x_station_m,
     for (const char* surface : {"upper", "lower"}) {
       const CsvTable side = part.Where(kSurface.name, surface);
       if (side.rows() == 0) continue;
-      ChartSeries s;
-      s.label = (components.size() > 1 ? component + ", " : std::string()) + surface +
-                " surface (upanel)";
-      s.x = side.Numbers(kEtaLocal.name);
-      for (double cp : side.Numbers(kCp.name)) s.y.push_back(-cp);
-      s.style = ChartSeries::Style::kLineAndMarkers;
-      s.marker_size = 6.0;
-      spec.series.push_back(std::move(s));
+      spec.series.push_back(MinusCpLine(
+          (components.size() > 1 ? component + ", " : std::string()) + surface + " surface (upanel)",
+          side.Numbers(kEtaLocal.name), side.Numbers(kCp.name)));
     }
   }
   AddReferences(references, &spec);
@@ -940,13 +945,8 @@ ChartSpec RotorChordwiseCpChart(const CsvTable& rotor_chordwise, double r_over_R
     for (const char* surface : {"upper", "lower", "sheet"}) {
       const CsvTable side = part.Where(kSurface.name, surface);
       if (side.rows() == 0) continue;
-      ChartSeries s;
-      s.label = blade + ", " + surface + " (upanel)";
-      s.x = side.Numbers(kXOverC.name);
-      for (double cp : side.Numbers(kCpLocal.name)) s.y.push_back(-cp);
-      s.style = ChartSeries::Style::kLineAndMarkers;
-      s.marker_size = 6.0;
-      spec.series.push_back(std::move(s));
+      spec.series.push_back(MinusCpLine(blade + ", " + surface + " (upanel)",
+                                        side.Numbers(kXOverC.name), side.Numbers(kCpLocal.name)));
     }
   }
   AddReferences(references, &spec);

@@ -43,6 +43,9 @@
 //             aspect_ratio or le_sweep_deg (tan = 4 / AR; apex at position), written resolved as
 //             span, taper 0 and sweep_deg. shedding ([trailing_edge]): add leading_edge for a
 //             leading-edge sheet (separation at a sharp LE: a thin wing's, or a bevelled plate's).
+//             separation_lines ([]): polylines [[x, y, z], ...] [m, body axes] of points on the
+//             wing's nodes, each shedding a sheet from the panel edges between them (a thin
+//             wing's free edges, or edges between two panels of a thick one), <name>.sep<N>.
 //             joined_to (none): the fuselage the wing meets (see fuselage).
 //     - body: name (body), exactly one of profile: [[x, r], ...] | ellipsoid: {a, b} |
 //             sphere: {radius}; position [0, 0, 0], axial_panels (24), circumferential_panels (24)
@@ -766,6 +769,9 @@ void CheckJoinedWings(const Case& c, const CaseNode& geometry) {
       if (w->shed_leading_edge) {
         wing["shedding"].Fail("[trailing_edge] for a wing joined to a fuselage",
                               "leading_edge too");
+      }
+      if (!w->separation_lines.empty()) {
+        wing["separation_lines"].Fail("no separation lines on a wing joined to a fuselage");
       }
       continue;
     }

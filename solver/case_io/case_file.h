@@ -71,6 +71,9 @@ struct CaseWing {
   Spacing spanwise_spacing = Spacing::kUniform;
   // shedding: [trailing_edge, leading_edge]: a leading-edge sheet too (WingOptions::shed_leading_edge).
   bool shed_leading_edge = false;
+  // separation_lines: polylines [m, body axes] along the wing's panel edges that shed sheets too
+  // (solver/geometry/separation_line.h), named <name>.sep<N>.
+  std::vector<std::vector<Vec3>> separation_lines;
   // The fuselage the wing is joined to (its name), or empty: a free wing. A joined wing's root is
   // cut at the fuselage's side and shares its nodes (solver/geometry/junction_builder.h).
   std::string joined_to;

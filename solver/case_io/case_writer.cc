@@ -119,6 +119,15 @@ void WriteWing(CaseEmitter& e, const CaseWing& w) {
   e.Key("shedding").out() << YAML::Flow << YAML::BeginSeq << "trailing_edge";
   if (w.shed_leading_edge) e.out() << "leading_edge";
   e.out() << YAML::EndSeq;
+  if (!w.separation_lines.empty()) {
+    e.Key("separation_lines").out() << YAML::BeginSeq;
+    for (const std::vector<Vec3>& line : w.separation_lines) {
+      e.out() << YAML::Flow << YAML::BeginSeq;
+      for (const Vec3& x : line) e.out() << YAML::Flow << YAML::BeginSeq << Num(x.x()) << Num(x.y()) << Num(x.z()) << YAML::EndSeq;
+      e.out() << YAML::EndSeq;
+    }
+    e.out() << YAML::EndSeq;
+  }
   if (!w.joined_to.empty()) e.Text("joined_to", w.joined_to);
   e.EndMap();
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "solver/geometry/separation_line.h"
 #include "solver/geometry/wing_builder.h"
 
 namespace upanel::case_reading {
@@ -71,7 +72,7 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   n.CheckKeys({"name", "airfoil", "span", "root_chord", "taper", "sweep_deg", "dihedral_deg",
                "twist_deg", "incidence_deg", "position", "mirror", "thin", "chordwise_panels",
                "spanwise_panels", "chordwise_spacing", "spanwise_spacing", "sections", "planform",
-               "aspect_ratio", "le_sweep_deg", "shedding", "joined_to"});
+               "aspect_ratio", "le_sweep_deg", "shedding", "separation_lines", "joined_to"});
   CaseWing w;
   if (n.Has("name")) w.name = ReadName(n["name"]);
   // Read first: whether a flat section and a pointed tip are allowed depends on it.
@@ -147,6 +148,18 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   w.chordwise_spacing = ReadSpacing(n["chordwise_spacing"], Spacing::kCosine);
   w.spanwise_spacing = ReadSpacing(n["spanwise_spacing"], Spacing::kUniform);
   if (n.Has("shedding")) w.shed_leading_edge = ReadShedding(n["shedding"]);
+  if (n.Has("separation_lines")) {
+    const CaseNode lines = n["separation_lines"];
+    const std::string expected = "a list of polylines, each a list of at least two points [x, y, z] [m]";
+    if (!lines.IsList()) lines.Fail(expected);
+    for (int i = 0; i < lines.size(); ++i) {
+      const CaseNode line = lines[i];
+      if (!line.IsList() || line.size() < 2) line.Fail(expected);
+      std::vector<Vec3> points;
+      for (int k = 0; k < line.size(); ++k) points.push_back(line[k].Vector3("a point [x, y, z] [m]"));
+      w.separation_lines.push_back(std::move(points));
+    }
+  }
   if (n.Has("joined_to")) w.joined_to = ReadName(n["joined_to"]);
   return w;
 }
@@ -200,6 +213,15 @@ Mesh WingMesh(const Loader& L, const CaseWing& w, const CaseNode& at) {
     mesh = WingBuilder(o).Build();
   } catch (const std::exception& e) {
     at.Fail("a wing the builder accepts", e.what());
+  }
+  for (size_t i = 0; i < w.separation_lines.size(); ++i) {
+    const CaseNode line = at["separation_lines"][static_cast<int>(i)];
+    try {
+      mesh.shedding_lines.push_back(TraceSeparationLine(mesh, 0, w.separation_lines[i],
+                                                        w.name + ".sep" + std::to_string(i)));
+    } catch (const SeparationLineError& e) {
+      (e.point() >= 0 ? line[e.point()] : line).Fail(e.expected(), e.got());
+    }
   }
   return mesh;
 }

@@ -167,8 +167,8 @@ std::vector<Malformed> MalformedCases() {
        ":6:7: geometry.0.wing.chord: expected one of name, airfoil, span, root_chord, taper, "
        "sweep_deg, dihedral_deg, twist_deg, incidence_deg, position, mirror, thin, "
        "chordwise_panels, spanwise_panels, chordwise_spacing, spanwise_spacing, sections, "
-       "planform, aspect_ratio, le_sweep_deg, shedding, joined_to, got unknown key 'chord' (did you mean "
-       "'root_chord'?)"},
+       "planform, aspect_ratio, le_sweep_deg, shedding, separation_lines, joined_to, got unknown "
+       "key 'chord' (did you mean 'root_chord'?)"},
       // Delta planforms and leading-edge shedding.
       {"AspectRatioNeedsADelta", Edit(v, "root_chord: 1\n", "root_chord: 1\n      aspect_ratio: 1\n"),
        ":7:21: geometry.0.wing.aspect_ratio: expected no aspect_ratio or le_sweep_deg unless "
@@ -196,6 +196,11 @@ std::vector<Malformed> MalformedCases() {
       {"SheddingKnowsItsEdges",
        Edit(v, "root_chord: 1\n", "root_chord: 1\n      shedding: [trailing_edge, apex]\n"),
        ":7:33: geometry.0.wing.shedding.1: expected trailing_edge or leading_edge, got 'apex'"},
+      {"SeparationLinePointOffTheWing",
+       Edit(v, "root_chord: 1\n", "root_chord: 1\n      separation_lines: [[[0, 3, 0], [0.3, 0, 0.5]]]\n"),
+       ":7:38: geometry.0.wing.separation_lines.0.1: expected a point within 0.0876412 m of a node "
+       "of 'wing' (a tenth of the node's mean edge length), got [0.3, 0, 0.5], 0.47733 m from the "
+       "nearest node [0.139359, 0, 0.0505134]"},
       {"MissingNameIsRequired", Edit(v, "name: bad_case\n", ""),
        ":1:1: name: expected a name of letters, digits, '_' and '-', got nothing"},
       {"NameWithSpacesIsRejected", Edit(v, "name: bad_case", "name: bad case!"),

@@ -286,6 +286,28 @@ TEST(DeltaWing, ConingSlopeOfAnAspectRatio071DeltaChangesSignWithIncidence) {
   EXPECT_GT(slopes[2], 0.0);
 }
 
+// `separation_lines` along the two leading edges, tip to the first node off the plane, are the
+// builder's leading-edge lines: the same run, bit for bit, and still exactly symmetric.
+TEST(DeltaWing, SeparationLinesAlongTheLeadingEdgesGiveTheSameRun) {
+  const std::vector<std::string> steps = {"simulation.steps=20"};
+  const Case le = LoadCase(kCase, steps);
+  std::vector<std::string> sets = steps;
+  sets.insert(sets.end(), {"geometry.0.wing.shedding=[trailing_edge]",
+                           "geometry.0.wing.separation_lines=[[[1, 0.25, 0], [0.125, 0.03125, 0]], "
+                           "[[0.125, -0.03125, 0], [1, -0.25, 0]]]"});
+  const Case lines = LoadCase(kCase, sets);
+  Simulation a(le.mesh, Motion(le.motion_options), le.simulation_options);
+  Simulation b(lines.mesh, Motion(lines.motion_options), lines.simulation_options);
+  for (int i = 0; i < 20; ++i) {
+    const StepResult ra = a.Step(), rb = b.Step();
+    ASSERT_TRUE(ra.ok && rb.ok);
+    EXPECT_EQ(ra.total.CL, rb.total.CL) << "step " << ra.step;
+    EXPECT_EQ(ra.total.Cl, rb.total.Cl) << "step " << ra.step;
+    EXPECT_LT(std::abs(rb.total.Cl), 1e-12) << "step " << rb.step;
+  }
+  EXPECT_EQ(b.mesh().shedding_lines[1].name, "delta.sep0");
+}
+
 // The suction peak of the upper-surface Cp on the y > 0 side of a spanwise cut: the vertex of
 // the parabola through the lowest point and its two neighbours (the three end points when the
 // lowest is an end point), when it is a minimum within their span; else the lowest point

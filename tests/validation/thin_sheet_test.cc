@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include <Eigen/Dense>
@@ -50,14 +51,22 @@ WingOptions ThinRectangle(double aspect_ratio, const Airfoil& airfoil, int chord
   return o;
 }
 
-StepResult Steady(const Mesh& mesh, double alpha) {
+// The steady solution at alpha (V = 1 m/s), the simulation kept for its per-panel results.
+std::unique_ptr<Simulation> SolvedSteady(const Mesh& mesh, double alpha, StepResult* result) {
   MotionOptions mo;
   mo.speed = 1.0;
   mo.alpha = alpha;
   SimulationOptions so;
   so.steps = 1;
-  Simulation sim(mesh, Motion(mo), so);
-  return sim.SolveSteady();
+  auto sim = std::make_unique<Simulation>(mesh, Motion(mo), so);
+  *result = sim->SolveSteady();
+  return sim;
+}
+
+StepResult Steady(const Mesh& mesh, double alpha) {
+  StepResult r;
+  SolvedSteady(mesh, alpha, &r);
+  return r;
 }
 
 // The normal-force slope: CN / sin(alpha). A flat sheet's pressure carries no leading-edge
@@ -242,13 +251,9 @@ TEST(ThinSheet, HeavingAspectRatioFortyPlateApproachesTheodorsen) {
 TEST(ThinSheet, FlatPlateSidesMatchTheExactTwoDimensionalPlateAtMidspan) {
   const double alpha = 8 * kDeg;
   const Mesh mesh = WingBuilder(ThinRectangle(40.0, Airfoil::FlatPlate(), 20, 20)).Build();
-  MotionOptions mo;
-  mo.speed = 1.0;
-  mo.alpha = alpha;
-  SimulationOptions so;
-  so.steps = 1;
-  Simulation sim(mesh, Motion(mo), so);
-  sim.SolveSteady();
+  StepResult steady;
+  const std::unique_ptr<Simulation> solved = SolvedSteady(mesh, alpha, &steady);
+  const Simulation& sim = *solved;
   ASSERT_EQ(sim.cp_upper().size(), static_cast<size_t>(mesh.PanelCount()));
   int mid = 0;
   const std::vector<Strip>& strips = mesh.components[0].strips;
