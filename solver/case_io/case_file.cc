@@ -37,9 +37,10 @@
 //             spanwise_panels (10), chordwise_spacing (cosine), spanwise_spacing (uniform).
 //             thin: true builds the mean surface as a zero-thickness sheet (the NACA mean line,
 //             the mean of a file's two surfaces, or the flat plate `flat`, which only a thin wing
-//             accepts); a thin wing may come to a point at a tip: taper 0, or a chord of 0 for
-//             the first or last section (the last when mirror).
-//             planform: tapered (default) | delta: a thin delta from root_chord and one of
+//             accepts); airfoil {bevelled_plate: {thickness, bevel}} is a flat plate with
+//             sharp bevelled edges (Airfoil::BevelledPlate). A wing may come to a point at a tip:
+//             taper 0, or a chord of 0 for the first or last section (the last when mirror).
+//             planform: tapered (default) | delta: a delta from root_chord and one of
 //             aspect_ratio or le_sweep_deg (tan = 4 / AR; apex at position), written resolved as
 //             span, taper 0 and sweep_deg. shedding ([trailing_edge]): add leading_edge for a
 //             leading-edge sheet (separation at a sharp LE: a thin wing's, or a bevelled plate's).
@@ -965,7 +966,7 @@ void Load2D(const Loader& L, const CaseNode& root, Case* c) {
   g.RequireMap("a map {airfoil, panels, chord}");
   g.CheckKeys({"airfoil", "panels", "chord"});
   CaseGeometry2D& geo = c->geometry_2d;
-  if (!g.Has("airfoil")) g["airfoil"].Fail("nacaXXXX (four digits) or {file: PATH}");
+  if (!g.Has("airfoil")) g["airfoil"].Fail(kAirfoilClosed);
   geo.airfoil = L.ReadAirfoil(g["airfoil"], false);
   geo.panels = g.IntegerOr("panels", 100, "an even integer >= 4",
                            [](int v) { return v >= 4 && v % 2 == 0; });

@@ -39,6 +39,8 @@ struct CaseAirfoil {
   std::string naca;  // the four digits ("0012"), or empty when `file` or `flat` is used
   std::string file;  // absolute path of a Selig file
   bool flat = false; // `airfoil: flat`, Airfoil::FlatPlate
+  // `airfoil: {bevelled_plate: {thickness, bevel}}` (Airfoil::BevelledPlate) when thickness > 0.
+  double plate_thickness = 0.0, plate_bevel = 0.0;
 };
 
 struct CaseWingSection {

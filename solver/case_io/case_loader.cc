@@ -47,10 +47,21 @@ std::string Loader::ExistingFile(const CaseNode& n, const std::string& what) con
 }
 
 CaseAirfoil Loader::ReadAirfoil(const CaseNode& n, bool flat_allowed) const {
-  const std::string expected = flat_allowed ? kAirfoil3D : "nacaXXXX (four digits) or {file: PATH}";
+  const std::string expected = flat_allowed ? kAirfoil3D : kAirfoilClosed;
   CaseAirfoil a;
   if (n.IsMap()) {
-    n.CheckKeys({"file"});
+    n.CheckKeys({"file", "bevelled_plate"});
+    if (n.Has("bevelled_plate")) {
+      if (n.Has("file")) n["file"].Fail("one of file or bevelled_plate", "both");
+      const CaseNode plate = n["bevelled_plate"];
+      plate.RequireMap("{thickness: t/c in (0, 0.2], bevel: chord fraction in (0, 0.5]}");
+      plate.CheckKeys({"thickness", "bevel"});
+      a.plate_thickness = plate["thickness"].Number("a thickness t/c in (0, 0.2]",
+                                                    [](double v) { return v > 0.0 && v <= 0.2; });
+      a.plate_bevel = plate["bevel"].Number("a bevel length in (0, 0.5] of the chord",
+                                            [](double v) { return v > 0.0 && v <= 0.5; });
+      return a;
+    }
     const CaseNode file = n["file"];
     if (file.missing()) n.Fail(expected);
     a.file = ExistingFile(file, "Selig airfoil file");
@@ -85,7 +96,7 @@ CaseAirfoil Loader::ReadLiftingAirfoil(const CaseNode& n, bool thin,
                                        const std::string& surface) const {
   const CaseAirfoil a = ReadAirfoil(n, true);
   if (a.flat && !thin) {
-    n.Fail("nacaXXXX (four digits) or {file: PATH} on a thick " + surface +
+    n.Fail(std::string(kAirfoilClosed) + " on a thick " + surface +
            " (airfoil: flat needs thin: true)");
   }
   return a;
@@ -94,6 +105,9 @@ CaseAirfoil Loader::ReadLiftingAirfoil(const CaseNode& n, bool thin,
 Airfoil Loader::MakeAirfoil(const CaseAirfoil& a, int points_per_side, Spacing spacing,
                             const CaseNode& at) const {
   if (a.flat) return Airfoil::FlatPlate(points_per_side);
+  if (a.plate_thickness > 0.0) {
+    return Airfoil::BevelledPlate(a.plate_thickness, a.plate_bevel, points_per_side, spacing);
+  }
   if (!a.naca.empty()) return Airfoil::Naca4(a.naca, points_per_side, spacing);
   try {
     return Airfoil::FromSeligFile(a.file);

@@ -21,7 +21,11 @@ inline constexpr char kNumber[] = "a number";
 inline constexpr char kPositive[] = "a number > 0";
 inline constexpr char kNonNegative[] = "a number >= 0";
 inline constexpr char kVector3[] = "a list of 3 numbers [x, y, z]";
-inline constexpr char kAirfoil3D[] = "nacaXXXX (four digits), {file: PATH} or flat (thin wings)";
+inline constexpr char kAirfoil3D[] =
+    "nacaXXXX (four digits), {file: PATH}, {bevelled_plate: {thickness, bevel}} or flat (thin wings)";
+// The same without the flat plate: 2-D airfoils and thick wings.
+inline constexpr char kAirfoilClosed[] =
+    "nacaXXXX (four digits), {file: PATH} or {bevelled_plate: {thickness, bevel}}";
 
 inline bool Positive(double v) { return v > 0.0; }
 inline bool NonNegative(double v) { return v >= 0.0; }

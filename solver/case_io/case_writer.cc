@@ -50,6 +50,13 @@ class CaseEmitter {
   void Airfoil(const char* key, const CaseAirfoil& a) {
     if (a.flat) {
       Text(key, "flat");
+    } else if (a.plate_thickness > 0.0) {
+      BeginFlowMap(key);
+      BeginFlowMap("bevelled_plate");
+      Number("thickness", a.plate_thickness);
+      Number("bevel", a.plate_bevel);
+      EndMap();
+      EndMap();
     } else if (a.naca.empty()) {
       BeginFlowMap(key);
       Text("file", a.file);

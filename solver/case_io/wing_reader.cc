@@ -20,13 +20,13 @@ bool ReadPlanformIsDelta(const CaseNode& n) {
 
 // A delta: root_chord and exactly one of aspect_ratio (b^2 / S = 2 b / c_r) or le_sweep_deg
 // (tan = 4 / AR), resolved into the tapered keys (taper 0, a pointed tip), so that the resolved
-// case writes them. A pointed tip needs a thin sheet.
+// case writes them. Thin (a sheet) or thick (a closed section, e.g. a bevelled plate, its tips
+// single nodes).
 void ReadDeltaPlanform(const CaseNode& n, CaseWing* w) {
   for (const char* key : {"span", "taper", "sweep_deg", "sections"}) {
     if (n.Has(key)) n[key].Fail("no " + std::string(key) + " with planform: delta (aspect_ratio or "
                                 "le_sweep_deg and root_chord give it)", "one");
   }
-  if (!w->thin) n["planform"].Fail("thin: true with planform: delta (its tips are pointed)", "delta");
   if (n.Has("aspect_ratio") == n.Has("le_sweep_deg")) {
     n["aspect_ratio"].Fail("exactly one of aspect_ratio or le_sweep_deg for planform: delta",
                            n.Has("aspect_ratio") ? "both" : "neither");
@@ -81,10 +81,9 @@ CaseWing ReadWing(const Loader& L, const CaseNode& n) {
   auto read_airfoil = [&](const CaseNode& at) { return L.ReadLiftingAirfoil(at, w.thin, "wing"); };
   const bool has_airfoil = n.Has("airfoil");
   if (has_airfoil) w.airfoil = read_airfoil(n["airfoil"]);
-  // A pointed tip: a chord or taper of 0, for thin wings only.
-  const std::string chord_expected =
-      w.thin ? "a number >= 0 (0: a pointed tip)" : "a number > 0 (0, a pointed tip, needs thin: true)";
-  const auto chord_ok = w.thin ? NonNegative : Positive;
+  // A pointed tip: a chord or taper of 0.
+  const std::string chord_expected = "a number >= 0 (0: a pointed tip)";
+  const auto chord_ok = NonNegative;
   w.use_sections = n.Has("sections");
   const bool delta = n.Has("planform") && ReadPlanformIsDelta(n["planform"]);
   if (delta) {

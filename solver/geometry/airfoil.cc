@@ -99,6 +99,28 @@ Airfoil Airfoil::FlatPlate(int points_per_side) {
   return a;
 }
 
+Airfoil Airfoil::BevelledPlate(double thickness, double bevel, int points_per_side,
+                               Spacing spacing) {
+  if (!(thickness > 0.0 && thickness <= 0.2)) {
+    throw std::invalid_argument("bevelled plate thickness must be in (0, 0.2] of the chord");
+  }
+  if (!(bevel > 0.0 && bevel <= 0.5)) {
+    throw std::invalid_argument("bevelled plate bevel must be in (0, 0.5] of the chord");
+  }
+  if (points_per_side < 2) throw std::invalid_argument("bevelled plate points_per_side must be >= 2");
+  Airfoil a;
+  std::ostringstream name;
+  name << "bevelled plate t/c " << thickness << ", bevel " << bevel;
+  a.name = name.str();
+  a.naca4_mean_line = Naca4MeanLine{};
+  const std::vector<double> s = SpacingParameters(points_per_side, spacing);
+  auto half = [&](double x) { return 0.5 * thickness * std::min({1.0, x / bevel, (1.0 - x) / bevel}); };
+  // Exactly 0 at both ends (the sharp edges), and exactly symmetric about z = 0.
+  for (int i = points_per_side; i >= 0; --i) a.points.emplace_back(s[i], i == 0 || i == points_per_side ? 0.0 : half(s[i]));
+  for (int i = 1; i <= points_per_side; ++i) a.points.emplace_back(s[i], i == points_per_side ? 0.0 : -half(s[i]));
+  return a;
+}
+
 Airfoil Airfoil::FromSeligFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open airfoil file");

@@ -40,6 +40,14 @@ class Airfoil {
   // use it; a closed-body builder would get a surface enclosing nothing. Throws
   // std::invalid_argument for points_per_side < 2.
   static Airfoil FlatPlate(int points_per_side = 2);
+  // A flat plate of `thickness` (chord fraction) whose edges are bevelled symmetrically to a sharp
+  // point over `bevel` of the chord at each end: z = +-(thickness / 2) min(1, x / bevel,
+  // (1 - x) / bevel), the wind-tunnel delta wings' section (Polhamus' models are such plates).
+  // `points_per_side` intervals a surface with the given spacing in x; named
+  // "bevelled plate t/c T, bevel B"; its mean line is the chord (a flat Naca4MeanLine). Throws
+  // std::invalid_argument unless 0 < thickness <= 0.2, 0 < bevel <= 0.5 and points_per_side >= 2.
+  static Airfoil BevelledPlate(double thickness, double bevel, int points_per_side,
+                               Spacing spacing = Spacing::kCosine);
   // Reads a Selig-format file (a title line, then "x z" pairs from the upper TE round to the lower
   // TE). Throws std::runtime_error naming file:line for malformed content.
   static Airfoil FromSeligFile(const std::string& path);

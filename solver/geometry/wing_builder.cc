@@ -205,10 +205,21 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
 
   Mesh mesh;
   mesh.nodes_body.reserve(static_cast<size_t>(n_stations) * ring);
-  for (const Station& st : stations) {
-    mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
+  // A station of zero chord (a pointed tip, a delta's) is one node: its strip's panels are
+  // triangles, and it has no tip cap.
+  std::vector<int> first_node(n_stations);
+  std::vector<bool> pointed(n_stations);
+  for (int k = 0; k < n_stations; ++k) {
+    const Station& st = stations[k];
+    first_node[k] = mesh.NodeCount();
+    pointed[k] = st.chord == 0.0;
+    if (pointed[k]) {
+      mesh.nodes_body.push_back(st.leading_edge);
+    } else {
+      mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
+    }
   }
-  auto id = [ring](int k, int i) { return k * ring + (i % ring); };
+  auto id = [&](int k, int i) { return first_node[k] + (pointed[k] ? 0 : i % ring); };
 
   Component comp;
   comp.name = o.name;
@@ -222,7 +233,7 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
     Strip strip = StripBetween(stations[k], stations[k + 1]);
     for (int i = ring - 1; i >= 0; --i) {
       strip.panels.push_back(mesh.PanelCount());
-      mesh.panels.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1), id(k, i + 1)});
+      mesh.panels.push_back(TriangleLast({id(k, i), id(k + 1, i), id(k + 1, i + 1), id(k, i + 1)}));
     }
     comp.strips.push_back(std::move(strip));
   }
@@ -232,6 +243,7 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
   // the TE and LE triangles.
   for (int tip = 0; tip < 2; ++tip) {
     const int k = tip == 0 ? 0 : n_stations - 1;
+    if (pointed[k]) continue;
     for (int i = 0; i < n; ++i) {
       std::array<int, 4> q = {id(k, i), id(k, i + 1), id(k, ring - i - 1), id(k, ring - i)};
       if (tip == 1) q = {q[3], q[2], q[1], q[0]};
@@ -256,17 +268,32 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
   // Leading edge: contour point n of every station, in decreasing y, the direction the upper LE
   // panel (contour interval n - 1, strip slot n) traverses it; the lower LE panel is interval n
   // (slot n - 1). Only a sharp leading edge (a bevelled plate) makes physical sense here.
+  // Mirrored, it sheds as two lines from each tip to the first LE node off the symmetry plane,
+  // as a thin wing's does (SheetMesh says why): shed through the root, the sheets of a delta
+  // meet at its apex, and there a node was flung off within 42 steps (AR 1 bevelled plate at 20
+  // deg).
   if (o.shed_leading_edge) {
-    SheddingLine le;
-    le.name = o.name + ".le";
-    le.separation = true;
-    for (int k = n_stations - 1; k >= 0; --k) le.nodes.push_back(id(k, n));
-    for (int k = n_strips - 1; k >= 0; --k) {
-      const std::vector<int>& panels = mesh.components[0].strips[k].panels;
-      le.upper_panels.push_back(panels[n]);
-      le.lower_panels.push_back(panels[n - 1]);
+    auto add_line = [&](const std::string& name, int first_strip, int last_strip) {
+      if (first_strip < last_strip) return;  // strips first_strip down to last_strip
+      SheddingLine le;
+      le.name = name;
+      le.separation = true;
+      le.nodes.push_back(id(first_strip + 1, n));
+      for (int k = first_strip; k >= last_strip; --k) {
+        const std::vector<int>& panels = mesh.components[0].strips[k].panels;
+        le.nodes.push_back(id(k, n));
+        le.upper_panels.push_back(panels[n]);
+        le.lower_panels.push_back(panels[n - 1]);
+      }
+      mesh.shedding_lines.push_back(std::move(le));
+    };
+    const int root = o.mirror ? (n_stations - 1) / 2 : -1;  // the station on y = 0
+    if (root < 0) {
+      add_line(o.name + ".le", n_strips - 1, 0);
+    } else {
+      add_line(o.name + ".le_right", n_strips - 1, root + 1);
+      add_line(o.name + ".le_left", root - 2, 0);
     }
-    mesh.shedding_lines.push_back(std::move(le));
   }
   return mesh;
 }
@@ -376,22 +403,16 @@ bool WingOptions::IsValid(std::string* error) const {
     if (!sec.leading_edge_body.allFinite()) {
       return Fail(error, field + ".leading_edge_body must be finite");
     }
-    if (!thin) {
-      if (!(sec.chord > 0.0) || !std::isfinite(sec.chord)) {
-        return Fail(error, field + ".chord must be positive and finite, got " + Num(sec.chord));
-      }
-    } else {
+    {
       if (!(sec.chord >= 0.0) || !std::isfinite(sec.chord)) {
-        return Fail(error, field + ".chord must be >= 0 and finite on a thin wing, got " +
-                               Num(sec.chord));
+        return Fail(error, field + ".chord must be >= 0 and finite, got " + Num(sec.chord));
       }
-      // A chord of 0 elsewhere than at a tip would pinch the sheet to a point across the span
+      // A chord of 0 elsewhere than at a tip would pinch the wing to a point across the span
       // (and on a mirrored root, join the two halves at one node).
       const bool tip = s == last || (s == 0 && !mirror);
       if (sec.chord == 0.0 && !tip) {
-        return Fail(error, field + ".chord is 0, but a thin wing may come to a point only at a "
-                                   "tip (the first or the last section; the last when mirror is "
-                                   "set)");
+        return Fail(error, field + ".chord is 0, but a wing may come to a point only at a tip "
+                                   "(the first or the last section; the last when mirror is set)");
       }
       if (s > 0 && sec.chord == 0.0 && sections[s - 1].chord == 0.0) {
         return Fail(error, field + ".chord and sections[" + std::to_string(s - 1) +
@@ -455,16 +476,9 @@ bool WingPlanform::IsValid(std::string* error) const {
   if (!(root_chord > 0.0) || !std::isfinite(root_chord)) {
     return Fail(error, "root_chord must be positive and finite, got " + Num(root_chord));
   }
-  if (thin) {
-    if (!(taper_ratio >= 0.0) || !std::isfinite(taper_ratio)) {
-      return Fail(error, "taper_ratio must be >= 0 and finite on a thin wing (0: a pointed tip), "
-                         "got " + Num(taper_ratio));
-    }
-  } else if (!(taper_ratio > 0.0) || !std::isfinite(taper_ratio)) {
-    return Fail(error,
-                "taper_ratio must be positive and finite (a pointed tip, taper_ratio 0, needs "
-                "thin), got " +
-                    Num(taper_ratio));
+  if (!(taper_ratio >= 0.0) || !std::isfinite(taper_ratio)) {
+    return Fail(error, "taper_ratio must be >= 0 and finite (0: a pointed tip), got " +
+                           Num(taper_ratio));
   }
   if (!(std::abs(le_sweep) < 0.5 * kPi)) {
     return Fail(error, "le_sweep must be within (-pi/2, pi/2) rad, got " + Num(le_sweep));

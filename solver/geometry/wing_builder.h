@@ -22,6 +22,9 @@
 // - Panels stored strip by strip, each strip lower TE -> LE -> upper TE, then the two tip caps
 //   (the lower-y tip first). A cap joins upper and lower contour points of the same index: planar
 //   quadrilaterals (the section is planar) with triangles at the LE and the TE.
+// - A tip section of chord 0 (a delta's pointed tip; the first or the last section, the last
+//   when mirror is set) is a single node: its strip's panels are triangles (the repeated node in
+//   slots 2 and 3) and it has no cap.
 // - One Strip per spanwise interval: span_station = y of the strip centre, chord the mean of its
 //   two stations, width the distance between their quarter-chord points in the y-z plane,
 //   LE/TE the midpoints of the stations' chord-line ends.
@@ -54,7 +57,7 @@ namespace upanel {
 
 struct WingSection {
   Vec3 leading_edge_body = Vec3::Zero();  // LE of the untwisted section [m]
-  double chord = 1.0;                     // [m], > 0; 0 allowed at a thin wing's tip
+  double chord = 1.0;                     // [m], > 0; 0 allowed at a tip (a pointed tip)
   double twist = 0.0;                     // about the quarter chord, nose-up positive [rad]
   Airfoil airfoil;                        // any point count; resampled by the builder
 };
@@ -97,7 +100,7 @@ struct WingPlanform {
   std::string name = "wing";
   double span = 1.0;         // b [m]: tip to tip when mirror, root to tip otherwise (along y)
   double root_chord = 1.0;   // [m]
-  double taper_ratio = 1.0;  // tip chord / root chord, > 0; >= 0 when thin (0: a pointed tip)
+  double taper_ratio = 1.0;  // tip chord / root chord, >= 0 (0: a pointed tip)
   double le_sweep = 0.0;     // leading-edge sweep [rad], positive aft
   double dihedral = 0.0;     // [rad], positive tip up
   double tip_twist = 0.0;    // [rad], nose-up positive; zero at the root, linear in y

@@ -612,9 +612,17 @@ std::unique_ptr<SurfaceProximity> Simulation::Proximity(std::vector<char>* treat
   // A frozen wake is prescribed: it is left where the freestream takes it.
   if (!(options_.wake.surface_standoff > 0.0 && options_.wake.rollup)) return nullptr;
   treated->clear();
-  for (const WakeSheet& sheet : wake_.sheets())
+  for (size_t l = 0; l < wake_.sheets().size(); ++l) {
+    const WakeSheet& sheet = wake_.sheets()[l];
+    // A separation line on a thick body (a bevelled plate's leading edge) treats its newest row's
+    // far end too: that row leaves the edge along the surface, and on the AR 1 plate delta at 20
+    // deg its far end was inside the plate after the first step (a sheet's is kept off by
+    // KeepOffSheets instead).
+    const SheddingLine& line = mesh_.shedding_lines[l];
+    const size_t first = line.separation && !system_.Neumann(line.upper_panels.at(0)) ? 1 : 2;
     for (size_t row = 0; row < sheet.node_rows.size(); ++row)
-      treated->insert(treated->end(), sheet.node_rows[row].size(), row >= 2);
+      treated->insert(treated->end(), sheet.node_rows[row].size(), row >= first);
+  }
   std::vector<bool> thick(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) thick[i] = !system_.Neumann(i);
   return std::make_unique<SurfaceProximity>(panels_inertial_, thick,

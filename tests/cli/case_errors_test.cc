@@ -173,10 +173,6 @@ std::vector<Malformed> MalformedCases() {
       {"AspectRatioNeedsADelta", Edit(v, "root_chord: 1\n", "root_chord: 1\n      aspect_ratio: 1\n"),
        ":7:21: geometry.0.wing.aspect_ratio: expected no aspect_ratio or le_sweep_deg unless "
        "planform: delta (use span and sweep_deg), got one"},
-      {"DeltaNeedsAThinWing",
-       Edit(v, "      span: 6\n", "      planform: delta\n      aspect_ratio: 1\n"),
-       ":5:17: geometry.0.wing.planform: expected thin: true with planform: delta (its tips are "
-       "pointed), got delta"},
       {"DeltaTakesNoSpan", Edit(v, "      span: 6\n", "      span: 6\n      planform: delta\n      thin: true\n"),
        ":5:13: geometry.0.wing.span: expected no span with planform: delta (aspect_ratio or "
        "le_sweep_deg and root_chord give it), got one"},
@@ -217,19 +213,18 @@ std::vector<Malformed> MalformedCases() {
        ":6:19: geometry.0.wing.root_chord: expected a number > 0, got -1"},
       {"OneChordwisePanelIsTooFew", Edit(v, "chordwise_panels: 4", "chordwise_panels: 1"),
        ":7:25: geometry.0.wing.chordwise_panels: expected an integer >= 2, got 1"},
-      {"ZeroTaperIsRejected", Edit(v, "root_chord: 1\n", "root_chord: 1\n      taper: 0\n"),
-       ":7:14: geometry.0.wing.taper: expected a number > 0 (0, a pointed tip, needs thin: true), "
-       "got 0"},
+      {"NegativeTaperIsRejected", Edit(v, "root_chord: 1\n", "root_chord: 1\n      taper: -0.5\n"),
+       ":7:14: geometry.0.wing.taper: expected a number >= 0 (0: a pointed tip), got -0.5"},
       // A flat plate and a pointed tip are for thin wings; a thin wing's taper is >= 0.
       {"FlatAirfoilNeedsAThinWing", Edit(v, "naca0012", "flat"),
-       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits) or {file: PATH} on a thick "
-       "wing (airfoil: flat needs thin: true), got 'flat'"},
+       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits), {file: PATH} or {bevelled_plate: "
+       "{thickness, bevel}} on a thick wing (airfoil: flat needs thin: true), got 'flat'"},
       {"FlatSectionAirfoilNeedsAThinWing",
        Edit(Edit(v, "      span: 6\n      root_chord: 1\n", ""), "  - wing:\n",
             "  - wing:\n      sections: [{le: [0, 0, 0], chord: 1}, {le: [0, 3, 0], chord: 1, "
             "airfoil: flat}]\n"),
-       ":4:80: geometry.0.wing.sections.1.airfoil: expected nacaXXXX (four digits) or {file: PATH} "
-       "on a thick wing (airfoil: flat needs thin: true), got 'flat'"},
+       ":4:80: geometry.0.wing.sections.1.airfoil: expected nacaXXXX (four digits), {file: PATH} or "
+       "{bevelled_plate: {thickness, bevel}} on a thick wing (airfoil: flat needs thin: true), got 'flat'"},
       {"ThinWingTaperMustNotBeNegative",
        Edit(v, "root_chord: 1\n", "root_chord: 1\n      thin: true\n      taper: -0.5\n"),
        ":8:14: geometry.0.wing.taper: expected a number >= 0 (0: a pointed tip), got -0.5"},
@@ -239,14 +234,14 @@ std::vector<Malformed> MalformedCases() {
        Edit(Edit(v, "      span: 6\n      root_chord: 1\n", "      thin: true\n"), "  - wing:\n",
             "  - wing:\n      sections: [{le: [0, 0, 0], chord: 0}, {le: [0, 3, 0], chord: 1}]\n"),
        ":3:5: geometry.0.wing: expected a wing the builder accepts, got WingOptions: "
-       "sections[0].chord is 0, but a thin wing may come to a point only at a tip (the first or "
+       "sections[0].chord is 0, but a wing may come to a point only at a tip (the first or "
        "the last section; the last when mirror is set)"},
       {"TwoDimensionalAirfoilCannotBeFlat", Edit(kValid2D, "naca0012", "flat"),
-       ":4:12: geometry.airfoil: expected nacaXXXX (four digits) or {file: PATH} (a flat plate is "
-       "a thin 3-D wing), got 'flat'"},
+       ":4:12: geometry.airfoil: expected nacaXXXX (four digits), {file: PATH} or "
+       "{bevelled_plate: {thickness, bevel}} (a flat plate is a thin 3-D wing), got 'flat'"},
       {"NacaNeedsFourDigits", Edit(v, "naca0012", "naca00123"),
-       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits), {file: PATH} or flat "
-       "(thin wings), got 'naca00123'"},
+       ":4:16: geometry.0.wing.airfoil: expected nacaXXXX (four digits), {file: PATH}, "
+       "{bevelled_plate: {thickness, bevel}} or flat (thin wings), got 'naca00123'"},
       {"AirfoilFileMustExist", Edit(v, "naca0012", "{file: missing.dat}"),
        ":4:23: geometry.0.wing.airfoil.file: expected an existing Selig airfoil file, got "
        "'missing.dat' ({DIR}/missing.dat does not exist)"},
@@ -293,8 +288,8 @@ std::vector<Malformed> MalformedCases() {
       {"RotorNeedsABlade", Edit(kValidRotor, "blades: 2", "blades: 0"),
        ":4:15: geometry.0.rotor.blades: expected an integer >= 1, got 0"},
       {"FlatBladesNeedThinBlades", Edit(kValidRotor, "naca0012", "flat"),
-       ":7:16: geometry.0.rotor.airfoil: expected nacaXXXX (four digits) or {file: PATH} on a "
-       "thick blade (airfoil: flat needs thin: true), got 'flat'"},
+       ":7:16: geometry.0.rotor.airfoil: expected nacaXXXX (four digits), {file: PATH} or {bevelled_plate: "
+       "{thickness, bevel}} on a thick blade (airfoil: flat needs thin: true), got 'flat'"},
       {"RotorPitchStaysWithinAQuarterTurn",
        Edit(kValidRotor, "rpm: 600\n",
             "rpm: 600\n      collective_deg: 60\n      twist_deg: -60\n"),

@@ -273,3 +273,31 @@ TEST_F(SeligFile, ReportsAMissingFile) {
 
 }  // namespace
 }  // namespace upanel
+
+namespace upanel {
+namespace {
+
+// The bevelled plate: flat at +-t/2 between the bevels, sharp (z = 0) at both ends, exactly
+// symmetric, its mean line the chord.
+TEST(BevelledPlate, IsFlatBetweenItsBevelsAndSharpAtBothEdges) {
+  const Airfoil a = Airfoil::BevelledPlate(0.02, 0.1, 20, Spacing::kUniform);
+  ASSERT_EQ(a.points.size(), 41u);
+  EXPECT_EQ(a.points.front(), Vec2(1.0, 0.0));
+  EXPECT_EQ(a.points[20], Vec2(0.0, 0.0));
+  EXPECT_EQ(a.points.back(), Vec2(1.0, 0.0));
+  for (int i = 1; i < 20; ++i) {
+    const Vec2& up = a.points[20 - i];
+    const Vec2& low = a.points[20 + i];
+    EXPECT_EQ(up.x(), low.x());
+    EXPECT_EQ(up.y(), -low.y());
+    const double x = up.x();
+    const double expected = x < 0.1 ? 0.1 * x : x > 0.9 ? 0.1 * (1 - x) : 0.01;
+    EXPECT_NEAR(up.y(), expected, 1e-15) << "x " << x;
+  }
+  for (const Vec2& m : a.MeanLine(8, Spacing::kUniform)) EXPECT_EQ(m.y(), 0.0);
+  EXPECT_THROW(Airfoil::BevelledPlate(0.0, 0.1, 8), std::invalid_argument);
+  EXPECT_THROW(Airfoil::BevelledPlate(0.02, 0.6, 8), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace upanel

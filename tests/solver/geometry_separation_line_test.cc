@@ -42,18 +42,20 @@ TEST(SeparationLine, AThinDeltasLeadingEdgesAreTheBuildersLines) {
   EXPECT_EQ(right.name, "delta.sep0");
 }
 
-// A thick NACA 0012 wing: its whole leading edge, tip to tip through three points, is the line
-// the builder sheds with `leading_edge` (upper panels the upper surface's, lower the lower's).
-TEST(SeparationLine, AThickWingsLeadingEdgeIsTheBuildersLine) {
+// A thick NACA 0012 wing: each half of its leading edge, tip to the first node off the plane,
+// traced through three points, is the line the builder sheds with `leading_edge` (upper panels
+// the upper surface's, lower the lower's).
+TEST(SeparationLine, AThickWingsLeadingEdgesAreTheBuildersLines) {
   const Mesh built = LoadCase(kWing, {"geometry.0.wing.shedding=[trailing_edge, leading_edge]"}).mesh;
   const Mesh plain = LoadCase(kWing).mesh;
-  const SheddingLine* le = nullptr;
-  for (const SheddingLine& l : built.shedding_lines)
-    if (l.name == "wing.le") le = &l;
-  ASSERT_NE(le, nullptr);
-  const Vec3 first = built.nodes_body[le->nodes.front()], last = built.nodes_body[le->nodes.back()];
-  const SheddingLine traced = TraceSeparationLine(plain, 0, {first, 0.5 * (first + last), last}, "wing.sep0");
-  ExpectSameLine(traced, *le);
+  int found = 0;
+  for (const SheddingLine& le : built.shedding_lines) {
+    if (le.name != "wing.le_right" && le.name != "wing.le_left") continue;
+    ++found;
+    const Vec3 first = built.nodes_body[le.nodes.front()], last = built.nodes_body[le.nodes.back()];
+    ExpectSameLine(TraceSeparationLine(plain, 0, {first, 0.5 * (first + last), last}, "wing.sep0"), le);
+  }
+  EXPECT_EQ(found, 2);
 }
 
 std::string Refusal(const Mesh& mesh, const std::vector<Vec3>& points, int* point) {

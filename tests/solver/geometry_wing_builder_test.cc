@@ -475,8 +475,8 @@ TEST(WingOptions, InvalidOptionsNameTheField) {
   o.sections.pop_back();
   EXPECT_EQ(message(o), "sections: need at least 2, got 1");
   o = good;
-  o.sections[1].chord = 0.0;
-  EXPECT_EQ(message(o), "sections[1].chord must be positive and finite, got 0");
+  o.sections[1].chord = -0.5;
+  EXPECT_EQ(message(o), "sections[1].chord must be >= 0 and finite, got -0.5");
   o = good;
   o.sections[1].twist = 2.0;
   EXPECT_EQ(message(o), "sections[1].twist must be within (-pi/2, pi/2) rad, got 2");
@@ -523,15 +523,12 @@ TEST(WingPlanform, InvalidPlanformsNameTheField) {
   WingPlanform p = RectangularPlanform(6.0, 1.0);
   std::string error;
   ASSERT_TRUE(p.IsValid(&error)) << error;
-  p.taper_ratio = 0.0;
-  EXPECT_EQ(message(p),
-            "taper_ratio must be positive and finite (a pointed tip, taper_ratio 0, needs thin), "
-            "got 0");
+  p.taper_ratio = 0.0;  // a pointed tip, thick or thin
+  EXPECT_TRUE(p.IsValid(&error)) << error;
   p.thin = true;
   EXPECT_TRUE(p.IsValid(&error)) << error;
   p.taper_ratio = -0.1;
-  EXPECT_EQ(message(p),
-            "taper_ratio must be >= 0 and finite on a thin wing (0: a pointed tip), got -0.1");
+  EXPECT_EQ(message(p), "taper_ratio must be >= 0 and finite (0: a pointed tip), got -0.1");
   p = RectangularPlanform(-1.0, 1.0);
   EXPECT_EQ(message(p), "span must be positive and finite, got -1");
   p = RectangularPlanform(6.0, 1.0);
@@ -846,6 +843,38 @@ TEST(ThinWing, AFileSectionSitsOnTheMeanOfItsSurfaces) {
   EXPECT_NO_THROW(CheckMesh(m));
 }
 
+// A thick delta (a bevelled plate): each pointed tip is one node, its strip's panels triangles
+// with no cap, the surface closed; with leading-edge shedding, two lines as on the sheet, from
+// each tip to the first LE node off the plane, upper and lower LE panels on either side.
+TEST(ThickWing, APointedDeltaIsClosedWithoutCapsAndShedsTwoLeadingEdges) {
+  WingPlanform p = ThinDelta(1.0);
+  p.thin = false;
+  p.airfoil = Airfoil::BevelledPlate(0.02, 0.1, 6);
+  WingOptions o = p.ToWingOptions();
+  o.chordwise_intervals = 6;
+  o.spanwise_intervals = {4};
+  o.shed_leading_edge = true;
+  const Mesh m = WingBuilder(o).Build();
+  EXPECT_NO_THROW(CheckMesh(m));
+  // 8 strips of 12 panels, no caps; the 9 stations' rings of 12 less the two pointed tips.
+  EXPECT_EQ(m.PanelCount(), 8 * 12);
+  EXPECT_EQ(m.NodeCount(), 7 * 12 + 2);
+  int triangles = 0;
+  for (const auto& q : m.panels) triangles += q[2] == q[3];
+  EXPECT_EQ(triangles, 2 * 12);
+  ASSERT_EQ(m.shedding_lines.size(), 3u);
+  EXPECT_EQ(m.shedding_lines[1].name, "delta.le_right");
+  EXPECT_EQ(m.shedding_lines[2].name, "delta.le_left");
+  for (int l = 1; l <= 2; ++l) {
+    const SheddingLine& le = m.shedding_lines[l];
+    EXPECT_EQ(le.nodes.size(), 4u);  // tip to the first node off the plane: 3 edges
+    for (size_t k = 0; k < le.upper_panels.size(); ++k) {
+      EXPECT_GT(m.panels[le.upper_panels[k]][0], -1);
+      EXPECT_NE(le.lower_panels[k], -1);
+    }
+  }
+}
+
 TEST(ThinWing, OptionsRejectChordZeroAwayFromATipAndThickFlatSections) {
   auto message = [](const WingOptions& o) {
     std::string e;
@@ -858,14 +887,14 @@ TEST(ThinWing, OptionsRejectChordZeroAwayFromATipAndThickFlatSections) {
   // A zero-chord root of a mirrored wing would join the halves at one node.
   std::swap(o.sections[0].chord, o.sections[1].chord);
   EXPECT_EQ(message(o),
-            "sections[0].chord is 0, but a thin wing may come to a point only at a tip (the "
-            "first or the last section; the last when mirror is set)");
+            "sections[0].chord is 0, but a wing may come to a point only at a tip (the first or "
+            "the last section; the last when mirror is set)");
   o = ThinDelta(1.0).ToWingOptions();
   o.sections.push_back(o.sections[1]);
   o.sections[2].leading_edge_body.y() = 1.0;
   EXPECT_EQ(message(o),
-            "sections[1].chord is 0, but a thin wing may come to a point only at a tip (the "
-            "first or the last section; the last when mirror is set)");
+            "sections[1].chord is 0, but a wing may come to a point only at a tip (the first or "
+            "the last section; the last when mirror is set)");
   o = ThinDelta(1.0).ToWingOptions();
   o.mirror = false;
   o.sections[0].chord = 0.0;
@@ -873,12 +902,12 @@ TEST(ThinWing, OptionsRejectChordZeroAwayFromATipAndThickFlatSections) {
                         "them has no area");
   o = ThinDelta(1.0).ToWingOptions();
   o.sections[1].chord = -1.0;
-  EXPECT_EQ(message(o), "sections[1].chord must be >= 0 and finite on a thin wing, got -1");
-  // A thick wing keeps refusing a chord of 0, and a zero-thickness section.
+  EXPECT_EQ(message(o), "sections[1].chord must be >= 0 and finite, got -1");
+  // A thick wing may come to a point at a tip too, but keeps refusing a zero-thickness section.
   o = ThinDelta(1.0).ToWingOptions();
   o.thin = false;
   o.sections[0].airfoil = o.sections[1].airfoil = Airfoil::Naca4("0012", 20);
-  EXPECT_EQ(message(o), "sections[1].chord must be positive and finite, got 0");
+  EXPECT_TRUE(o.IsValid(&error)) << error;
   o = ThinDelta(1.0).ToWingOptions();
   o.thin = false;
   o.sections[1].chord = 0.5;

@@ -308,6 +308,56 @@ TEST(DeltaWing, SeparationLinesAlongTheLeadingEdgesGiveTheSameRun) {
   EXPECT_EQ(b.mesh().shedding_lines[1].name, "delta.sep0");
 }
 
+const std::string kPlate = std::string(UPANEL_TEST_DATA_DIR) + "/cases/delta_ar1_bevelled_plate.yaml";
+
+// The delta as a closed, 2 %-thick bevelled plate in attached flow: on the sheet's potential line
+// (Kp 1.34) and the sheet's own CL. Measured at 5 deg: 0.1161, the sheet 0.1175 (-1.3 %), Kp
+// sin a cos^2 a 0.1159.
+TEST(DeltaWing, BevelledPlateInAttachedFlowIsTheSheet) {
+  const std::vector<std::string> attached = {"motion.alpha_deg=5", "geometry.0.wing.shedding=[trailing_edge]"};
+  const Case plate = LoadCase(kPlate, attached);
+  const Case sheet = LoadCase(kCase, attached);
+  double cl[2];
+  for (int k = 0; k < 2; ++k) {
+    const Case& c = k == 0 ? plate : sheet;
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    const SimulationSummary s = sim.Run();
+    ASSERT_EQ(s.termination, Termination::kCompleted) << s.message;
+    cl[k] = s.last.total.CL;
+  }
+  const double a = 5 * kDeg, potential = 1.34 * std::sin(a) * std::cos(a) * std::cos(a);
+  std::printf("AR 1 delta at 5 deg, attached: bevelled plate CL %.4f, sheet %.4f (%+.1f %%), Kp line "
+              "%.4f (%+.1f %%)\n",
+              cl[0], cl[1], 100 * (cl[0] / cl[1] - 1), potential, 100 * (cl[0] / potential - 1));
+  EXPECT_NEAR(cl[0], cl[1], 0.03 * cl[1]);
+  EXPECT_NEAR(cl[0], potential, 0.05 * potential);
+}
+
+// The bevelled plate with its leading-edge sheets at 20 deg: the run goes to its end and no wake
+// node off the edges is ever inside the closed surface (Simulation::InsideBody, every step).
+// Its lift is not the sheet's, and nothing here asserts it: CL 1.015 after 3 root chords, 1.018
+// after 6, against 0.731 on the sheet and 0.705 measured (0.896 before the newest row's far end
+// was pushed out of the plate, 0.803 then on 10 uniform chordwise panels, 1.11 and 0.88 on 5 and
+// 20): the closed plate's leading-edge sheet is not right yet (the README says more).
+TEST(DeltaWing, BevelledPlateLeadingEdgeSheetsStayOutsideTheBody) {
+  const Case c = LoadCase(kPlate, {"simulation.steps=60"});
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  for (int i = 0; i < 60; ++i) {
+    const StepResult r = sim.Step();
+    ASSERT_TRUE(r.ok) << r.message;
+    // Every node off the shedding edges (node row 0 is the edge itself, on the surface).
+    std::vector<Vec3> nodes;
+    for (const WakeSheet& sheet : sim.wake().sheets())
+      for (size_t row = 1; row < sheet.node_rows.size(); ++row)
+        nodes.insert(nodes.end(), sheet.node_rows[row].begin(), sheet.node_rows[row].end());
+    const std::vector<bool> inside = sim.InsideBody(nodes);
+    EXPECT_EQ(std::count(inside.begin(), inside.end(), true), 0) << "step " << r.step;
+    EXPECT_LT(std::abs(r.total.Cl), 1e-12) << "step " << r.step;
+  }
+  std::printf("AR 1 bevelled-plate delta at 20 deg, LE sheets: CL %.4f after 3 root chords\n",
+              sim.Snapshot().coefficients.CL);
+}
+
 // The suction peak of the upper-surface Cp on the y > 0 side of a spanwise cut: the vertex of
 // the parabola through the lowest point and its two neighbours (the three end points when the
 // lowest is an end point), when it is a minimum within their span; else the lowest point
