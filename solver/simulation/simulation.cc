@@ -9,6 +9,7 @@
 #include "solver/kernels/panel_kernels.h"
 #include "solver/loads/unsteady_bernoulli.h"
 #include "solver/wake/surface_proximity.h"
+#include "solver/simulation/cyclic_symmetry.h"
 #include "solver/simulation/mirror_symmetry.h"
 
 namespace upanel {
@@ -133,6 +134,9 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   FindRotatingGroups();
   if (!moving_frames_ && options_.wake.rollup && MirrorSymmetry::MotionIsSymmetric(motion_.options()))
     symmetry_ = MirrorSymmetry::Find(mesh_);
+  if (moving_frames_ && options_.wake.rollup && rotating_.size() == 1 &&
+      CyclicSymmetry::MotionIsAxial(motion_.options(), frames_[rotating_[0].frame].axis_body))
+    cyclic_ = CyclicSymmetry::Find(mesh_);
   PlaceBody(motion_.At(0.0));
   for (int l = 0; l < static_cast<int>(mesh_.shedding_lines.size()); ++l) wake_.Start(l, EdgeNodes(l));
   // Over the first step the flow has no perturbation yet (mu = 0 at rest), so the starting nodes
@@ -652,7 +656,7 @@ StepResult Simulation::Step() {
       separates_) {
     std::vector<Vec3> shed = wake_.Nodes();
     KeepOffSheets(shed, r.time, &shed, 1);
-    if (symmetry_) Symmetrize(state_, &shed);
+    if (symmetry_ || cyclic_) Symmetrize(state_, &shed);
     wake_.SetNodes(shed);
   }
 
@@ -679,8 +683,10 @@ StepResult Simulation::Step() {
   r.linear_residual = system_.last_relative_residual();
   {
     if (symmetry_) symmetry_->ApplyToPanels(&mu);
+    if (cyclic_) cyclic_->ApplyToPanels(&mu);
     std::vector<std::vector<double>> shed = KuttaDoublets(mu);
     if (symmetry_) symmetry_->ApplyToEdges(&shed);
+    if (cyclic_) cyclic_->ApplyToEdges(&shed);
     for (int l = 0; l < static_cast<int>(shed.size()); ++l) {
       for (double w : shed[l]) r.max_bound_circulation = std::max(r.max_bound_circulation, std::abs(w));
       wake_.SetNewestStrengths(l, shed[l]);
@@ -806,7 +812,7 @@ StepResult Simulation::Step() {
     if (!neumann_.empty()) KeepOffSheets(wake_.Nodes(), r.time + dt, &nodes);
   }
   // Mirrored in the body axes where the next step finds the body.
-  if (symmetry_) Symmetrize(motion_.At(r.time + dt), &nodes);
+  if (symmetry_ || cyclic_) Symmetrize(motion_.At(r.time + dt), &nodes);
   wake_.SetNodes(nodes);
   wake_.Age(dt);
   wake_.Truncate(MaxRowsPerLine());
@@ -882,8 +888,10 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
 void Simulation::Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const {
   // No roll or yaw: the body's plane y = 0 stays one plane, and its mirror images stay mirror
   // images in the inertial frame.
+  // A rotor on a still body: the hub axis stays one axis in the body frame.
   for (Vec3& x : *nodes) x = body.body_to_inertial.transpose() * (x - body.origin_inertial);
-  symmetry_->Apply(wake_, nodes);
+  if (symmetry_) symmetry_->Apply(wake_, nodes);
+  if (cyclic_) cyclic_->Apply(wake_, nodes);
   for (Vec3& x : *nodes) x = body.ToInertial(x);
 }
 

@@ -30,7 +30,8 @@
 //      of thick bodies and off thin sheets (SurfaceProximity; a leading-edge sheet's a standoff
 //      off the wing, its newest row's far end from step 2 on too); truncation.
 // A mirrored body in symmetric motion (MirrorSymmetry) has its doublets, shed doublets and wake
-// nodes made exactly symmetric after each solve and convection.
+// nodes made exactly symmetric after each solve and convection; so has a rotor of identical,
+// equally spaced blades alone on a still body, cyclically (CyclicSymmetry).
 // Components with their own motion (Component::frame, a rotor's hub rotation on the body's G1/G2)
 // are placed, driven and loaded in their own frames: onset velocity, sources, tangency, dmu/dt at
 // the panel fixed in its frame, and surface velocities are per frame; forces and moments are
@@ -69,6 +70,7 @@
 #include "solver/simulation/snapshot.h"
 #include "solver/wake/vortex_cylinder.h"
 #include "solver/wake/wake.h"
+#include "solver/simulation/cyclic_symmetry.h"
 #include "solver/simulation/mirror_symmetry.h"
 
 namespace upanel {
@@ -343,7 +345,8 @@ class Simulation {
   void KeepOffSheets(const std::vector<Vec3>& before, double t_next, std::vector<Vec3>* after,
                      int last_row = std::numeric_limits<int>::max()) const;
   // The wake nodes (Wake::Nodes order, inertial) made mirror-symmetric about the plane y = 0 of
-  // the body placed at `body` (symmetry_, which must be set).
+  // the body placed at `body` (symmetry_), or cyclic about the rotor's hub axis (cyclic_); one
+  // of the two must be set.
   void Symmetrize(const MotionState& body, std::vector<Vec3>* nodes) const;
 
   Mesh mesh_;
@@ -375,6 +378,8 @@ class Simulation {
   std::vector<double> far_wake_gamma_;  // per rotating group, as the body sees it (state)
   // A symmetric body in symmetric motion (MirrorSymmetry): its wake is kept mirror-symmetric.
   std::optional<MirrorSymmetry> symmetry_;
+  // A rotor alone on a still body (CyclicSymmetry): its blades' solutions and wakes kept cyclic.
+  std::optional<CyclicSymmetry> cyclic_;
   bool separates_ = false;  // some shedding line is a separation line (SheddingLine::separation)
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 

@@ -113,11 +113,18 @@ TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
   so.influence.method = InfluenceOptions::Method::kTree;
   Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
   std::vector<double> ct;
+  double asymmetry = 0.0;  // the blades' thrusts, |T1 - T2| / |T1|, worst step
   for (int i = 0; i < so.steps; ++i) {
     const StepResult r = sim.Step();
     ASSERT_TRUE(r.ok) << r.message;
     ct.push_back(0.5 * r.total.force_body.z());
+    const double t1 = r.components[0].force_body.z(), t2 = r.components[1].force_body.z();
+    asymmetry = std::max(asymmetry, std::abs(t1 - t2) / std::abs(t1));
   }
+  // Without CyclicSymmetry they came to differ by 13 % (the tree's sums are not symmetric, and the
+  // rolled-up wake amplifies any difference).
+  std::printf("blade thrusts differ by %.2e at worst (tree sums)\n", asymmetry);
+  EXPECT_LT(asymmetry, 1e-8);
   auto revolution_mean = [&](int from_end) {
     double sum = 0.0;
     for (int k = 0; k < 36; ++k) sum += ct[ct.size() - 1 - k - 36 * from_end];
