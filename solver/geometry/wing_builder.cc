@@ -196,6 +196,24 @@ Strip StripBetween(const Station& a, const Station& b) {
   return strip;
 }
 
+// Each station's nodes appended to the mesh: its first node's index, and whether it is pointed. A
+// station of zero chord (a pointed tip) is a single node, its LE (Place puts every point of a
+// zero chord there, bit for bit), so its strip's panels are triangles.
+void AddStationNodes(const std::vector<Station>& stations, Mesh* mesh, std::vector<int>* first_node,
+                     std::vector<bool>* pointed) {
+  first_node->clear();
+  pointed->clear();
+  for (const Station& st : stations) {
+    first_node->push_back(mesh->NodeCount());
+    pointed->push_back(st.chord == 0.0);
+    if (pointed->back()) {
+      mesh->nodes_body.push_back(st.leading_edge);
+    } else {
+      mesh->nodes_body.insert(mesh->nodes_body.end(), st.nodes.begin(), st.nodes.end());
+    }
+  }
+}
+
 // The closed wing: a ring of 2n contour points per station, surface panels and tip caps.
 Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
   const int n = o.chordwise_intervals;
@@ -205,20 +223,10 @@ Mesh ClosedMesh(const WingOptions& o, const std::vector<Station>& stations) {
 
   Mesh mesh;
   mesh.nodes_body.reserve(static_cast<size_t>(n_stations) * ring);
-  // A station of zero chord (a pointed tip, a delta's) is one node: its strip's panels are
-  // triangles, and it has no tip cap.
-  std::vector<int> first_node(n_stations);
-  std::vector<bool> pointed(n_stations);
-  for (int k = 0; k < n_stations; ++k) {
-    const Station& st = stations[k];
-    first_node[k] = mesh.NodeCount();
-    pointed[k] = st.chord == 0.0;
-    if (pointed[k]) {
-      mesh.nodes_body.push_back(st.leading_edge);
-    } else {
-      mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
-    }
-  }
+  // A pointed tip (a delta's) has no tip cap.
+  std::vector<int> first_node;
+  std::vector<bool> pointed;
+  AddStationNodes(stations, &mesh, &first_node, &pointed);
   auto id = [&](int k, int i) { return first_node[k] + (pointed[k] ? 0 : i % ring); };
 
   Component comp;
@@ -306,19 +314,9 @@ Mesh SheetMesh(const WingOptions& o, const std::vector<Station>& stations) {
   const int n_strips = n_stations - 1;
 
   Mesh mesh;
-  std::vector<int> first_node(n_stations);
-  std::vector<bool> pointed(n_stations);
-  for (int k = 0; k < n_stations; ++k) {
-    const Station& st = stations[k];
-    first_node[k] = mesh.NodeCount();
-    // Place puts every point of a zero chord on its LE, bit for bit.
-    pointed[k] = st.chord == 0.0;
-    if (pointed[k]) {
-      mesh.nodes_body.push_back(st.leading_edge);
-    } else {
-      mesh.nodes_body.insert(mesh.nodes_body.end(), st.nodes.begin(), st.nodes.end());
-    }
-  }
+  std::vector<int> first_node;
+  std::vector<bool> pointed;
+  AddStationNodes(stations, &mesh, &first_node, &pointed);
   auto id = [&](int k, int i) { return first_node[k] + (pointed[k] ? 0 : i); };
 
   Component comp;
