@@ -11,14 +11,16 @@
 // side, solve, loads, rollup) at growing wake sizes; then, at each panel count, the time of one
 // Woodbury-updated solve against a fresh LU factorisation of the Kutta-coupled matrix, as a ratio
 // measured in the same run. Last (or alone, with --wake), the wake-velocity sum of rollup (every
-// wake node, every wake segment) at 1e3, 4e3, 1.6e4 and 6.4e4 wake panels of a rolled-up sheet,
-// DirectEvaluator against TreeEvaluator at its default opening angle, with the tree's error.
+// wake node, every wake segment) on rolled-up sheets, DirectEvaluator against TreeEvaluator at
+// its default opening angle, with the tree's error: refined (1e3 to 6.4e4 panels, denser as it
+// grows) and grown as a run's wake grows (100 edges, 10 to 1280 rows: 1e3 to 1.28e5 panels).
 // Before it (or alone, with --kernel), the direct kernel's segment-point evaluations per second,
 // scalar and SIMD, on one and two threads.
 // With --case, a case file (tools/bench/vortexje_reference.yaml is issue 8's reference case) run
 // through Simulation with the direct and the tree wake in turn (or one of them): wall time, the
 // phases of StepResult::timings summed over the run, and the final CL, with the ratios; with
-// --repeat N the fastest of N runs of each.
+// --repeat N the fastest of N runs of each; then each phase's per-step time at each doubling of
+// the wake.
 // Speeds are ratios; absolute seconds depend on the machine.
 #include <algorithm>
 #include <chrono>
@@ -83,12 +85,11 @@ void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<Vorte
     }
 }
 
-void WakeVelocityBench() {
-  std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
-              InfluenceOptions().tree_theta);
-  // Above 1.6e4 panels the direct sum is timed on every k-th node and scaled by k (its cost is
-  // the same for every node); the error is taken on those nodes. slope: d log(tree_s) /
-  // d log(wake_panels) from the size before.
+// The wake-velocity sum of rollup through the direct and the tree evaluator on rolled-up sheets of
+// `sizes` (rows x spans). Above 1.6e4 panels the direct sum is timed on every k-th node and
+// scaled by k (its cost is the same for every node); the error is taken on those nodes. slope:
+// d log(tree_s) / d log(wake_panels) from the size before.
+void WakeVelocitySeries(const std::vector<std::pair<int, int>>& sizes) {
   std::printf("%12s %10s %10s %12s %12s %10s %12s %8s\n", "wake_panels", "segments", "targets",
               "direct_s", "tree_s", "speedup", "max_rel_err", "slope");
   InfluenceOptions tree_options;
@@ -96,14 +97,14 @@ void WakeVelocityBench() {
   const auto direct = InfluenceEvaluator::Create({});
   const auto tree = InfluenceEvaluator::Create(tree_options);
   double previous_s = 0.0, previous_n = 0.0;
-  for (int spans : {20, 40, 80, 160}) {
-    const int rows = 50 * spans / 20;  // 1e3, 4e3, 1.6e4, 6.4e4 panels
+  for (const auto& [rows, spans] : sizes) {
     std::vector<Vec3> nodes;
     std::vector<VortexSegment> segments;
     RolledWake(rows, spans, &nodes, &segments);
     VelocitySources sources;
     sources.vortices = {segments, 0.005};
-    const size_t every = spans > 80 ? 16 : 1;
+    const double n = static_cast<double>(rows) * spans;
+    const size_t every = std::max<size_t>(1, static_cast<size_t>(n / 16000.0));
     std::vector<Vec3> sample;
     for (size_t i = 0; i < nodes.size(); i += every) sample.push_back(nodes[i]);
     double t0 = Now();
@@ -117,13 +118,25 @@ void WakeVelocityBench() {
       err = std::max(err, (vt[i * every] - vd[i]).norm());
       scale = std::max(scale, vd[i].norm());
     }
-    const double n = static_cast<double>(rows) * spans;
     const double slope = previous_n > 0.0 ? std::log(tree_s / previous_s) / std::log(n / previous_n) : 0.0;
     std::printf("%12d %10zu %10zu %12.4f %12.4f %10.1f %12.1e %8.2f\n", rows * spans, segments.size(),
                 nodes.size(), direct_s, tree_s, direct_s / tree_s, err / scale, slope);
     previous_s = tree_s;
     previous_n = n;
   }
+}
+
+void WakeVelocityBench() {
+  std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
+              InfluenceOptions().tree_theta);
+  // Refined: spans and rows double together, so the sheet grows denser as it grows longer.
+  std::printf("# a sheet refined in span and grown in length (1e3 to 6.4e4 panels)\n");
+  WakeVelocitySeries({{50, 20}, {100, 40}, {200, 80}, {400, 160}});
+  // Grown: a run's wake, 100 edges wide, one row a step, from 10 to 1280 rows.
+  std::printf("# a sheet of 100 edges grown in length, as a run's wake (1e3 to 1.28e5 panels)\n");
+  std::vector<std::pair<int, int>> grown;
+  for (int rows = 10; rows <= 1280; rows *= 2) grown.push_back({rows, 100});
+  WakeVelocitySeries(grown);
 }
 
 // Segment-point evaluations per second of the direct velocity sum: the scalar kernel
@@ -182,6 +195,7 @@ struct CaseRun {
   int wake_panels = 0;
   std::vector<double> cl_history;
   std::vector<double> step_wall;  // each step's wall time [s]
+  std::vector<StepTimings> step_phases;  // each step's phases [s]
   std::vector<int> step_wake;     // wake panels after each step
 };
 
@@ -197,6 +211,7 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
     const StepResult r = sim.Step();
     run.step_wall.push_back(Now() - step_start);
     run.step_wake.push_back(r.wake_panels);
+    run.step_phases.push_back(r.timings);
     if (!r.ok) {
       run.message = r.message;
       return run;
@@ -217,24 +232,40 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
 
 // Per-step wall time against wake size: at each doubling of the wake from 1e3 panels, the median
 // over the ten steps ending there (one slow step on a shared machine moves a mean, not a median),
-// and the log-log slope from the size before.
+// the log-log slope from the size before, and the median of each phase over the same steps
+// (other: the rest of the step, the wake's bookkeeping and the motion), to show which phase
+// grows with the wake.
 void PrintStepProfile(const std::string& name, const CaseRun& r) {
   std::printf("\n# %s: per-step wall time against wake size (median of 10 steps)\n", name.c_str());
-  std::printf("%8s %12s %12s %8s\n", "step", "wake_panels", "step_s", "slope");
+  std::printf("%8s %12s %12s %8s %10s %10s %10s %10s %10s\n", "step", "wake_panels", "step_s",
+              "slope", "rhs_s", "solve_s", "loads_s", "rollup_s", "other_s");
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
   double previous_s = 0.0, previous_n = 0.0;
   size_t i = 0;
   for (double size = 1000.0;; size *= 2.0) {
     while (i < r.step_wake.size() && r.step_wake[i] < size) ++i;
     if (i >= r.step_wake.size()) break;
     if (i < 10) continue;  // not ten steps to take the median of yet
-    std::vector<double> last(r.step_wall.begin() + static_cast<std::ptrdiff_t>(i) - 9,
-                             r.step_wall.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-    std::nth_element(last.begin(), last.begin() + 5, last.end());
-    const double step_s = last[5];
+    std::vector<double> wall, rhs, solve, loads, rollup, other;
+    for (size_t j = i - 9; j <= i; ++j) {
+      const StepTimings& p = r.step_phases[j];
+      wall.push_back(r.step_wall[j]);
+      rhs.push_back(p.rhs);
+      solve.push_back(p.solve);
+      loads.push_back(p.loads);
+      rollup.push_back(p.rollup);
+      other.push_back(r.step_wall[j] - p.rhs - p.solve - p.loads - p.rollup);
+    }
+    const double step_s = median(wall);
     const double n = r.step_wake[i];
     const double slope =
         previous_n > 0.0 ? std::log(step_s / previous_s) / std::log(n / previous_n) : 0.0;
-    std::printf("%8zu %12d %12.4f %8.2f\n", i + 1, r.step_wake[i], step_s, slope);
+    std::printf("%8zu %12d %12.4f %8.2f %10.4f %10.4f %10.4f %10.4f %10.4f\n", i + 1,
+                r.step_wake[i], step_s, slope, median(rhs), median(solve), median(loads),
+                median(rollup), median(other));
     previous_s = step_s;
     previous_n = n;
   }
