@@ -86,8 +86,8 @@ void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<Vorte
 }
 
 // The wake-velocity sum of rollup through the direct and the tree evaluator on rolled-up sheets of
-// `sizes` (rows x spans). Above 1.6e4 panels the direct sum is timed on every k-th node and
-// scaled by k (its cost is the same for every node); the error is taken on those nodes. slope:
+// `sizes` (rows x spans). Above 1.6e4 panels the direct sum is timed on every k-th node (k the
+// panels over 1.6e4, so that it sums about 1.6e4 targets) and scaled by k (its cost is the same for every node); the error is taken on those nodes. slope:
 // d log(tree_s) / d log(wake_panels) from the size before.
 void WakeVelocitySeries(const std::vector<std::pair<int, int>>& sizes) {
   std::printf("%12s %10s %10s %12s %12s %10s %12s %8s\n", "wake_panels", "segments", "targets",
@@ -190,13 +190,23 @@ struct CaseRun {
   std::string message;
   double wall = 0.0;
   double cpu = 0.0;    // the process's CPU time, all threads: steadier than wall on a busy machine
-  StepTimings phases;  // summed over the steps
   double cl = 0.0;
   int wake_panels = 0;
   std::vector<double> cl_history;
   std::vector<double> step_wall;  // each step's wall time [s]
   std::vector<StepTimings> step_phases;  // each step's phases [s]
   std::vector<int> step_wake;     // wake panels after each step
+
+  StepTimings Phases() const {  // summed over the steps
+    StepTimings sum;
+    for (const StepTimings& p : step_phases) {
+      sum.rhs += p.rhs;
+      sum.solve += p.solve;
+      sum.loads += p.loads;
+      sum.rollup += p.rollup;
+    }
+    return sum;
+  }
 };
 
 CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
@@ -216,10 +226,6 @@ CaseRun RunCaseWith(const Case& c, InfluenceOptions::Method method) {
       run.message = r.message;
       return run;
     }
-    run.phases.rhs += r.timings.rhs;
-    run.phases.solve += r.timings.solve;
-    run.phases.loads += r.timings.loads;
-    run.phases.rollup += r.timings.rollup;
     run.cl = r.total.CL;
     run.wake_panels = r.wake_panels;
     run.cl_history.push_back(r.total.CL);
@@ -309,20 +315,21 @@ int CaseBench(const std::string& path, int steps, const std::string& solver,
   for (size_t m = 0; m < methods.size(); ++m) {
     const CaseRun& r = runs[m];
     const std::string& name = methods[m].first;
+    const StepTimings p = r.Phases();
     std::printf("%8s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %12d %12.6f\n", name.c_str(), r.wall,
-                r.cpu, r.phases.rhs, r.phases.solve, r.phases.loads, r.phases.rollup, r.wake_panels,
-                r.cl);
+                r.cpu, p.rhs, p.solve, p.loads, p.rollup, r.wake_panels, r.cl);
   }
   if (runs.size() == 2) {
     const CaseRun &d = runs[0], &t = runs[1];
+    const StepTimings dp = d.Phases(), tp = t.Phases();
     double dcl = 0.0;
     for (size_t i = 0; i < d.cl_history.size(); ++i)
       dcl = std::max(dcl, std::abs(t.cl_history[i] - d.cl_history[i]));
     auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
     std::printf("%8s %10.1f %10.1f %10.1f %10.1f %10.1f %10.1f %12s %12.1e\n", "ratio",
-                ratio(d.wall, t.wall), ratio(d.cpu, t.cpu), ratio(d.phases.rhs, t.phases.rhs),
-                ratio(d.phases.solve, t.phases.solve), ratio(d.phases.loads, t.phases.loads),
-                ratio(d.phases.rollup, t.phases.rollup), "max|dCL|", dcl);
+                ratio(d.wall, t.wall), ratio(d.cpu, t.cpu), ratio(dp.rhs, tp.rhs),
+                ratio(dp.solve, tp.solve), ratio(dp.loads, tp.loads), ratio(dp.rollup, tp.rollup),
+                "max|dCL|", dcl);
   }
   for (size_t m = 0; m < methods.size(); ++m) PrintStepProfile(methods[m].first, runs[m]);
 
