@@ -121,6 +121,44 @@ Airfoil Airfoil::BevelledPlate(double thickness, double bevel, int points_per_si
   return a;
 }
 
+namespace {
+
+double Orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+// Whether segments pq and rs cross at an interior point of both, or lie on one line and share a
+// stretch of positive length. Touching at a single point is not counted: a closed trailing edge's
+// first and last segments share their end (a pinch elsewhere is rare and harmless enough).
+bool SegmentsMeet(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s) {
+  const double o1 = Orientation(p, q, r), o2 = Orientation(p, q, s);
+  const double o3 = Orientation(r, s, p), o4 = Orientation(r, s, q);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
+    return true;
+  }
+  if (o1 != 0.0 || o2 != 0.0) return false;
+  // Collinear: overlap of the two parameter ranges along pq.
+  const Vec2 d = q - p;
+  const double length2 = d.squaredNorm();
+  if (!(length2 > 0.0)) return false;
+  const double t0 = (r - p).dot(d) / length2, t1 = (s - p).dot(d) / length2;
+  const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(1.0, std::max(t0, t1));
+  return hi - lo > 1e-12;
+}
+
+}  // namespace
+
+std::pair<int, int> FirstSelfIntersection(const std::vector<Vec2>& points) {
+  const int segments = static_cast<int>(points.size()) - 1;
+  for (int j = 0; j < segments; ++j) {
+    for (int k = j + 2; k < segments; ++k) {
+      if (SegmentsMeet(points[j], points[j + 1], points[k], points[k + 1])) return {j, k};
+    }
+  }
+  return {-1, -1};
+}
+
 Airfoil Airfoil::FromSeligFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open airfoil file");
@@ -131,6 +169,7 @@ Airfoil Airfoil::FromSelig(std::istream& in, const std::string& path) {
   Airfoil a;
   std::string line;
   int line_no = 0;
+  std::vector<int> lines;  // each point's line in the file
   while (std::getline(in, line)) {
     ++line_no;
     const auto first = line.find_first_not_of(" \t\r");
@@ -152,6 +191,7 @@ Airfoil Airfoil::FromSelig(std::istream& in, const std::string& path) {
                                ": expected two numbers 'x z', got extra text '" + rest + "'");
     }
     a.points.emplace_back(x, z);
+    lines.push_back(line_no);
   }
   if (a.points.size() < 5) {
     throw std::runtime_error(path + ": expected at least 5 coordinate lines in Selig format, got " +
@@ -165,6 +205,18 @@ Airfoil Airfoil::FromSelig(std::istream& in, const std::string& path) {
     throw std::runtime_error(path +
                              ": the first half of the points lies below the second half; Selig "
                              "order is upper TE -> LE -> lower TE");
+  }
+  // A contour that crosses or runs back over itself (a surface given twice, a zero-thickness tail
+  // of coincident upper and lower points) passes the checks above and gives nonsense loads.
+  const auto [first, second] = FirstSelfIntersection(a.points);
+  if (first >= 0) {
+    throw std::runtime_error(
+        path + ":" + std::to_string(lines[second]) + ": the contour crosses or runs over itself: "
+        "the segment from line " + std::to_string(lines[first]) + " to line " +
+        std::to_string(lines[first + 1]) + " meets the one from line " +
+        std::to_string(lines[second]) + " to line " + std::to_string(lines[second + 1]) +
+        "; expected each surface once (upper TE -> LE -> lower TE) with some thickness between "
+        "them (a thin wing takes the mean line of a thick section, or airfoil: flat)");
   }
   return a;
 }

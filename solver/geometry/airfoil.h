@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solver/geometry/vec.h"
@@ -70,5 +71,12 @@ class Airfoil {
 
 // Parameter values in [0, 1] for `intervals` intervals, uniform or cosine-clustered at both ends.
 std::vector<double> SpacingParameters(int intervals, Spacing spacing);
+
+// The first pair of non-adjacent segments of the polyline through `points` (segment j joins
+// points j and j + 1) that cross or overlap along a stretch, as (j, k) with j < k; (-1, -1) for a
+// simple polyline. Segments that only touch at a point do not count (a closed trailing edge's
+// first and last segments share their end).
+// FromSelig refuses a contour that has one.
+std::pair<int, int> FirstSelfIntersection(const std::vector<Vec2>& points);
 
 }  // namespace upanel

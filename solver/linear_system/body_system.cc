@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,14 @@ BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor,
       Entry(panels, neumann_points, conditions_[i], far_factor, i, j, &doublet_(i, j), &source_(i, j));
   }
   lu_.compute(doublet_);
+  condition_estimate_ = ConditionEstimate(lu_);
+}
+
+double ConditionEstimate(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+  if (lu.rows() == 0) return 1.0;
+  const double rcond = lu.rcond();
+  // A NaN (a zero pivot's inf/inf) counts as singular as much as a zero does.
+  return rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
 }
 
 void BodySystem::Entry(const std::vector<Panel>& panels, const std::vector<Vec3>& neumann_points,
@@ -96,6 +105,8 @@ BodySystem::BodySystem(const std::vector<Panel>& panels, double far_factor,
       }
     }
   }
+  for (const BodySystem& sub : group_systems_)
+    condition_estimate_ = std::max(condition_estimate_, sub.condition_estimate_);
   Place(panels, neumann_points);
 }
 

@@ -33,6 +33,20 @@
 
 namespace upanel {
 
+// The largest condition estimate of the body matrix a run accepts (Simulation refuses more, as
+// Simulation2D does for its airfoil). The doublets of a solve carry a relative error up to about
+// the condition number times the unit round-off (1.1e-16): 1e12 leaves four digits, what the loads
+// need, and no sound mesh comes near it: measured in session 13, the gallery's cases at full
+// resolution reach 374 (the aircraft; thin delta sheets 217), every 3-D system the test suite
+// builds at most 1.2e4, its 2-D airfoils (Kutta-augmented, 400 panels) 1.9e5. Coincident panels
+// (a body given twice, a face duplicated) make D singular: estimates of 1e17 and beyond.
+inline constexpr double kMaxConditionEstimate = 1e12;
+
+// The L1 condition number of a factored matrix, estimated from its LU factors (Eigen's rcond,
+// Hager-Higham: a few O(N^2) solves, no inverse): 1 / rcond, infinite when the factors are
+// singular (rcond zero or not a number).
+double ConditionEstimate(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu);
+
 struct KuttaPair {
   int upper = 0, lower = 0;  // lower -1: a sheet edge, whose newest wake doublet is mu[upper]
   // The edge's Kutta doublet: mu[upper] - mu[lower], or mu[upper] on a sheet edge.
@@ -84,6 +98,10 @@ class BodySystem {
   int size() const { return static_cast<int>(doublet_.rows()); }
   // Residual |(D + U T) mu - b| / |b| of the last Solve.
   double last_relative_residual() const { return last_residual_; }
+  // The estimated L1 condition number of the factored D, 1 / rcond (ConditionEstimate); for a
+  // grouped system the worst group's (each group's block is what is factored). Infinite for a
+  // singular D.
+  double condition_estimate() const { return condition_estimate_; }
 
  private:
   // One row's influence coefficients (doublet, source) of panel j at row i's collocation point.
@@ -96,6 +114,7 @@ class BodySystem {
   Eigen::MatrixXd doublet_, source_;
   std::vector<BoundaryCondition> conditions_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  double condition_estimate_ = 1.0;
   mutable double last_residual_ = 0.0;
   mutable int last_iterations_ = 0;
   // Grouped systems: each group's panel indices, its own system and where each panel sits in it.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -121,6 +122,9 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     }
   }
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
+  // On the whole system at t = 0 (a grouped one below factors only the groups' own blocks, and
+  // two coincident groups are each sound alone).
+  CheckConditioning();
   AssignFrames();
   if (relative_motion_) {
     // Each frame's panels a rigid group: its block built and factored once in its own frame.
@@ -155,6 +159,86 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options,
                        const SimulationState& state)
     : Simulation(std::move(mesh), std::move(motion), std::move(options)) {
   Restore(state);
+}
+
+namespace {
+
+// A condition estimate in a message: beyond 1e16 (1 / unit round-off) the matrix is singular and
+// the estimate's digits are round-off, so they are not shown.
+std::string Sci(double x) {
+  if (x > 1e16) return "above 1e+16 (singular)";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+// The condition estimate of D restricted to the panels of `components` (rows and columns).
+double BlockCondition(const Eigen::MatrixXd& d, const Mesh& mesh, const std::vector<int>& components) {
+  std::vector<int> panels;
+  for (int c : components) {
+    for (int k = 0; k < mesh.components[c].panel_count; ++k)
+      panels.push_back(mesh.components[c].first_panel + k);
+  }
+  const int n = static_cast<int>(panels.size());
+  Eigen::MatrixXd block(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) block(a, b) = d(panels[a], panels[b]);
+  return ConditionEstimate(Eigen::PartialPivLU<Eigen::MatrixXd>(block));
+}
+
+}  // namespace
+
+// Only on the way to a refusal does this factor blocks again: to name where the trouble is, each
+// component alone, then each pair (a body given twice is sound alone and singular with its twin),
+// the pairs skipped when their factorisations would cost more than ~1e11 flops (tens of seconds).
+void Simulation::CheckConditioning() const {
+  const double condition = system_.condition_estimate();
+  if (condition <= kMaxConditionEstimate) return;
+  const std::string head =
+      "simulation: the body's influence matrix is too ill-conditioned to solve: condition "
+      "estimate " + Sci(condition) + " (L1, from its LU factors), over the bound " +
+      Sci(kMaxConditionEstimate) + " beyond which a solve keeps fewer than four digits of the "
+      "doublets; ";
+  const Eigen::MatrixXd& d = system_.doublet_matrix();
+  const int count = static_cast<int>(mesh_.components.size());
+  std::vector<double> alone(count);
+  for (int c = 0; c < count; ++c) {
+    alone[c] = BlockCondition(d, mesh_, {c});
+    if (alone[c] > kMaxConditionEstimate) {
+      throw std::invalid_argument(
+          head + "component '" + mesh_.components[c].name + "' alone reaches " + Sci(alone[c]) +
+          ": look for panels of it that coincide (a face given twice, a surface folded onto "
+          "itself, a closed surface given as a thin sheet) and mend its mesh");
+    }
+  }
+  double work = 0.0;
+  for (int a = 0; a < count; ++a) {
+    for (int b = a + 1; b < count; ++b)
+      work += std::pow(mesh_.components[a].panel_count + mesh_.components[b].panel_count, 3.0);
+  }
+  if (count > 2 && work <= 1.5e11) {
+    for (int a = 0; a < count; ++a) {
+      for (int b = a + 1; b < count; ++b) {
+        const double together = BlockCondition(d, mesh_, {a, b});
+        if (together <= kMaxConditionEstimate) continue;
+        throw std::invalid_argument(
+            head + "components '" + mesh_.components[a].name + "' and '" +
+            mesh_.components[b].name + "' are sound alone (" + Sci(alone[a]) + " and " +
+            Sci(alone[b]) + ") and reach " + Sci(together) +
+            " together: they coincide or overlap; move one of them (its position) or remove it");
+      }
+    }
+  }
+  if (count == 2) {
+    throw std::invalid_argument(
+        head + "components '" + mesh_.components[0].name + "' and '" + mesh_.components[1].name +
+        "' are sound alone (" + Sci(alone[0]) + " and " + Sci(alone[1]) +
+        ") but not together: they coincide or overlap; move one of them (its position) or "
+        "remove it");
+  }
+  throw std::invalid_argument(
+      head + "each component is sound alone, so surfaces of different components coincide or "
+      "overlap; move or remove the one that duplicates another");
 }
 
 void Simulation::ResolveDefaults() {

@@ -179,7 +179,10 @@ class Simulation {
  public:
   // Validates the options, resolves every default, builds and factors the body system.
   // Throws std::invalid_argument for invalid options or an unusable motion, MeshError (from
-  // CheckMesh) for a mesh with zero-area or inverted panels, inconsistent normals or open bodies.
+  // CheckMesh) for a mesh with zero-area or inverted panels, inconsistent normals or open bodies,
+  // and std::invalid_argument for a body matrix whose condition estimate exceeds
+  // kMaxConditionEstimate (body_system.h), naming the component or pair of components that
+  // reaches it and what to change.
   Simulation(Mesh mesh, Motion motion, SimulationOptions options);
   // The same, then continues from `state` (see Restore).
   Simulation(Mesh mesh, Motion motion, SimulationOptions options, const SimulationState& state);
@@ -263,6 +266,7 @@ class Simulation {
 
  private:
   void ResolveDefaults();
+  void CheckConditioning() const;  // throws when the body system is singular to working precision
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
   int NewestRowPieces() const;  // sub-rows of the linear newest row this step (see Step 3)
   // The newest row's unit influences at the collocation points (columns of the Kutta update)

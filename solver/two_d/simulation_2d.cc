@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/linear_system/body_system.h"
 #include "solver/loads/unsteady_bernoulli.h"
 
 namespace upanel::two_d {
@@ -170,6 +172,19 @@ Simulation2D::Simulation2D(const Airfoil& airfoil, const Motion2DOptions& motion
   source_influence_ = body_.SourceInfluence();
   system_ = KuttaSystem(body_.DoubletInfluence(), sheet_at_te);
   lu_.compute(system_);
+  // The bound of the 3-D body (body_system.h): beyond it a solve keeps fewer than four digits.
+  const double condition = ConditionEstimate(lu_);
+  if (condition > kMaxConditionEstimate) {
+    char text[200];
+    std::snprintf(text, sizeof text, "condition estimate %.3g (L1, from its LU factors) over the bound %.3g",
+                  condition, kMaxConditionEstimate);
+    throw std::invalid_argument(
+        std::string("simulation 2-D: the airfoil's influence matrix is too ill-conditioned to "
+                    "solve: ") + text +
+        ", beyond which a solve keeps fewer than four digits of the doublets; look for panels "
+        "that coincide (points given twice, a lower surface lying on the upper one) and mend "
+        "the airfoil's coordinates");
+  }
 
   state_ = motion_.At(0.0);
   sigma_ = Eigen::VectorXd::Zero(n);

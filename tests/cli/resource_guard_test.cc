@@ -73,6 +73,28 @@ TEST(CaseLimits, NeedlePanelsOfAHugeChordOnASmallSpanAreRefusedAtTheWing) {
   ExpectRefusedByTheCommand(kWing, {"geometry.0.wing.root_chord=1e9"}, m);
 }
 
+TEST(CaseLimits, ABodyGivenTwiceMakesASingularMatrixAndIsRefusedNamingThePair) {
+  // The condition estimate of the body matrix (body_system.h: kMaxConditionEstimate) is checked
+  // when the simulation is built, before any output exists; coarse_wing.yaml, this case without
+  // the copy, has 42.9.
+  const std::string path = CaseData("coincident_pods.yaml");
+  ExpectRefusedByTheCommand(
+      path, {},
+      path + ": simulation: the body's influence matrix is too ill-conditioned to solve: "
+             "condition estimate above 1e+16 (singular) (L1, from its LU factors), over the bound "
+             "1e+12 beyond which a solve keeps fewer than four digits of the doublets; components "
+             "'pod' and 'pod_copy' are sound alone (3.01 and 3.01) and reach above 1e+16 "
+             "(singular) together: they coincide or overlap; move one of them (its position) or "
+             "remove it");
+  // Moved 1 cm aside, the copy overlaps the pod but no longer coincides with it: it runs.
+  ScratchDir scratch;
+  const CommandResult r = RunUpanel({"run", path, "--out", (scratch / "out").string(), "--quiet",
+                                     "--set", "geometry.2.body.position=[0.51, 0, -1.5]",
+                                     "--set", "simulation.steps=2"},
+                                    scratch);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(CaseLimits, AReferenceLengthOrdersAwayFromTheGeometryIsRefused) {
   EXPECT_EQ(LoadError(kWing, {"reference.chord=1e-9"}),
             "--set reference.chord=1e-9: reference.chord: expected a length within a factor "

@@ -261,6 +261,45 @@ TEST_F(SeligFile, RejectsAContourThatDoesNotTurnAtTheLeadingEdge) {
   }
 }
 
+// Issue 12: contours that pass the Selig-order checks but fold onto themselves ran, with CL
+// -0.076 (a zero-thickness tail) and -0.64 (the section given twice) at 5 deg in 2-D.
+TEST_F(SeligFile, RefusesAContourThatRunsOverItself) {
+  // A zero-thickness tail: the upper surface starts at x = 1.3, the lower ends there, both on z = 0.
+  const std::string tail = Write("tail.dat",
+                                 "Tailed section\n"
+                                 "1.3 0.0\n1.0 0.0\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n"
+                                 "1.3 0.0\n");
+  try {
+    Airfoil::FromSeligFile(tail);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              tail + ":7: the contour crosses or runs over itself: the segment from line 2 to "
+                     "line 3 meets the one from line 7 to line 8; expected each surface once "
+                     "(upper TE -> LE -> lower TE) with some thickness between them (a thin wing "
+                     "takes the mean line of a thick section, or airfoil: flat)");
+  }
+  // The section given twice, and a lower surface that crosses the upper one.
+  const std::string twice = Write("twice.dat",
+                                  "Twice\n1.0 0.0\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n"
+                                  "0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n");
+  EXPECT_THROW(Airfoil::FromSeligFile(twice), std::runtime_error);
+  const std::string crossed = Write("crossed.dat",
+                                    "Crossed\n1.0 0.0\n0.6 0.05\n0.3 -0.02\n0.0 0.0\n"
+                                    "0.3 0.03\n0.6 -0.05\n1.0 0.0\n");
+  EXPECT_THROW(Airfoil::FromSeligFile(crossed), std::runtime_error);
+}
+
+TEST(FirstSelfIntersection, FindsCrossingsAndOverlapsButNotAClosedTrailingEdge) {
+  EXPECT_EQ(FirstSelfIntersection(Airfoil::Naca4("2412", 40).points), std::make_pair(-1, -1));
+  // A closed square: the first and last segments share the closing point.
+  EXPECT_EQ(FirstSelfIntersection({{1, 0}, {1, 1}, {0, 1}, {0, 0}, {1, 0}}), std::make_pair(-1, -1));
+  // A bow tie: segments 0 and 2 cross at (0.5, 0.5).
+  EXPECT_EQ(FirstSelfIntersection({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), std::make_pair(0, 2));
+  // Back along the same line: segments 0 and 2 overlap on [0.5, 1] x {0}.
+  EXPECT_EQ(FirstSelfIntersection({{0, 0}, {1, 0}, {1, 1}, {1, 0}, {0.5, 0}}), std::make_pair(0, 3));
+}
+
 TEST_F(SeligFile, ReportsAMissingFile) {
   const std::string path = (dir_ / "missing.dat").string();
   try {
