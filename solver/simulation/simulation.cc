@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "solver/geometry/mesh_check.h"
+#include "solver/kernels/gauss_legendre.h"
 #include "solver/kernels/panel_kernels.h"
 #include "solver/loads/unsteady_bernoulli.h"
 #include "solver/wake/surface_proximity.h"
@@ -654,20 +656,56 @@ int Simulation::NewestRowPieces() const {
   return std::clamp(static_cast<int>(std::ceil(ratio)), 4, 32);
 }
 
+namespace {
+
+// Distance from x to a panel: to its projected quadrilateral in the mean plane and off it. The
+// panel's twist is left out; it picks a quadrature order, nothing more.
+double DistanceToPanel(const Panel& p, const Vec3& x) {
+  const Vec3 local = p.ToLocal(x);
+  const Vec2 q(local.x(), local.y());
+  int left = 0, right = 0;  // sides of the four edges the point lies on, either winding
+  double in_plane = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 a = p.local[k], b = p.local[(k + 1) % 4];
+    const Vec2 e = b - a;
+    const double len2 = e.squaredNorm();
+    const double cross = e.x() * (q.y() - a.y()) - e.y() * (q.x() - a.x());
+    left += cross >= 0.0;
+    right += cross <= 0.0;
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+    in_plane = std::min(in_plane, (q - a - t * e).norm());
+  }
+  if (left == 4 || right == 4) in_plane = 0.0;
+  return std::hypot(in_plane, local.z());
+}
+
+}  // namespace
+
 void Simulation::NewestRowColumns(const std::vector<Panel>& newest,
                                   const std::vector<Vec3>& collocation, Eigen::MatrixXd* u,
                                   Eigen::VectorXd* b) const {
   const int n = static_cast<int>(collocation.size());
   const int m = static_cast<int>(newest.size());
-  // The linear newest row as pieces + 1 constant sub-rows: boundaries (vortices of equal
-  // strength) at the midpoints (q + 1/2) / pieces, the first and last sub-rows half as long.
-  // Sub-row q carries (1 - q/pieces) mu_edge + (q/pieces) mu_previous; a sheet with no older row
-  // (the first step of an impulsive start) keeps a constant row, the concentrated starting vortex.
-  // Two shortcuts for distant points were tried and dropped (together 0.1-0.3 s of the reference
-  // case's 3.1-3.9 s on this noisy machine): fewer sub-rows spoilt a three-bladed rotor's equal blade thrust (1.4e-7 ->
-  // 6.9e-6), and two point doublets at the linear weights' first moments, beyond the row's
-  // far-field switch, moved that rotor's CT by 1.1 % (the dropped second moment is not small
-  // beside a long rotor-tip row).
+  // The newest row's doublet is linear along it, mu_edge at the edge and mu_previous at its far
+  // end. Its influence at a point, with C(f) the influence of the part [0, f] of the row at unit
+  // strength (f the fraction of its length), is by parts
+  //   unit column  Int_0^1 (1 - f) dC = Int_0^1 C(f) df,
+  //   known part   mu_previous Int_0^1 f dC = mu_previous (C(1) - Int_0^1 C(f) df).
+  // Near the row (the trailing-edge panels' collocation points, a fraction of the row's length
+  // away) C(f) varies sharply where the row's far end passes the point: there the row is cut
+  // into pieces + 1 constant sub-rows, boundaries at the midpoints (q + 1/2) / pieces, the first
+  // and last sub-rows half as long, sub-row q carrying (1 - q/pieces) mu_edge + (q/pieces)
+  // mu_previous: the same integral by the midpoint rule on the pieces. Farther away C(f) is
+  // analytic in an ellipse about [0, 1] whose size the point's distance from the row sets, and
+  // Gauss-Legendre on the parts [0, f_j] reaches kRowQuadratureTolerance with a few points
+  // (GaussLegendreOrder): on issue 8's reference case about 5 evaluations a pair (the rule's
+  // points and C(1)) instead of 33. A sheet with no older row (the first step of an impulsive
+  // start) keeps a constant row, the concentrated starting vortex.
+  // Two shortcuts for distant points were tried before and dropped: fewer sub-rows everywhere
+  // spoilt a three-bladed rotor's equal blade thrust (1.4e-7 -> 6.9e-6), and two point doublets
+  // at the linear weights' first moments moved that rotor's CT by 1.1 % (the dropped second
+  // moment is not small beside a long rotor-tip row).
+  constexpr double kRowQuadratureTolerance = 1e-7;
   const int pieces = NewestRowPieces();
   std::vector<double> breaks = {0.0};
   for (int q = 0; q < pieces; ++q) breaks.push_back((q + 0.5) / pieces);
@@ -675,17 +713,58 @@ void Simulation::NewestRowColumns(const std::vector<Panel>& newest,
   const std::vector<Panel> sub = wake_.NewestSubPanels(breaks);
   std::vector<bool> has_prev;
   const std::vector<double> prev = wake_.PreviousRowStrengths(&has_prev);
-#pragma omp parallel for schedule(dynamic, 8)
+  // Rules of 2 .. pieces - 1 points and each row's parts [0, f_j] for them, built on demand.
+  std::vector<GaussLegendre> rules(pieces);
+  std::vector<std::vector<Panel>> parts(pieces);  // [order][k * order + j]
+  std::vector<double> row_length(m, 0.0);
+  for (int k = 0; k < m; ++k) {
+    const auto& c = newest[k].corners;
+    row_length[k] = std::max((c[1] - c[0]).norm(), (c[2] - c[3]).norm());
+  }
+  std::vector<int> order(static_cast<size_t>(n) * m, 0);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < m; ++k) {
+      if (!options_.wake.newest_row_gauss || !has_prev[k] || row_length[k] <= 0.0) continue;
+      const int o =
+          GaussLegendreOrder(DistanceToPanel(newest[k], collocation[i]), row_length[k],
+                             kRowQuadratureTolerance);
+      if (o < pieces) order[static_cast<size_t>(i) * m + k] = o;
+    }
+  }
+  for (int o : order) {
+    if (o == 0 || !rules[o].nodes.empty()) continue;
+    rules[o] = GaussLegendre::OnUnitInterval(o);
+    parts[o] = wake_.NewestParts(rules[o].nodes);
+  }
+  // The parts are taken exactly, never as point doublets: a part is as long as the row, and
+  // seen nearly edge-on (another blade's points in a rotor's disk plane, 8 row lengths away) its
+  // point doublet was 10 % off the exact value, the sub-rows' 3.5 %.
+  constexpr double kExact = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int i = 0; i < n; ++i) {
+    const bool neumann = system_.Neumann(i);
+    const Vec3& normal = panels_inertial_[i].normal;
+    for (int k = 0; k < m; ++k) {
       if (!has_prev[k]) {
-        (*u)(i, k) = RowInfluence(newest[k], i, collocation[i], panels_inertial_[i].normal);
+        (*u)(i, k) = RowInfluence(newest[k], i, collocation[i], normal);
+        continue;
+      }
+      const int o = order[static_cast<size_t>(i) * m + k];
+      if (o > 0) {
+        auto influence = [&](const Panel& p) {
+          return neumann ? normal.dot(DoubletVelocity(p, collocation[i]))
+                         : DoubletPotential(p, collocation[i], kExact);
+        };
+        double integral = 0.0;
+        for (int j = 0; j < o; ++j)
+          integral += rules[o].weights[j] * influence(parts[o][static_cast<size_t>(k) * o + j]);
+        (*u)(i, k) = integral;
+        (*b)(i) -= prev[k] * (influence(newest[k]) - integral);
         continue;
       }
       double unit = 0.0, known = 0.0;
       for (int q = 0; q <= pieces; ++q) {
-        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, collocation[i],
-                                      panels_inertial_[i].normal);
+        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, collocation[i], normal);
         const double f = static_cast<double>(q) / pieces;
         unit += (1.0 - f) * d;
         known += f * prev[k] * d;

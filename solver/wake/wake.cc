@@ -82,20 +82,37 @@ std::vector<Panel> Wake::NewestPanels() const {
   return out;
 }
 
+namespace {
+// f(a0, b0, a1, b1) for the newest row of every sheet, edge by edge, line by line: the edge's
+// nodes (row 0) and the row's far-end nodes (row 1).
+template <typename F>
+void ForEachNewestEdge(const std::vector<WakeSheet>& sheets, F&& f) {
+  for (const WakeSheet& s : sheets) {
+    if (s.PanelRows() == 0) continue;
+    for (int k = 0; k < s.Edges(); ++k)
+      f(s.node_rows[0][k], s.node_rows[0][k + 1], s.node_rows[1][k], s.node_rows[1][k + 1]);
+  }
+}
+}  // namespace
+
 std::vector<Panel> Wake::NewestSubPanels(const std::vector<double>& breaks) const {
   std::vector<Panel> out;
-  for (const WakeSheet& s : sheets_) {
-    if (s.PanelRows() == 0) continue;
-    for (int k = 0; k < s.Edges(); ++k) {
-      const Vec3 a0 = s.node_rows[0][k], b0 = s.node_rows[0][k + 1];
-      const Vec3 a1 = s.node_rows[1][k], b1 = s.node_rows[1][k + 1];
-      for (size_t q = 0; q + 1 < breaks.size(); ++q) {
-        const double f0 = breaks[q], f1 = breaks[q + 1];
-        out.push_back(Panel::FromCorners({a0 + f0 * (a1 - a0), a0 + f1 * (a1 - a0),
-                                          b0 + f1 * (b1 - b0), b0 + f0 * (b1 - b0)}));
-      }
+  ForEachNewestEdge(sheets_, [&](const Vec3& a0, const Vec3& b0, const Vec3& a1, const Vec3& b1) {
+    for (size_t q = 0; q + 1 < breaks.size(); ++q) {
+      const double f0 = breaks[q], f1 = breaks[q + 1];
+      out.push_back(Panel::FromCorners(
+          {a0 + f0 * (a1 - a0), a0 + f1 * (a1 - a0), b0 + f1 * (b1 - b0), b0 + f0 * (b1 - b0)}));
     }
-  }
+  });
+  return out;
+}
+
+std::vector<Panel> Wake::NewestParts(const std::vector<double>& ends) const {
+  std::vector<Panel> out;
+  ForEachNewestEdge(sheets_, [&](const Vec3& a0, const Vec3& b0, const Vec3& a1, const Vec3& b1) {
+    for (double f : ends)
+      out.push_back(Panel::FromCorners({a0, a0 + f * (a1 - a0), b0 + f * (b1 - b0), b0}));
+  });
   return out;
 }
 

@@ -56,6 +56,9 @@ class Wake {
   // from 0 at the edge, row 0, to 1 at the far end, row 1): panel [e * (breaks.size() - 1) + q]
   // is sub-row q of newest edge e, line by line.
   std::vector<Panel> NewestSubPanels(const std::vector<double>& breaks) const;
+  // The parts [0, f] of the newest row of every sheet for each fraction f in `ends` (in (0, 1]):
+  // panel [e * ends.size() + j] runs from newest edge e to the fraction ends[j] of the row.
+  std::vector<Panel> NewestParts(const std::vector<double>& ends) const;
   // Per newest edge (line by line): the strength of the row behind the newest one, the value the
   // wake doublet had one step ago at the far end of the newest row; `has_previous` is false (and
   // the value 0) for a sheet with a single row.
