@@ -653,7 +653,8 @@ int Simulation::NewestRowPieces() const {
     }
     offset += static_cast<int>(line.upper_panels.size());
   }
-  return std::clamp(static_cast<int>(std::ceil(ratio)), 4, 32);
+  const double per = std::max(options_.wake.newest_row_sub_rows, 1e-3);
+  return std::clamp(static_cast<int>(std::ceil(ratio * per)), 4, static_cast<int>(32 * per));
 }
 
 namespace {
@@ -679,6 +680,41 @@ double DistanceToPanel(const Panel& p, const Vec3& x) {
   return std::hypot(in_plane, local.z());
 }
 
+// Int_0^1 C(f) df for a point near the row (C(f): `influence` of the row's part [0, f]), by
+// Gauss-Legendre on intervals graded geometrically towards f*, where the part's far end passes
+// the point closest (delta = its distance over the row's length, in units of f): intervals as
+// long as their distance from f* (the first delta), each with the order GaussLegendreOrder gives
+// for its distance from the near-singularity at f* +- i delta.
+template <typename Influence>
+double GradedRowIntegral(const Panel& row, const Vec3& x, double length, Influence&& influence,
+                         double tolerance) {
+  const auto& c = row.corners;  // a0, a1, b1, b0: edge a0-b0, far end a1-b1
+  const Vec3 m0 = 0.5 * (c[0] + c[3]), axis = 0.5 * (c[1] + c[2]) - m0;
+  const double f_star = std::clamp((x - m0).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
+  const double delta = std::max(DistanceToPanel(row, x) / length, 1e-9);
+  std::vector<double> breaks = {0.0, 1.0};
+  if (f_star > 0.0 && f_star < 1.0) breaks.push_back(f_star);
+  for (double h = delta; f_star + h < 1.0 || f_star - h > 0.0; h *= 2.0) {
+    if (f_star + h < 1.0) breaks.push_back(f_star + h);
+    if (f_star - h > 0.0) breaks.push_back(f_star - h);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  const auto& a0 = c[0], &a1 = c[1], &b1 = c[2], &b0 = c[3];
+  double sum = 0.0;
+  for (size_t q = 0; q + 1 < breaks.size(); ++q) {
+    const double u = breaks[q], v = breaks[q + 1];
+    const double gap = std::max({0.0, u - f_star, f_star - v});
+    const int order = GaussLegendreOrder(std::hypot(gap, delta), v - u, tolerance);
+    const GaussLegendre rule = GaussLegendre::OnUnitInterval(order);
+    for (int j = 0; j < order; ++j) {
+      const double f = u + (v - u) * rule.nodes[j];
+      sum += (v - u) * rule.weights[j] *
+             influence(Panel::FromCorners({a0, a0 + f * (a1 - a0), b0 + f * (b1 - b0), b0}));
+    }
+  }
+  return sum;
+}
+
 }  // namespace
 
 void Simulation::NewestRowColumns(const std::vector<Panel>& newest,
@@ -691,86 +727,98 @@ void Simulation::NewestRowColumns(const std::vector<Panel>& newest,
   // strength (f the fraction of its length), is by parts
   //   unit column  Int_0^1 (1 - f) dC = Int_0^1 C(f) df,
   //   known part   mu_previous Int_0^1 f dC = mu_previous (C(1) - Int_0^1 C(f) df).
-  // Near the row (the trailing-edge panels' collocation points, a fraction of the row's length
-  // away) C(f) varies sharply where the row's far end passes the point: there the row is cut
-  // into pieces + 1 constant sub-rows, boundaries at the midpoints (q + 1/2) / pieces, the first
-  // and last sub-rows half as long, sub-row q carrying (1 - q/pieces) mu_edge + (q/pieces)
-  // mu_previous: the same integral by the midpoint rule on the pieces. Farther away C(f) is
-  // analytic in an ellipse about [0, 1] whose size the point's distance from the row sets, and
-  // Gauss-Legendre on the parts [0, f_j] reaches kRowQuadratureTolerance with a few points
-  // (GaussLegendreOrder): on issue 8's reference case about 5 evaluations a pair (the rule's
-  // points and C(1)) instead of 33. A sheet with no older row (the first step of an impulsive
-  // start) keeps a constant row, the concentrated starting vortex.
-  // Two shortcuts for distant points were tried before and dropped: fewer sub-rows everywhere
-  // spoilt a three-bladed rotor's equal blade thrust (1.4e-7 -> 6.9e-6), and two point doublets
-  // at the linear weights' first moments moved that rotor's CT by 1.1 % (the dropped second
-  // moment is not small beside a long rotor-tip row).
-  constexpr double kRowQuadratureTolerance = 1e-7;
-  const int pieces = NewestRowPieces();
-  std::vector<double> breaks = {0.0};
-  for (int q = 0; q < pieces; ++q) breaks.push_back((q + 0.5) / pieces);
-  breaks.push_back(1.0);
-  const std::vector<Panel> sub = wake_.NewestSubPanels(breaks);
+  // C(f) is analytic in an ellipse about [0, 1] whose size the point's distance from the row
+  // sets: away from the row Gauss-Legendre on the parts [0, f_j] reaches kTolerance with a few
+  // points (GaussLegendreOrder; on issue 8's reference case about 5 evaluations a pair with
+  // C(1), instead of 33). The parts are taken exactly, never as point doublets: a part is as
+  // long as the row, and seen nearly edge-on (another blade's points in a rotor's disk plane, 8
+  // row lengths away) its point doublet was 10 % off the exact value.
+  // Near the row (a trailing-edge panel's points, a fraction of the row's length away) C(f)
+  // varies sharply where the row's far end passes the point: there the midpoint rule on
+  // `pieces` + 1 constant sub-rows (boundaries at (q + 1/2) / pieces, the first and last half as
+  // long; sub-row q carries (1 - q/pieces) mu_edge + (q/pieces) mu_previous), the same integral
+  // by parts. Its 32 sub-rows leave the lift of a 0.4-chord row beside 0.015-chord trailing-edge
+  // panels 3.4e-4 off (6.4e-4 on a sheet); WakeOptions::newest_row_graded integrates it to 1e-7
+  // on intervals graded towards the point (GradedRowIntegral), but is not yet the default: it
+  // moves the rotors' blade-vortex encounters (a two-bladed rotor's forward-flight periodicity
+  // at mu 0.2 went 8.8 -> 13.5 %; Caradonna-Tung hover stopped at step 129 without core growth).
+  // A sheet with no older row (the first step of an impulsive start) keeps a constant row, the
+  // concentrated starting vortex.
+  constexpr double kTolerance = 1e-7;
+  constexpr int kMaxPlainOrder = 16;  // with the graded rule: beyond it, graded
+  constexpr double kExact = std::numeric_limits<double>::infinity();
   std::vector<bool> has_prev;
   const std::vector<double> prev = wake_.PreviousRowStrengths(&has_prev);
-  // Rules of 2 .. pieces - 1 points and each row's parts [0, f_j] for them, built on demand.
-  std::vector<GaussLegendre> rules(pieces);
-  std::vector<std::vector<Panel>> parts(pieces);  // [order][k * order + j]
+  const bool gauss = options_.wake.newest_row_gauss, graded = options_.wake.newest_row_graded;
+  const int pieces = NewestRowPieces();
+  std::vector<Panel> sub;
+  if (!graded) {
+    std::vector<double> breaks = {0.0};
+    for (int q = 0; q < pieces; ++q) breaks.push_back((q + 0.5) / pieces);
+    breaks.push_back(1.0);
+    sub = wake_.NewestSubPanels(breaks);
+  }
   std::vector<double> row_length(m, 0.0);
   for (int k = 0; k < m; ++k) {
     const auto& c = newest[k].corners;
     row_length[k] = std::max((c[1] - c[0]).norm(), (c[2] - c[3]).norm());
   }
+  // Per pair: the plain rule's order, or 0 for the near rule.
   std::vector<int> order(static_cast<size_t>(n) * m, 0);
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < m; ++k) {
-      if (!options_.wake.newest_row_gauss || !has_prev[k] || row_length[k] <= 0.0) continue;
-      const int o =
-          GaussLegendreOrder(DistanceToPanel(newest[k], collocation[i]), row_length[k],
-                             kRowQuadratureTolerance);
-      if (o < pieces) order[static_cast<size_t>(i) * m + k] = o;
+  std::vector<GaussLegendre> rules(std::max(kMaxPlainOrder, pieces) + 1);
+  std::vector<std::vector<Panel>> parts(rules.size());  // [order][k * order + j]
+  if (gauss) {
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < m; ++k) {
+        if (!has_prev[k] || row_length[k] <= 0.0) continue;
+        const int o = GaussLegendreOrder(DistanceToPanel(newest[k], collocation[i]),
+                                         row_length[k], kTolerance);
+        // The plain rule where it takes fewer points than the midpoint rule has sub-rows.
+        if (graded ? o <= kMaxPlainOrder : o < pieces) order[static_cast<size_t>(i) * m + k] = o;
+      }
+    }
+    for (int o : order) {
+      if (o == 0 || !rules[o].nodes.empty()) continue;
+      rules[o] = GaussLegendre::OnUnitInterval(o);
+      parts[o] = wake_.NewestParts(rules[o].nodes);
     }
   }
-  for (int o : order) {
-    if (o == 0 || !rules[o].nodes.empty()) continue;
-    rules[o] = GaussLegendre::OnUnitInterval(o);
-    parts[o] = wake_.NewestParts(rules[o].nodes);
-  }
-  // The parts are taken exactly, never as point doublets: a part is as long as the row, and
-  // seen nearly edge-on (another blade's points in a rotor's disk plane, 8 row lengths away) its
-  // point doublet was 10 % off the exact value, the sub-rows' 3.5 %.
-  constexpr double kExact = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < n; ++i) {
     const bool neumann = system_.Neumann(i);
     const Vec3& normal = panels_inertial_[i].normal;
+    auto influence = [&](const Panel& p) {
+      return neumann ? normal.dot(DoubletVelocity(p, collocation[i]))
+                     : DoubletPotential(p, collocation[i], kExact);
+    };
     for (int k = 0; k < m; ++k) {
       if (!has_prev[k]) {
         (*u)(i, k) = RowInfluence(newest[k], i, collocation[i], normal);
         continue;
       }
       const int o = order[static_cast<size_t>(i) * m + k];
-      if (o > 0) {
-        auto influence = [&](const Panel& p) {
-          return neumann ? normal.dot(DoubletVelocity(p, collocation[i]))
-                         : DoubletPotential(p, collocation[i], kExact);
-        };
-        double integral = 0.0;
-        for (int j = 0; j < o; ++j)
-          integral += rules[o].weights[j] * influence(parts[o][static_cast<size_t>(k) * o + j]);
-        (*u)(i, k) = integral;
-        (*b)(i) -= prev[k] * (influence(newest[k]) - integral);
+      if (o == 0 && !graded) {
+        double unit = 0.0, known = 0.0;
+        for (int q = 0; q <= pieces; ++q) {
+          const double d = RowInfluence(sub[k * (pieces + 1) + q], i, collocation[i], normal);
+          const double f = static_cast<double>(q) / pieces;
+          unit += (1.0 - f) * d;
+          known += f * prev[k] * d;
+        }
+        (*u)(i, k) = unit;
+        (*b)(i) -= known;
         continue;
       }
-      double unit = 0.0, known = 0.0;
-      for (int q = 0; q <= pieces; ++q) {
-        const double d = RowInfluence(sub[k * (pieces + 1) + q], i, collocation[i], normal);
-        const double f = static_cast<double>(q) / pieces;
-        unit += (1.0 - f) * d;
-        known += f * prev[k] * d;
+      double integral = 0.0;
+      if (o > 0) {
+        for (int j = 0; j < o; ++j)
+          integral += rules[o].weights[j] * influence(parts[o][static_cast<size_t>(k) * o + j]);
+      } else {
+        integral = GradedRowIntegral(newest[k], collocation[i], row_length[k], influence,
+                                     kTolerance);
       }
-      (*u)(i, k) = unit;
-      (*b)(i) -= known;
+      (*u)(i, k) = integral;
+      (*b)(i) -= prev[k] * (influence(newest[k]) - integral);
     }
   }
 }

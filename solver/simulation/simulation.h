@@ -12,11 +12,10 @@
 //      sheet's tangency points (SheetLattice) instead. The newest row's
 //      doublet varies linearly from mu_upper - mu_lower at the edge (unknown) to last step's value
 //      at its far end (known), as in the 2-D mode: the vorticity shed during the step is spread
-//      over the stretch the edge travelled, not lumped. Near the row (a fraction of its length
-//      away) it is integrated as sub-rows of constant strength, vortices at the midpoints of
-//      equal sub-intervals, as many as the row is long in trailing-edge panel lengths (4 to 32);
-//      farther away by Gauss-Legendre along the row on its parts [0, f] (2 to 31 points, to
-//      1e-7: WakeOptions::newest_row_gauss). Lumping it in one vortex halfway (the constant
+//      over the stretch the edge travelled, not lumped. Away from the row it is integrated by
+//      Gauss-Legendre on its parts [0, f] (2 to 16 points, to 1e-7); near it as sub-rows of
+//      constant strength, vortices at the midpoints of equal sub-intervals, as many as the row
+//      is long in trailing-edge panel lengths (4 to 32; WakeOptions::newest_row_*). Lumping it in one vortex halfway (the constant
 //      row used before) made the unsteady lift first order in dt: AR 20 heave at k 0.3, 40 steps
 //      per cycle, midspan |cl| 2.6 % above its dt -> 0 value; now 0.25 %.
 //   4. Solve: the factored body matrix with the newest row as a low-rank Kutta update
@@ -93,10 +92,14 @@ struct WakeOptions {
   // the step's travel behind the edge: 0.5 at the middle of the stretch it was shed over; 1.0
   // at its far end (the plain old-edge-to-new-edge row), which is first order in dt.
   double newest_row_fraction = 0.5;
-  // The newest row's linear doublet at points away from it: Gauss-Legendre along the row to
-  // 1e-7 (true), or everywhere the midpoint rule on the constant sub-rows that the points near
-  // it use (false; the reference the quadrature is tested against). See Simulation, Step 3.
+  // The newest row's linear doublet (Simulation, Step 3). Away from the row Gauss-Legendre along
+  // it to 1e-7 (newest_row_gauss; false: the near rule everywhere, the rule before). Near it the
+  // midpoint rule on constant sub-rows, newest_row_sub_rows per trailing-edge panel length of
+  // the row (4 to 32 x that many), or with newest_row_graded Gauss-Legendre on intervals graded
+  // towards the point, to 1e-7: converged, but not yet the default (below).
   bool newest_row_gauss = true;
+  double newest_row_sub_rows = 1.0;
+  bool newest_row_graded = false;
   // Rotors (components on a rotating ComponentFrame): the wake beyond the modelled rows is closed
   // by a semi-infinite vortex cylinder (VortexCylinder) that starts just below the oldest rows
   // (their mean depth plus its edge core, a tenth of its radius), at the radius of their

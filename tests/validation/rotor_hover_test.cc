@@ -104,13 +104,20 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
 // standing for the rest, felt by the blades once rows are dropped: the run goes on (without the
 // truncation the wake tangles near the blade roots after about three revolutions and the run
 // stops), and the thrust settles: its mean over the last revolution changes by less than 3 %
-// from the one before (measured -2.3 %; the rotor issue asks 1 %, not met: the kept wake's
-// vortices still wander from revolution to revolution) and lies within 20 % of the measurement
-// (this coarse mesh, 8 x 10 panels a blade and 10 deg steps: +10.3 %).
+// from the one before (measured -2.7 %; the rotor issue asks 1 %, not met: the kept wake's
+// vortices still wander from revolution to revolution, the means of revolutions 4 to 10 by
+// -10.5, +4.2, +2.7, -5.0, +3.3, 0.0 and -1.9 % with cores growing at 4e-4 m^2/s) and lies
+// within 20 % of the measurement (this coarse mesh, 8 x 10 panels a blade and 10 deg steps:
+// +12.3 %; +10.7 % before the newest row was integrated exactly, without core growth).
 TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
   SimulationOptions so = Hover(10);
   so.wake.max_revolutions = 1.5;
   so.influence.method = InfluenceOptions::Method::kTree;
+  // Cores growing with age at the apparent viscosity of Bhagwat & Leishman (2000), delta nu with
+  // delta = 1 + a1 Gamma / nu, a1 6.5e-5, Gamma about 4.2 m^2/s (cl 0.33 at r/R 0.89): 19 x 1.5e-5
+  // = 3e-4 m^2/s. Without them the run stopped at step 129 once the newest row was integrated
+  // exactly (the blade-root vortices meet below the rotor; with the 32 sub-rows before it ran).
+  so.wake.core_growth_viscosity = 3e-4;
   Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
   std::vector<double> ct;
   double asymmetry = 0.0;  // the blades' thrusts, |T1 - T2| / |T1|, worst step
