@@ -67,6 +67,31 @@ TEST(TwoDOptions, RejectsBadValuesWithMessagesNamingThem) {
   EXPECT_THROW(Simulation2D::SolveSteady(a, 0.1, bad_o), std::invalid_argument);
 }
 
+// The condition-estimate guard (body_system.h: kMaxConditionEstimate) in 2-D: a contour that runs
+// round the section twice (points built here; a file like it is refused when read, airfoil.h)
+// puts each panel twice with the same normal, so two rows of the influence matrix are equal.
+TEST(TwoDBody, AContourGivenTwiceIsRefusedByTheConditionEstimate) {
+  const Airfoil once = Airfoil::Naca4("0012", 20);
+  Airfoil twice = once;
+  twice.points.insert(twice.points.end(), once.points.begin() + 1, once.points.end());
+  try {
+    Simulation2D sim(twice, Motion2DOptions{}, Simulation2DOptions{});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation 2-D: the airfoil's influence matrix is too ill-conditioned to "
+                      "solve: condition estimate ", 0),
+              0u)
+        << m;
+    EXPECT_NE(m.find(" (L1, from its LU factors) over the bound 1e+12, beyond which a solve keeps "
+                     "fewer than four digits of the doublets; look for panels that coincide"),
+              std::string::npos)
+        << m;
+  }
+  // The section once is far from the bound, and runs.
+  EXPECT_NO_THROW(Simulation2D(once, Motion2DOptions{}, Simulation2DOptions{}));
+}
+
 TEST(TwoDBody, RejectsAClockwiseContourAndAWideTrailingEdgeGap) {
   Airfoil a = Airfoil::Naca4("0012", 20);
   Airfoil reversed = a;
