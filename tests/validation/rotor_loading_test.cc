@@ -33,6 +33,7 @@
 #include "solver/case_io/csv_table.h"
 #include "solver/loads/blade_chordwise.h"
 #include "solver/simulation/simulation.h"
+#include "support/blade_section_cl.h"
 
 namespace upanel {
 namespace {
@@ -47,21 +48,6 @@ constexpr int kQuarterRevolution = 9;
 
 std::string Data(const std::string& name) { return std::string(UPANEL_TEST_DATA_DIR) + "/" + name; }
 
-// Section cl of one blade at r/R, linear between the strip centres (r/R of the strips inside).
-double ClAt(const std::vector<SectionLoad>& sections, int component, double radius,
-            double r_over_radius) {
-  std::vector<std::pair<double, double>> strips;
-  for (const SectionLoad& s : sections)
-    if (s.component == component) strips.push_back({s.span_station / radius, s.cl});
-  std::sort(strips.begin(), strips.end());
-  for (size_t i = 0; i + 1 < strips.size(); ++i) {
-    const auto [a, cla] = strips[i];
-    const auto [b, clb] = strips[i + 1];
-    if (r_over_radius >= a && r_over_radius <= b) return cla + (clb - cla) * (r_over_radius - a) / (b - a);
-  }
-  ADD_FAILURE() << "r/R " << r_over_radius << " outside the strip centres";
-  return std::nan("");
-}
 
 struct StationLoading {
   double cl_developed = 0.0;  // mean over the last three revolutions, both blades
@@ -137,7 +123,7 @@ HoverLoading RunHover() {
     for (double station : h.stations) {
       StationLoading& l = h.at[station];
       for (int b : blades) {
-        const double cl = ClAt(sections, b, rotor.radius, station) / blades.size();
+        const double cl = testing::BladeClAt(sections, b, rotor.radius, station) / blades.size();
         if (i == kQuarterRevolution) l.cl_quarter += cl;
         if (!last_revolution) continue;
         l.cl_developed += cl;
