@@ -75,6 +75,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!(wake.core_growth_viscosity >= 0.0)) return fail("wake.core_growth_viscosity must be >= 0");
   if (!(wake.newest_row_fraction > 0.0 && wake.newest_row_fraction <= 1.0))
     return fail("wake.newest_row_fraction must be in (0, 1]");
+  if (!(wake.newest_row_sub_rows >= 1.0)) return fail("wake.newest_row_sub_rows must be >= 1");
   if (!(far_field_factor >= 1.0)) return fail("far_field_factor must be >= 1");
   if (!(max_node_step_chords > 0.0)) return fail("max_node_step_chords must be > 0");
   if (!(speed_of_sound > 0.0)) return fail("speed_of_sound must be > 0");
@@ -653,7 +654,7 @@ int Simulation::NewestRowPieces() const {
     }
     offset += static_cast<int>(line.upper_panels.size());
   }
-  const double per = std::max(options_.wake.newest_row_sub_rows, 1e-3);
+  const double per = options_.wake.newest_row_sub_rows;  // >= 1 (IsValid)
   return std::clamp(static_cast<int>(std::ceil(ratio * per)), 4, static_cast<int>(32 * per));
 }
 

@@ -1,15 +1,18 @@
 // Test utility: a rotor blade's section cl at r/R, linear in r/R between its strips' centres, from
-// Simulation::SectionLoads (cl on the local speed Omega r, as rotor experiments tabulate it). Used
-// by the Caradonna-Tung loading and refinement tests.
+// Simulation::SectionLoads (cl on the local speed Omega r, as rotor experiments tabulate it), and
+// the component indices of a case's first rotor's blades. Used by the Caradonna-Tung loading and
+// refinement tests.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "solver/case_io/case_file.h"
 #include "solver/loads/surface_loads.h"
 
 namespace upanel::testing {
@@ -27,6 +30,19 @@ inline double BladeClAt(const std::vector<SectionLoad>& sections, int component,
   }
   ADD_FAILURE() << "r/R " << r_over_radius << " outside the strip centres";
   return std::nan("");
+}
+
+// Component indices (mesh order) of the blades of the case's first rotor, blade 1 first.
+inline std::vector<int> RotorBlades(const Case& c) {
+  const CaseRotor& rotor = *c.FirstRotor();
+  const std::vector<std::string> names = c.ComponentNames();
+  std::vector<int> blades;
+  for (int k = 1; k <= rotor.blades; ++k) {
+    const auto at = std::find(names.begin(), names.end(), rotor.name + ".blade" + std::to_string(k));
+    EXPECT_NE(at, names.end()) << "no component " << rotor.name << ".blade" << k;
+    blades.push_back(static_cast<int>(at - names.begin()));
+  }
+  return blades;
 }
 
 }  // namespace upanel::testing

@@ -94,12 +94,7 @@ HoverLoading RunHover() {
   const Case c = LoadCase(Data("cases/caradonna_tung_hover.yaml"));
   h.stations = c.outputs.rotor_stations;
   const CaseRotor& rotor = *c.FirstRotor();
-  const std::vector<std::string> names = c.ComponentNames();
-  std::vector<int> blades;
-  for (int k = 1; k <= rotor.blades; ++k)
-    blades.push_back(static_cast<int>(
-        std::find(names.begin(), names.end(), rotor.name + ".blade" + std::to_string(k)) -
-        names.begin()));
+  const std::vector<int> blades = testing::RotorBlades(c);
   Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
   const int steps = sim.options().steps;
   const double v_ref = sim.options().reference.speed;

@@ -68,12 +68,7 @@ Settled RunRefined(const std::vector<std::string>& sets, int steps_per_revolutio
   const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/caradonna_tung_hover.yaml", all);
   Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
   const CaseRotor& rotor = *c.FirstRotor();
-  const std::vector<std::string> names = c.ComponentNames();
-  std::vector<int> blades;
-  for (int k = 1; k <= rotor.blades; ++k)
-    blades.push_back(static_cast<int>(
-        std::find(names.begin(), names.end(), rotor.name + ".blade" + std::to_string(k)) -
-        names.begin()));
+  const std::vector<int> blades = testing::RotorBlades(c);
   const int n = 3 * steps_per_revolution;
   Settled s;
   std::vector<double> ct;
