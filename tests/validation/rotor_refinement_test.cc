@@ -9,7 +9,9 @@
 // at step 218, while 12, 14 and 20 cosine run (a chaotic sensitivity, not a trend). A 5 mm core
 // still stops two of them (16 cosine at 127, 5 deg at 110). With 1 cm every mesh below runs, in
 // the range of the initial tip-vortex cores measured on model rotors (a few per cent of the
-// chord, Bhagwat & Leishman 2000).
+// chord, Bhagwat & Leishman 2000). It is this rotor's cure, not a general one: the three-bladed
+// rotor of rotor_hover_test.cc on 16 or 20 spanwise panels stops within two revolutions with
+// cores of 0.05 to 0.15 of its chord as well (README, "Where it stands").
 //
 // Measured (CT over revolutions 8-10; the change from 5-7; against the measured 0.00459):
 //   10 cosine, 10 deg   0.00532  +0.33 %  +15.8 %
