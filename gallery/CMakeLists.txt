@@ -90,7 +90,11 @@ if(TARGET upanel)
       COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view top
       COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view front
       COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view side
-      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view iso)
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --view iso
+      # The transpiration patches by v_N: the inlet from ahead, the exhaust from behind.
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --colour-by vn --view front
+      COMMAND $<TARGET_FILE:upanel> render ${out}/views --vtk --colour-by vn
+        --camera 14,-5,3.5,3,0,0)
     set(UPANEL_GALLERY_INDEX_${dir} ${dir}/views)
   endif()
   add_custom_target(gallery_${dir}

@@ -107,7 +107,69 @@ void ViewAxes(ViewPreset view, Vec3* direction, Vec3* up) {
   }
 }
 
+// The array, bar title and snapshot values of a surface quantity.
+struct SurfaceArray {
+  const char* array;
+  const char* title;
+  bool centred;  // range symmetric about zero
+};
+
+SurfaceArray SurfaceArrayOf(SurfaceQuantity q) {
+  switch (q) {
+    case SurfaceQuantity::kCpUpper: return {array_names::kCpUpper, "Cp\nupper", false};
+    case SurfaceQuantity::kCpLower: return {array_names::kCpLower, "Cp\nlower", false};
+    case SurfaceQuantity::kMu: return {array_names::kMu, "\u03bc\n[m\u00b2/s]", true};
+    case SurfaceQuantity::kSigma: return {array_names::kSigma, "\u03c3\n[m/s]", true};
+    case SurfaceQuantity::kTranspiration:
+      return {array_names::kTranspiration, "v\u2099\n[m/s]", true};
+    default: return {array_names::kCp, "Cp", false};
+  }
+}
+
+const std::vector<double>& SnapshotValues(const SimulationSnapshot& s, SurfaceQuantity q) {
+  switch (q) {
+    case SurfaceQuantity::kCpUpper: return s.cp_upper;
+    case SurfaceQuantity::kCpLower: return s.cp_lower;
+    case SurfaceQuantity::kMu: return s.mu;
+    case SurfaceQuantity::kSigma: return s.sigma;
+    case SurfaceQuantity::kTranspiration: return s.transpiration;
+    default: return s.cp;
+  }
+}
+
+// Why a snapshot may lack a quantity, for the message.
+const char* MissingReason(SurfaceQuantity q) {
+  switch (q) {
+    case SurfaceQuantity::kCpUpper:
+    case SurfaceQuantity::kCpLower: return " (each side's Cp is written only for meshes with thin sheets)";
+    case SurfaceQuantity::kTranspiration: return " (the case has no transpiration patches)";
+    default: return "";
+  }
+}
+
 }  // namespace
+
+bool ParseSurfaceQuantity(const std::string& text, SurfaceQuantity* quantity) {
+  if (text == "cp") *quantity = SurfaceQuantity::kCp;
+  else if (text == "cp_upper") *quantity = SurfaceQuantity::kCpUpper;
+  else if (text == "cp_lower") *quantity = SurfaceQuantity::kCpLower;
+  else if (text == "mu") *quantity = SurfaceQuantity::kMu;
+  else if (text == "sigma") *quantity = SurfaceQuantity::kSigma;
+  else if (text == "vn") *quantity = SurfaceQuantity::kTranspiration;
+  else return false;
+  return true;
+}
+
+const char* SurfaceQuantityName(SurfaceQuantity quantity) {
+  switch (quantity) {
+    case SurfaceQuantity::kCpUpper: return "cp_upper";
+    case SurfaceQuantity::kCpLower: return "cp_lower";
+    case SurfaceQuantity::kMu: return "mu";
+    case SurfaceQuantity::kSigma: return "sigma";
+    case SurfaceQuantity::kTranspiration: return "vn";
+    default: return "cp";
+  }
+}
 
 bool ParseViewPreset(const std::string& text, ViewPreset* view) {
   if (text == "iso") *view = ViewPreset::kIso;
@@ -160,8 +222,8 @@ bool SceneOptions::IsValid(std::string* error) const {
   if (width < 16 || height < 16 || width > 16384 || height > 16384)
     return fail("size must be 16..16384 pixels each way, got " + std::to_string(width) + "x" +
                 std::to_string(height));
-  if (!cp_range.automatic && !(cp_range.max > cp_range.min))
-    return fail("a fixed Cp range needs max > min");
+  if (!surface_range.automatic && !(surface_range.max > surface_range.min))
+    return fail("a fixed surface colour range needs max > min");
   if (!wake_range.automatic && !(wake_range.max > wake_range.min))
     return fail("a fixed wake range needs max > min");
   if (!(wake_frame_lengths >= 0.0)) return fail("wake_frame_lengths must be >= 0");
@@ -185,7 +247,7 @@ struct SceneRenderer::Impl {
   vtkNew<vtkColorTransferFunction> cp_colours, wake_colours;
   vtkNew<vtkScalarBarActor> cp_bar, wake_bar;
   vtkNew<vtkTextActor> caption;
-  std::array<double, 2> cp_range = {-1.0, 1.0};
+  std::array<double, 2> surface_range = {-1.0, 1.0};
 
   void Build();
   void Frame(const SimulationSnapshot& s, vtkPolyData* surface, vtkPolyData* wake_data);
@@ -221,7 +283,7 @@ void SceneRenderer::Impl::Build() {
   const int title_size = std::max(11, static_cast<int>(std::lround(0.027 * o.height)));
 
   body_mapper->SetScalarModeToUseCellFieldData();
-  body_mapper->SelectColorArray(array_names::kCp);
+  body_mapper->SelectColorArray(SurfaceArrayOf(o.surface).array);
   body_mapper->SetColorModeToMapScalars();
   body_mapper->ScalarVisibilityOn();
   body_mapper->SetLookupTable(cp_colours);
@@ -270,7 +332,7 @@ void SceneRenderer::Impl::Build() {
     StyleText(bar->GetLabelTextProperty(), font_file, label_size);
     renderer->AddViewProp(bar);
   };
-  style_bar(cp_bar, kCpBarLeft, "Cp", cp_colours);
+  style_bar(cp_bar, kCpBarLeft, SurfaceArrayOf(o.surface).title, cp_colours);
   cp_bar->SetVisibility(o.scalar_bar);
   style_bar(wake_bar, kWakeBarLeft,
             o.wake == WakeStyle::kVortexLines ? "wake \u0393\n[m\u00b2/s]" : "wake \u03bc\n[m\u00b2/s]",
@@ -290,13 +352,14 @@ void SceneRenderer::Impl::Build() {
 void SceneRenderer::Impl::Frame(const SimulationSnapshot& s, vtkPolyData* surface,
                                 vtkPolyData* wake_data) {
   const SceneOptions& o = options;
-  const std::array<double, 2> cp = o.cp_range.automatic
-                                       ? DataRange(surface, array_names::kCp, false)
-                                       : std::array<double, 2>{o.cp_range.min, o.cp_range.max};
-  const BarScale cp_scale = NiceScale(cp[0], cp[1], o.cp_range.automatic);
-  cp_range = {cp_scale.lo, cp_scale.hi};
+  const SurfaceArray quantity = SurfaceArrayOf(o.surface);
+  const std::array<double, 2> cp = o.surface_range.automatic
+                                       ? DataRange(surface, quantity.array, quantity.centred)
+                                       : std::array<double, 2>{o.surface_range.min, o.surface_range.max};
+  const BarScale cp_scale = NiceScale(cp[0], cp[1], o.surface_range.automatic);
+  surface_range = {cp_scale.lo, cp_scale.hi};
   cp_bar->SetNumberOfLabels(cp_scale.labels);
-  FillDiverging(cp_colours, cp_range[0], cp_range[1], kCpLow, kCpMid, kCpHigh);
+  FillDiverging(cp_colours, surface_range[0], surface_range[1], kCpLow, kCpMid, kCpHigh);
   body_mapper->SetInputData(surface);
 
   const bool show_wake = o.wake != WakeStyle::kHidden && wake_data != nullptr &&
@@ -401,8 +464,12 @@ bool SceneRenderer::Render(const SimulationSnapshot& snapshot, RgbImage* image,
     if (error) *error = "scene: the snapshot has no body panels";
     return false;
   }
-  if (snapshot.cp.size() != snapshot.body_panels.size()) {
-    if (error) *error = "scene: the snapshot has no Cp for every panel";
+  const SurfaceQuantity q = impl_->options.surface;
+  if (SnapshotValues(snapshot, q).size() != snapshot.body_panels.size()) {
+    if (error)
+      *error = std::string("scene: the snapshot has no ") + SurfaceArrayOf(q).array +
+               " for every panel, so it cannot be coloured by " + SurfaceQuantityName(q) +
+               MissingReason(q);
     return false;
   }
   vtkSmartPointer<vtkPolyData> surface = BodySurfacePolyData(snapshot);
@@ -430,11 +497,11 @@ std::array<double, 2> SceneRenderer::ProjectToPixel(const Vec3& x) const {
   return {d[0], impl_->options.height - d[1]};
 }
 
-PixelRect SceneRenderer::CpBarRect() const { return impl_->BarRect(kCpBarLeft); }
+PixelRect SceneRenderer::SurfaceBarRect() const { return impl_->BarRect(kCpBarLeft); }
 PixelRect SceneRenderer::WakeBarRect() const { return impl_->BarRect(kWakeBarLeft); }
-std::array<double, 2> SceneRenderer::CpRange() const { return impl_->cp_range; }
+std::array<double, 2> SceneRenderer::SurfaceRange() const { return impl_->surface_range; }
 
-Rgb SceneRenderer::CpColour(double cp) const {
+Rgb SceneRenderer::SurfaceColour(double cp) const {
   double c[3];
   impl_->cp_colours->GetColor(cp, c);
   Rgb out;

@@ -1,5 +1,5 @@
-// SceneRenderer: PNG pictures of one step -- the body surface coloured by Cp with a labelled
-// scalar bar, the wake as panel edges or vortex lines coloured by strength, a caption with the
+// SceneRenderer: PNG pictures of one step -- the body surface coloured by Cp (or another
+// per-panel quantity: SurfaceQuantity) with a labelled scalar bar, the wake as panel edges or vortex lines coloured by strength, a caption with the
 // case name and time -- drawn offscreen (OffscreenContext, no display needed).
 //
 // Views (inertial axes, which are the body axes at t = 0: x aft, y starboard, z up):
@@ -41,6 +41,16 @@ struct CameraPose {
 // view angle (default 30). False for anything else (also a zero up vector or coincident points).
 bool ParseCameraPose(const std::string& text, CameraPose* pose);
 
+// What the body surface is coloured by: Cp (on a thin sheet its jump dCp), each side's Cp of a
+// sheet (Cp_upper on the normal's side), the doublet mu, the source sigma, or the transpiration
+// velocity v_N (Eq. 11b: outward, zero off the patches). Cp keeps the range of its data; the
+// others are centred on zero, so the neutral colour is 0 (for v_N: blue into the body at an
+// inlet, red out of it at an exhaust).
+enum class SurfaceQuantity { kCp, kCpUpper, kCpLower, kMu, kSigma, kTranspiration };
+// "cp", "cp_upper", "cp_lower", "mu", "sigma", "vn"; false for anything else.
+bool ParseSurfaceQuantity(const std::string& text, SurfaceQuantity* quantity);
+const char* SurfaceQuantityName(SurfaceQuantity quantity);
+
 enum class WakeStyle { kHidden, kPanelEdges, kVortexLines };
 
 // A colour range: automatic (from each frame's data) or fixed [min, max].
@@ -54,9 +64,11 @@ struct SceneOptions {
   int width = 1024, height = 768;              // [pixels]
   ViewPreset view = ViewPreset::kIso;
   std::optional<CameraPose> camera;            // replaces `view`
-  ScalarRange cp_range;                        // automatic: [min Cp, max Cp] of the frame,
+  SurfaceQuantity surface = SurfaceQuantity::kCp;
+  ScalarRange surface_range;                   // of `surface`; automatic: [min, max] of the
+                                               // frame (Cp) or +- max |value| (the others),
                                                // widened to round label steps
-  bool scalar_bar = true;                      // labelled Cp bar on the right
+  bool scalar_bar = true;                      // labelled bar of `surface` on the right
   bool panel_edges = true;                     // draw the body's panel edges
   WakeStyle wake = WakeStyle::kPanelEdges;
   ScalarRange wake_range;                      // automatic: +- max |strength| of the frame
@@ -89,11 +101,11 @@ class SceneRenderer {
   // After a Render: the pixel an inertial point lands on (row 0 at the top, continuous).
   std::array<double, 2> ProjectToPixel(const Vec3& x_inertial) const;
   // Where the scalar bars are drawn (their whole box: colour bar, labels and title).
-  PixelRect CpBarRect() const;
+  PixelRect SurfaceBarRect() const;
   PixelRect WakeBarRect() const;
-  // The Cp range and colour map of the last frame; the colour before lighting.
-  std::array<double, 2> CpRange() const;
-  Rgb CpColour(double cp) const;
+  // The surface quantity's range and colour map of the last frame; the colour before lighting.
+  std::array<double, 2> SurfaceRange() const;
+  Rgb SurfaceColour(double cp) const;
   const SceneOptions& options() const;
   // The OpenGL renderer of the context (e.g. "llvmpipe ...").
   std::string ContextDescription();

@@ -117,6 +117,7 @@ vtkSmartPointer<vtkPolyData> BodySurfacePolyData(const SimulationSnapshot& s, in
   scalar(array_names::kCpLower, s.cp_lower);
   scalar(array_names::kMu, s.mu);
   scalar(array_names::kSigma, s.sigma);
+  scalar(array_names::kTranspiration, s.transpiration);
   vector(array_names::kVelocity, s.velocity_inertial);
   vector(array_names::kNormal, s.normal_inertial);
   vtkNew<vtkIntArray> comp, ids, sheet;
@@ -268,6 +269,7 @@ bool SnapshotFromPolyData(vtkPolyData* surface, vtkPolyData* wake, SimulationSna
     }
     ReadScalars(surface, array_names::kMu, &s->mu);
     ReadScalars(surface, array_names::kSigma, &s->sigma);
+    ReadScalars(surface, array_names::kTranspiration, &s->transpiration);
     ReadVectors(surface, array_names::kVelocity, &s->velocity_inertial);
     ReadVectors(surface, array_names::kNormal, &s->normal_inertial);
     std::vector<double> component;

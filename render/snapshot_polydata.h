@@ -8,8 +8,9 @@
 //   body cells  Cp [-] (on a thin sheet the jump dCp), Cp_upper and Cp_lower (each side of a sheet,
 //               only when the mesh has sheets), mu_m2_s (doublet), sigma_m_s (source),
 //               velocity_m_s (surface velocity relative to the body, 3 components), normal (unit,
-//               into the fluid), component (index), panel (index in the mesh, so a component
-//               piece maps back)
+//               into the fluid), transpiration_m_s (outward v_N, only when the case has
+//               transpiration patches), component (index), panel (index in the mesh, so a
+//               component piece maps back)
 //   wake cells  mu_m2_s (doublet strength), age_s (time since shed)
 //   wake lines  circulation_m2_s (net circulation of the vortex segment, along its direction)
 //   field data  TimeValue [s] (the name ParaView reads a time from), step
@@ -35,6 +36,7 @@ inline constexpr const char* kMu = "mu_m2_s";
 inline constexpr const char* kSigma = "sigma_m_s";
 inline constexpr const char* kVelocity = "velocity_m_s";
 inline constexpr const char* kNormal = "normal";
+inline constexpr const char* kTranspiration = "transpiration_m_s";
 inline constexpr const char* kComponent = "component";
 inline constexpr const char* kPanel = "panel";
 inline constexpr const char* kSheet = "sheet";  // 1 on a thin sheet: its Cp is the jump dCp

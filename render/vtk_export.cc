@@ -240,13 +240,10 @@ bool WriteMeshVtp(const Mesh& mesh, const std::string& surface_path,
     s.panel_sheet.push_back(sheet[p] ? 1 : 0);
     s.normal_inertial.push_back(panels[p].normal);
   }
+  // The mesh file always carries v_N (zeros without patches), so a user can colour by it.
+  s.transpiration = mesh.transpiration;
+  s.transpiration.resize(mesh.panels.size(), 0.0);
   vtkSmartPointer<vtkPolyData> surface = BodySurfacePolyData(s);
-  vtkNew<vtkDoubleArray> vn;
-  vn->SetName("transpiration_m_s");
-  for (int p = 0; p < mesh.PanelCount(); ++p) {
-    vn->InsertNextValue(mesh.transpiration.empty() ? 0.0 : mesh.transpiration[p]);
-  }
-  surface->GetCellData()->AddArray(vn);
   if (!WritePolyData(surface, surface_path, true, error)) return false;
 
   vtkNew<vtkPoints> points;

@@ -1505,6 +1505,7 @@ SimulationSnapshot Simulation::Snapshot() const {
   s.cp = cp_;
   s.cp_upper = cp_upper_;
   s.cp_lower = cp_lower_;
+  s.transpiration = mesh_.transpiration;
   auto rotation = [&](size_t i) -> const Mat3& { return frame_states_[panel_frame_[i]].body_to_inertial; };
   for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rotation(i) * velocity_[i]);
   for (size_t i = 0; i < panels_body_.size(); ++i)

@@ -27,6 +27,9 @@ struct SimulationSnapshot {
   std::vector<double> mu, sigma, cp;                 // mu, sigma [m^2/s, m/s]
   // Each side's Cp of a sheet panel (a thick panel's cp on both); empty without sheets.
   std::vector<double> cp_upper, cp_lower;
+  // Transpiration (Eq. 11b): each panel's prescribed outward normal velocity [m/s], zero off
+  // the patches; empty when the case has none.
+  std::vector<double> transpiration;
   std::vector<Vec3> velocity_inertial;               // surface velocity relative to the body,
                                                      // expressed in inertial axes [m/s]
   std::vector<Vec3> normal_inertial;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "render/image.h"
+#include "render/vtk_export.h"
 #include "tests/render/render_test_support.h"
 #include "tools/cli/render_command.h"
 
@@ -29,7 +30,8 @@ std::string TinyWingCase(const std::string& outputs = "") {
 }
 
 // A run folder as `upanel run --vtk --images` leaves it, from a tiny wing run.
-fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report) {
+fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report,
+                       Mesh mesh = render::testing::CoarseWing(4, 2)) {
   const fs::path dir = render::testing::FreshDirectory(name);
   RenderRunOptions o;
   o.out_dir = dir.string();
@@ -44,7 +46,7 @@ fs::path MakeRunFolder(const std::string& name, std::vector<std::string>* report
   EXPECT_EQ(raw.size(), 2u);
   render::testing::SnapshotRecorder recorder;
   raw.push_back(&recorder);
-  render::testing::RunWing(render::testing::CoarseWing(4, 2), 4, raw, 8.0);
+  render::testing::RunWing(std::move(mesh), 4, raw, 8.0);
   bool ok = false;
   *report = FinishRunObservers(observers, &ok);
   EXPECT_TRUE(ok);
@@ -212,6 +214,107 @@ TEST(RenderCommand, TakesTheViewAndSizeFromTheRunsCaseUnlessTold) {
   ASSERT_EQ(RenderCommand(o), 0);
   ASSERT_TRUE(render::ReadPng((dir / "figures" / "cp_side.png").string(), &image, &error)) << error;
   EXPECT_EQ(image.width, 320);
+}
+
+TEST(RenderCommand, ColoursTheBodyByTheTranspirationVelocityWhenAsked) {
+  // Every panel of the wing blows or sucks with v_N = 3 n_z m/s: out of the upper surface, into
+  // the lower one. The run's VTK files carry it, and the top view coloured by vn shows the upper
+  // surface red (the map's outflow end) all over.
+  Mesh mesh = render::testing::CoarseWing(4, 2);
+  const std::vector<Panel> panels = BuildPanels(mesh, mesh.nodes_body);
+  for (const Panel& p : panels) mesh.transpiration.push_back(3.0 * p.normal.z());
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_vn", &report, mesh);
+  std::ofstream(dir / "case.yaml") << TinyWingCase("outputs:\n  image_size: [400, 300]\n");
+
+  // The series carries v_N to the file's precision.
+  std::vector<render::PvdEntry> steps;
+  std::string error;
+  ASSERT_TRUE(render::ReadPvdCollection((dir / "vtk" / "run_surface.pvd").string(), &steps, &error))
+      << error;
+  SimulationSnapshot back;
+  ASSERT_TRUE(render::ReadVtkStep((dir / "vtk" / steps.back().file).string(), "", &back, &error))
+      << error;
+  ASSERT_EQ(back.transpiration.size(), mesh.transpiration.size());
+  for (std::size_t i = 0; i < back.transpiration.size(); ++i)
+    EXPECT_NEAR(back.transpiration[i], mesh.transpiration[i], 1e-12) << "panel " << i;
+
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.colour_by = "vn";
+  for (const std::string view : {"top", "side"}) {
+    o.view = view;
+    ASSERT_EQ(RenderCommand(o), 0) << view;
+  }
+  EXPECT_FALSE(fs::exists(dir / "figures" / "cp_top.png"));  // the vn views have their own names
+  render::RgbImage top;
+  ASSERT_TRUE(render::ReadPng((dir / "figures" / "vn_top.png").string(), &top, &error)) << error;
+  ASSERT_TRUE(fs::is_regular_file(dir / "figures" / "vn_side.png"));
+  // Between the two scalar bars (each holds both ends of its map): many strongly red pixels
+  // (the upper surface, v_N near +3) and next to no strongly blue ones (v_N < 0 is underneath).
+  const auto count = [](const render::RgbImage& image, int sign) {
+    int n = 0;
+    for (int y = 30; y < 290; ++y)
+      for (int x = 60; x < 340; ++x) {
+        const render::Rgb c = image.At(x, y);
+        n += sign * (int(c[0]) - int(c[2])) > 80;
+      }
+    return n;
+  };
+  const int red = count(top, +1), blue = count(top, -1);
+  EXPECT_GT(red, 3000);
+  EXPECT_LT(blue, red / 20) << red << " red pixels";
+  const std::string manifest = [&] {
+    std::ifstream in(dir / "figures" / "figures.tsv");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }();
+  EXPECT_NE(manifest.find("coloured by the transpiration velocity v_N (outward, m/s)"),
+            std::string::npos)
+      << manifest;
+  // Rendered view by view, the folder's manifest lists every view still there.
+  EXPECT_NE(manifest.find("vn_top.png\t"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("vn_side.png\t"), std::string::npos) << manifest;
+  // The same step coloured by Cp is another picture: red only along the leading edge.
+  o.colour_by = "cp";
+  o.view = "top";
+  ASSERT_EQ(RenderCommand(o), 0);
+  render::RgbImage cp;
+  ASSERT_TRUE(render::ReadPng((dir / "figures" / "cp_top.png").string(), &cp, &error)) << error;
+  EXPECT_LT(count(cp, +1), red / 2);
+  std::ifstream in(dir / "figures" / "figures.tsv");
+  std::stringstream all;
+  all << in.rdbuf();
+  for (const char* file : {"cp_top.png\t", "vn_top.png\t", "vn_side.png\t", "history_CL_wind.png\t"}) {
+    const std::size_t first = all.str().find(file);
+    EXPECT_NE(first, std::string::npos) << file << "\n" << all.str();
+    EXPECT_EQ(all.str().find(file, first + 1), std::string::npos) << file << " twice";
+  }
+}
+
+TEST(RenderCommand, ColouringByAQuantityTheRunDidNotWriteIsAnError) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_no_vn", &report);
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.colour_by = "vn";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RenderCommand(o), 1);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("upanel render: scene: the snapshot has no transpiration_m_s for every "
+                     "panel, so it cannot be coloured by vn (the case has no transpiration "
+                     "patches)"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "figures" / "vn_iso.png"));
+  o.colour_by = "cp_upper";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RenderCommand(o), 1);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find(
+                "cannot be coloured by cp_upper (each side's Cp is written only for meshes with "
+                "thin sheets)"),
+            std::string::npos);
 }
 
 TEST(RenderCommand, ACaseFileTheLoaderRefusesIsAnErrorWithItsPosition) {

@@ -88,7 +88,7 @@ TEST(SceneImage, ScalarBarBoxShowsTheColourMapAndIsEmptyWithoutIt) {
   pose.position = pose.focal_point + Vec3(0.0, 0.0, 8.0);
   pose.view_up = -Vec3::UnitX();
   o.camera = pose;
-  o.cp_range = ScalarRange::Fixed(-3.0, 1.0);
+  o.surface_range = ScalarRange::Fixed(-3.0, 1.0);
   o.wake = WakeStyle::kHidden;
   auto with_bar = MakeScene(o);
   o.scalar_bar = false;
@@ -100,7 +100,7 @@ TEST(SceneImage, ScalarBarBoxShowsTheColourMapAndIsEmptyWithoutIt) {
   WritePng(a, (dir / "with_bar.png").string(), &error);
   WritePng(b, (dir / "without_bar.png").string(), &error);
 
-  const PixelRect box = with_bar->CpBarRect();
+  const PixelRect box = with_bar->SurfaceBarRect();
   ASSERT_GT(box.x1 - box.x0, 40);
   ASSERT_GT(box.y1 - box.y0, 300);
   const RegionStats bar = Statistics(a, box);
@@ -121,10 +121,10 @@ TEST(SceneImage, ScalarBarBoxShowsTheColourMapAndIsEmptyWithoutIt) {
     }
   }
   ASSERT_GT(last - first, 250) << "no colour strip in the bar's box";
-  EXPECT_LE(ChannelDistance(a.At(column, first + 1), with_bar->CpColour(1.0)), 25);
-  EXPECT_LE(ChannelDistance(a.At(column, last - 1), with_bar->CpColour(-3.0)), 25);
+  EXPECT_LE(ChannelDistance(a.At(column, first + 1), with_bar->SurfaceColour(1.0)), 25);
+  EXPECT_LE(ChannelDistance(a.At(column, last - 1), with_bar->SurfaceColour(-3.0)), 25);
   const Rgb middle = a.At(column, (first + last) / 2);
-  EXPECT_LE(ChannelDistance(middle, with_bar->CpColour(-1.0)), 25);
+  EXPECT_LE(ChannelDistance(middle, with_bar->SurfaceColour(-1.0)), 25);
   // Without the bar the same box is background.
   const RegionStats empty = Statistics(b, box);
   EXPECT_EQ(empty.differing_from_background, 0);
@@ -139,7 +139,7 @@ TEST(SceneImage, SuctionPeakIsDrawnInTheColourOfItsCp) {
   o.width = 900;
   o.height = 700;
   o.view = ViewPreset::kTop;
-  o.cp_range = ScalarRange::Fixed(-3.0, 1.0);
+  o.surface_range = ScalarRange::Fixed(-3.0, 1.0);
   o.panel_edges = false;
   o.wake = WakeStyle::kHidden;
   o.caption = false;
@@ -162,7 +162,7 @@ TEST(SceneImage, SuctionPeakIsDrawnInTheColourOfItsCp) {
     const int x = static_cast<int>(p[0]), y = static_cast<int>(p[1]);
     ASSERT_TRUE(x >= 0 && x < image.width && y >= 0 && y < image.height) << "panel " << i;
     ++sampled;
-    matching += ChannelDistance(image.At(x, y), scene->CpColour(s.cp[i])) <= 20;
+    matching += ChannelDistance(image.At(x, y), scene->SurfaceColour(s.cp[i])) <= 20;
     if (s.cp[i] < peak_cp) {
       peak_cp = s.cp[i];
       peak = c;
@@ -193,9 +193,68 @@ TEST(SceneImage, SuctionPeakIsDrawnInTheColourOfItsCp) {
                                            << le.mean[1] << " " << le.mean[2];
   EXPECT_LT(std::abs(te.mean[2] - te.mean[0]), 45.0) << "TE region mean RGB " << te.mean[0]
                                                      << " " << te.mean[1] << " " << te.mean[2];
-  const Rgb expected = scene->CpColour(peak_cp);
+  const Rgb expected = scene->SurfaceColour(peak_cp);
   const auto q = scene->ProjectToPixel(peak);
   EXPECT_LE(ChannelDistance(image.At(int(q[0]), int(q[1])), expected), 25);
+}
+
+TEST(SceneImage, OtherSurfaceQuantitiesAreDrawnInTheirColoursOnAZeroCentredRange) {
+  // v_N = 1.5 n_z + 0.5 x (m/s): the upper panels' colours follow it on a range centred on zero.
+  SimulationSnapshot s = WingAtTenDegrees();
+  for (std::size_t i = 0; i < s.body_panels.size(); ++i) {
+    Vec3 c = Vec3::Zero();
+    for (int n : s.body_panels[i]) c += s.body_nodes_inertial[n] / 4.0;
+    s.transpiration.push_back(1.5 * s.normal_inertial[i].z() + 0.5 * (s.state.body_to_inertial.transpose() * (c - s.state.origin_inertial)).x());
+  }
+  SceneOptions o;
+  o.width = 900;
+  o.height = 700;
+  o.view = ViewPreset::kTop;
+  o.panel_edges = false;
+  o.wake = WakeStyle::kHidden;
+  o.caption = false;
+  o.surface = SurfaceQuantity::kTranspiration;
+  auto scene = MakeScene(o);
+  RgbImage image;
+  std::string error;
+  ASSERT_TRUE(scene->Render(s, &image, &error)) << error;
+  const double top = *std::max_element(s.transpiration.begin(), s.transpiration.end());
+  const double bottom = *std::min_element(s.transpiration.begin(), s.transpiration.end());
+  // +- the largest |v_N| (about 2), widened to a round step.
+  const std::array<double, 2> range = scene->SurfaceRange();
+  EXPECT_DOUBLE_EQ(range[0], -range[1]);
+  EXPECT_GE(range[1], std::max(top, -bottom));
+  EXPECT_LE(range[1], 1.25 * std::max(top, -bottom));
+  int sampled = 0, matching = 0;
+  for (std::size_t i = 0; i < s.body_panels.size(); ++i) {
+    if (s.normal_inertial[i].z() < 0.97) continue;
+    Vec3 c = Vec3::Zero();
+    for (int n : s.body_panels[i]) c += s.body_nodes_inertial[n] / 4.0;
+    const auto p = scene->ProjectToPixel(c);
+    ++sampled;
+    matching += ChannelDistance(image.At(int(p[0]), int(p[1])),
+                                scene->SurfaceColour(s.transpiration[i])) <= 20;
+  }
+  ASSERT_GT(sampled, 30);
+  EXPECT_GE(matching, 0.9 * sampled) << matching << " of " << sampled << " panels";
+  // Zero is the neutral colour, whatever the data's range.
+  const Rgb zero = scene->SurfaceColour(0.0);
+  EXPECT_LE(std::abs(int(zero[0]) - int(zero[2])), 3);
+  EXPECT_GT(int(zero[0]), 200);
+
+  // The names, and a quantity the snapshot lacks.
+  SurfaceQuantity q;
+  for (const char* name : {"cp", "cp_upper", "cp_lower", "mu", "sigma", "vn"}) {
+    ASSERT_TRUE(ParseSurfaceQuantity(name, &q)) << name;
+    EXPECT_STREQ(SurfaceQuantityName(q), name);
+  }
+  EXPECT_FALSE(ParseSurfaceQuantity("v_n", &q));
+  o.surface = SurfaceQuantity::kCpUpper;
+  auto sides = MakeScene(o);
+  EXPECT_FALSE(sides->Render(WingAtTenDegrees(), &image, &error));
+  EXPECT_EQ(error,
+            "scene: the snapshot has no Cp_upper for every panel, so it cannot be coloured by "
+            "cp_upper (each side's Cp is written only for meshes with thin sheets)");
 }
 
 TEST(SceneImage, PresetViewsLookAlongTheirAxes) {
@@ -298,9 +357,9 @@ TEST(SceneImage, InvalidOptionsAreRefused) {
   EXPECT_EQ(SceneRenderer::Create(o, &error), nullptr);
   EXPECT_NE(error.find("size"), std::string::npos) << error;
   o.width = 100;
-  o.cp_range = ScalarRange::Fixed(1.0, -1.0);
+  o.surface_range = ScalarRange::Fixed(1.0, -1.0);
   EXPECT_EQ(SceneRenderer::Create(o, &error), nullptr);
-  EXPECT_NE(error.find("Cp range"), std::string::npos) << error;
+  EXPECT_NE(error.find("surface colour range"), std::string::npos) << error;
 }
 
 TEST(ImageSequence, WritesEveryNthStepAndReportsWhetherAMovieWasMade) {

@@ -86,6 +86,14 @@ bool FrameScene(const RenderCommandOptions& o, const CaseOutputs& outputs,
   return true;
 }
 
+// A 3-D view's file name as section 4 of RenderCommand writes it: QUANTITY_VIEW.png.
+bool IsSceneView(const std::string& file) {
+  for (const char* q : {"cp_upper", "cp_lower", "cp", "mu", "sigma", "vn"})
+    for (const char* v : {"iso", "top", "front", "side", "camera"})
+      if (file == std::string(q) + "_" + v + ".png") return true;
+  return false;
+}
+
 // A table of the run folder, or false with the reader's FILE:LINE message.
 bool ReadTable(const fs::path& path, CsvTable* table, std::string* error) {
   try {
@@ -322,7 +330,13 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--camera", options->camera,
                   "3-D camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE_DEG]] (inertial axes, m); replaces --view")
       ->check(CameraValidator());
-  cmd->add_option("--cp-range", options->cp_range, "Fixed Cp colour range MIN,MAX (default: automatic)");
+  cmd->add_option("--colour-by,--color-by", options->colour_by,
+                  "3-D views: colour the body by cp (default; a sheet's jump), cp_upper or cp_lower "
+                  "(each side of a sheet), mu, sigma or vn (transpiration v_N); other than cp, the "
+                  "files are named QUANTITY_VIEW.png and frames_QUANTITY/")
+      ->check(CLI::IsMember({"cp", "cp_upper", "cp_lower", "mu", "sigma", "vn"}));
+  cmd->add_option("--cp-range,--range", options->surface_range,
+                  "Fixed colour range MIN,MAX of the 3-D views' surface quantity (default: automatic)");
   cmd->add_option("--reference", options->references,
                   "Reference CSV overlaid as markers on charts whose columns it has; repeatable")
       ->check(CLI::ExistingFile);
@@ -821,13 +835,15 @@ int RenderCommand(const RenderCommandOptions& options) {
       return 1;
     }
     scene.case_name = name;
+    render::ParseSurfaceQuantity(options.colour_by, &scene.surface);
+    const bool cp = scene.surface == render::SurfaceQuantity::kCp;
     double lo = 0, hi = 0;
-    if (!options.cp_range.empty()) {
-      if (!ParseRange(options.cp_range, &lo, &hi)) {
-        std::fprintf(stderr, "upanel render: --cp-range expects MIN,MAX with MIN < MAX\n");
+    if (!options.surface_range.empty()) {
+      if (!ParseRange(options.surface_range, &lo, &hi)) {
+        std::fprintf(stderr, "upanel render: --range expects MIN,MAX with MIN < MAX\n");
         return 1;
       }
-      scene.cp_range = render::ScalarRange::Fixed(lo, hi);
+      scene.surface_range = render::ScalarRange::Fixed(lo, hi);
     }
     auto renderer = render::SceneRenderer::Create(scene, &error);
     if (!renderer) {
@@ -843,17 +859,25 @@ int RenderCommand(const RenderCommandOptions& options) {
       return render::ReadVtkStep((base / surfaces[i].file).string(), wake, &s, &error) &&
              renderer->RenderPng(s, png.string(), &error);
     };
-    const std::string file = "cp_" + view + ".png";
+    const std::string quantity = render::SurfaceQuantityName(scene.surface);
+    const std::string file = quantity + "_" + view + ".png";
     if (!render_step(surfaces.size() - 1, out / file)) {
       std::fprintf(stderr, "upanel render: %s\n", error.c_str());
       return 1;
     }
-    figures.entries.push_back({file, name + ": Cp and wake, last written step (" + view + " view)",
-                               "Body surface coloured by Cp, wake panels coloured by their doublet "
-                               "strength, at t = " + std::to_string(surfaces.back().time) + " s.",
+    const std::string what = cp ? std::string("Cp")
+                             : scene.surface == render::SurfaceQuantity::kTranspiration
+                                 ? std::string("the transpiration velocity v_N (outward, m/s)")
+                                 : quantity;
+    figures.entries.push_back({file, name + ": " + (cp ? "Cp" : quantity) +
+                                         " and wake, last written step (" + view + " view)",
+                               "Body surface coloured by " + what + ", wake panels coloured by "
+                               "their doublet strength, at t = " +
+                                   std::to_string(surfaces.back().time) + " s.",
                                name});
     if (options.images) {
-      const fs::path frames_dir = out / kFramesFolder;
+      const fs::path frames_dir =
+          out / (cp ? std::string(kFramesFolder) : std::string(kFramesFolder) + "_" + quantity);
       fs::create_directories(frames_dir, ec);
       std::vector<std::string> frames;
       for (std::size_t i = 0; i < surfaces.size(); i += options.every) {
@@ -866,7 +890,7 @@ int RenderCommand(const RenderCommandOptions& options) {
         frames.push_back((frames_dir / frame).string());
       }
       const render::MovieResult movie =
-          render::EncodeMovie(frames, (out / kMovieName).string(), 10.0);
+          render::EncodeMovie(frames, (frames_dir.string() + ".mp4"), 10.0);
       std::printf("upanel render: %zu frames in %s; %s\n", frames.size(), frames_dir.c_str(),
                   movie.message.c_str());
       if (movie.status == render::MovieResult::Status::kFailed)
@@ -874,7 +898,26 @@ int RenderCommand(const RenderCommandOptions& options) {
     }
   }
 
-  // 5. The index page.
+  // 5. The index page. The 3-D views of earlier calls into this folder (another --view, camera
+  // or --colour-by) whose pictures are still there stay listed after this call's figures, so a
+  // folder rendered view by view lists every view; a charts' entry of this call replaces its own.
+  {
+    std::vector<render::GalleryEntry> earlier;
+    std::string ignored;
+    if (fs::is_regular_file(out / render::kFigureManifest, ec) &&
+        render::ReadFigureManifest(out.string(), name, &earlier, &ignored)) {
+      for (render::GalleryEntry& e : earlier) {
+        const fs::path image = e.image;
+        const std::string file = image.filename().string();
+        const bool listed = std::any_of(figures.entries.begin(), figures.entries.end(),
+                                        [&](const render::GalleryEntry& f) { return f.image == file; });
+        if (!listed && IsSceneView(file) && fs::is_regular_file(out / file, ec)) {
+          e.image = file;
+          figures.entries.push_back(std::move(e));
+        }
+      }
+    }
+  }
   render::GalleryIndexOptions index;
   index.title = "upanel figures: " + name;
   index.introduction = "Figures made by `upanel render` from " + fs::absolute(dir).string() + ".";

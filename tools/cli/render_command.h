@@ -1,7 +1,8 @@
 // The render side of the upanel command.
 //
 // `upanel render DIR [--vtk] [--images] [--every N] [--view iso|top|front|side] [--size WxH]
-//                    [--camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE]]] [--cp-range MIN,MAX]
+//                    [--camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE]]]
+//                    [--colour-by cp|cp_upper|cp_lower|mu|sigma|vn] [--range MIN,MAX]
 //                    [--reference FILE]... [--format png,pdf,svg] [--out FIGDIR]`
 // makes the figures of a finished run directory into FIGDIR (default DIR/figures):
 //   - from DIR/history.csv (required): CL, CD and Cm against revolutions, V t / c or time
@@ -10,7 +11,9 @@
 //   - from DIR/sections.csv and DIR/chordwise.csv when present: the spanwise loading and
 //     chordwise -Cp at every station;
 //   - from the VTK series DIR/vtk/run_surface.pvd (and run_wake.pvd) when present: the last
-//     written step in --view (or from --camera, inertial axes [m]) at --size; `--vtk` makes the series required (exit 1 without it);
+//     written step in --view (or from --camera, inertial axes [m]) at --size, the body coloured
+//     by --colour-by (Cp by default; FIGDIR/cp_VIEW.png, else QUANTITY_VIEW.png) with --range (alias
+//     --cp-range) as its colour range; `--vtk` makes the series required (exit 1 without it);
 //     `--images` also renders every N-th written step (--every) into FIGDIR/frames and makes
 //     FIGDIR/frames.mp4 when ffmpeg is on PATH;
 //   - FIGDIR/index.html listing every figure with its caption.
@@ -71,7 +74,8 @@ struct RenderCommandOptions {
   std::string view;
   std::string size;
   std::string camera;                        // "" -> the view preset
-  std::string cp_range;                      // "" automatic, else "MIN,MAX"
+  std::string colour_by = "cp";              // the 3-D views' surface quantity (SurfaceQuantity)
+  std::string surface_range;                 // its colour range: "" automatic, else "MIN,MAX"
   std::vector<std::string> references;
   std::string format = "png";                // charts: "png" plus any of "pdf", "svg"
 };
