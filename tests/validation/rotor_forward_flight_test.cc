@@ -5,9 +5,10 @@
 // into the two-per-revolution periodicity of two blades: over the third revolution its two
 // halves agree. Measured (wake cores growing at 0.003 m^2/s; with constant cores mu 0.1 and 0.2
 // stop after about two revolutions, a node of the tangled sheet flung): the mean CT of the third
-// revolution 0.00654, 0.00763, 0.00796, its change from the second -6.0 %, +0.0 %, +0.7 %; the
+// revolution 0.00656, 0.00748, 0.00795, its change from the second -5.0 %, -1.0 %, +0.3 %; the
 // largest difference between a step of the third revolution and the same azimuth half a turn
-// later 13.8 %, 8.8 %, 0.9 % of that mean. Asserted: 10 % for the change and, at mu 0.2 and 0.3,
+// later 10.7 %, 9.3 %, 6.3 % of that mean (the newest row on Gauss-Legendre points; with the
+// earlier sub-rows 0.00654, 0.00763, 0.00796, -6.0, +0.0, +0.7 % and 13.8, 8.8, 0.9 %). Asserted: 10 % for the change and, at mu 0.2 and 0.3,
 // for the periodicity; at mu 0.1 the wake still passes close under the disk after three
 // revolutions and the loading is not periodic yet, so 25 % there.
 //
