@@ -356,9 +356,11 @@ TEST(GmshMadeMesh, AWingMeshedByGmshLiftsAsTheBuildersWing) {
 
 // The same wing meshed into unstructured triangles (Gmsh's default surface mesher from the same
 // curve spacing): lift holds to about 1.5 %, the induced drag does not. The shed doublet is
-// mu_upper - mu_lower of the two panels on each trailing-edge segment, and a triangle's centroid
-// sits anywhere from a fifth to a half of its size off the edge, so the shed strengths along the
-// span are rough. Measured, CL / CDi against the builder: 20 x 24 -1.52 / -11.8 %, 20 x 48 -0.05
+// mu_upper - mu_lower of the two panels on each trailing-edge segment, taken at their centroids,
+// which on these triangles sit 0.046 chords off the edge on average (the builder's: 0.0014): the
+// Kutta condition acts upstream of the edge and the shed circulation comes out 5.0 % low (Trefftz
+// CL 0.3745 against 0.3940 at 30 x 36; extrapolating the solved mu to the edge adds only 1.0 %).
+// Measured, CL / CDi against the builder: 20 x 24 -1.52 / -11.8 %, 20 x 48 -0.05
 // / -7.1 %, 30 x 36 -0.64 / -9.1 %, 40 x 48 -0.01 / -7.2 %. Asserted as measured at 30 x 36 so
 // that a change either way shows; the README says to mesh trailing edges with quadrilaterals.
 TEST(GmshMadeMesh, AWingOfUnstructuredTrianglesLiftsWithinTwoPercent) {
