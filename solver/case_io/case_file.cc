@@ -62,9 +62,12 @@
 //     - fuselage: name (fuselage), sections: [{x, width, height, z (0), exponent (2: an
 //             ellipse; a superellipse |y/a|^e + |z/b|^e = 1)}, ...] (at least 2, x increasing;
 //             monotone cubic between), nose ({shape: pointed, length} required unless flat:
-//             pointed | rounded | flat), base ({shape: flat}), position ([0, 0, 0], y = 0),
-//             axial_panels (24), circumferential_panels (24, even), disc_rings (3: of a flat end).
-//             A flat nose or base is the face "nose" or "base" (transpiration). Wings with
+//             pointed | rounded | flat), base ({shape: flat}; a flat base may add shed: true
+//             (false): a wake from its rim into the region behind it, open through the base;
+//             lines <name>.base_starboard and .base_port, solver/geometry/fuselage.h),
+//             position ([0, 0, 0], y = 0), axial_panels (24), circumferential_panels (24, even),
+//             disc_rings (3: of a flat end). A flat nose or base is the face "nose" or "base"
+//             (transpiration). Wings with
 //             joined_to: <fuselage name>, listed right after it, are cut at its side and share
 //             its nodes (solver/geometry/junction_builder.h): mirrored, thick, no LE shedding.
 //     - mesh: {file: PATH}: a Gmsh .msh file (4.1 or 2.2, ASCII or binary) whose physical

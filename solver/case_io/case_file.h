@@ -110,6 +110,7 @@ struct CaseFuselage {
   int axial_panels = 24;
   int circumferential_panels = 24;   // around the full section, even
   int disc_rings = 3;                // rings of a flat nose or base
+  bool shed_base = false;            // base: {shape: flat, shed: true}: a wake from its rim
 };
 
 // A panel mesh from a Gmsh file (solver/case_io/msh_reader.h): its physical groups are the

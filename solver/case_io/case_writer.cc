@@ -168,6 +168,7 @@ void WriteFuselage(CaseEmitter& e, const CaseFuselage& f) {
     e.BeginFlowMap(key);
     e.Text("shape", FuselageEndName(end.first));
     if (end.first != FuselageEnd::kFlat) e.Number("length", end.second);
+    if (std::string(key) == "base" && f.shed_base) e.Bool("shed", true);
     e.EndMap();
   }
   e.Vector("position", f.position);

@@ -9,16 +9,25 @@ namespace upanel::case_reading {
 
 namespace {
 
-// nose: / base: {shape: pointed | rounded | flat, length}; length required unless flat.
-void ReadEnd(const CaseNode& n, FuselageEnd fallback, FuselageEnd* end, double* length) {
+// nose: / base: {shape: pointed | rounded | flat, length}; length required unless flat. A base
+// (`shed` given) may also say shed: true, for a flat one only.
+void ReadEnd(const CaseNode& n, FuselageEnd fallback, FuselageEnd* end, double* length,
+             bool* shed = nullptr) {
   *end = fallback;
   *length = 0.0;
+  const std::string expected = shed != nullptr
+                                   ? "a map {shape: pointed | rounded | flat, length, shed}"
+                                   : "a map {shape: pointed | rounded | flat, length}";
   if (n.missing()) {
-    if (fallback != FuselageEnd::kFlat) n.Fail("a map {shape: pointed | rounded | flat, length}");
+    if (fallback != FuselageEnd::kFlat) n.Fail(expected);
     return;
   }
-  n.RequireMap("a map {shape: pointed | rounded | flat, length}");
-  n.CheckKeys({"shape", "length"});
+  n.RequireMap(expected);
+  if (shed != nullptr) {
+    n.CheckKeys({"shape", "length", "shed"});
+  } else {
+    n.CheckKeys({"shape", "length"});
+  }
   if (n.Has("shape")) {
     const std::string shape = n["shape"].String("pointed, rounded or flat");
     if (shape == "pointed") {
@@ -30,6 +39,12 @@ void ReadEnd(const CaseNode& n, FuselageEnd fallback, FuselageEnd* end, double* 
     } else {
       n["shape"].Fail("pointed, rounded or flat");
     }
+  }
+  if (shed != nullptr && n.Has("shed")) {
+    *shed = n["shed"].Bool();
+    if (*shed && *end != FuselageEnd::kFlat)
+      n["shed"].Fail("shed only on a flat base (its rim is where the wake leaves)",
+                     "a " + n["shape"].String("") + " base");
   }
   if (*end == FuselageEnd::kFlat) {
     if (n.Has("length")) n["length"].Fail("no length for a flat end (it is a disc)", "one");
@@ -69,7 +84,7 @@ CaseFuselage ReadFuselage(const CaseNode& n) {
     f.sections.push_back(sec);
   }
   ReadEnd(n["nose"], FuselageEnd::kPointed, &f.nose, &f.nose_length);
-  ReadEnd(n["base"], FuselageEnd::kFlat, &f.base, &f.base_length);
+  ReadEnd(n["base"], FuselageEnd::kFlat, &f.base, &f.base_length, &f.shed_base);
   f.position = n.Vector3Or("position", Vec3::Zero(), kVector3);
   if (f.position.y() != 0.0) {
     n["position"].Fail("a position with y = 0 (a fuselage lies on the symmetry plane)");
@@ -96,6 +111,7 @@ FuselageOptions CaseFuselageOptions(const CaseFuselage& f) {
   o.axial_intervals = f.axial_panels;
   o.circumferential_intervals = f.circumferential_panels;
   o.disc_rings = f.disc_rings;
+  o.shed_base = f.shed_base;
   return o;
 }
 

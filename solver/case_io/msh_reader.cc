@@ -10,6 +10,8 @@
 
 #ifdef UPANEL_HAVE_GMSH
 #include <gmsh.h>
+
+#include "solver/geometry/panel.h"
 #endif
 
 namespace upanel {
@@ -119,6 +121,64 @@ std::vector<int> Chain(const std::vector<std::pair<int, int>>& edges) {
   }
   if (chain.size() != edges.size() + 1) return {};
   return chain;
+}
+
+}  // namespace
+
+namespace {
+
+// A line "<component>.base_<side>" of a component with a face "base" whose edges each have one
+// panel of that face: an open base's rim (msh_reader.h). Its upper panels become the side panels
+// (the line turned if it ran the other way), its lower ones -1.
+void MarkOpenBase(const Mesh& mesh, const std::string& where, SheddingLine* line) {
+  const std::size_t dot = line->name.rfind(".base_");
+  if (dot == std::string::npos) return;
+  const std::string owner = line->name.substr(0, dot);
+  const PanelGroup* face = nullptr;
+  for (const Component& c : mesh.components) {
+    if (c.name != owner) continue;
+    for (const PanelGroup& g : c.faces)
+      if (g.name == "base") face = &g;
+  }
+  if (face == nullptr) return;
+  const std::set<int> on_face(face->panels.begin(), face->panels.end());
+  bool side_is_upper = true;
+  for (std::size_t k = 0; k < line->upper_panels.size(); ++k) {
+    const int up = line->upper_panels[k], down = line->lower_panels[k];
+    const bool up_face = on_face.count(up) > 0, down_face = down >= 0 && on_face.count(down) > 0;
+    if (up_face == down_face) {
+      throw MshError(where + "physical group '" + line->name + "': edge " + std::to_string(k) +
+                     " is not between the face '" + owner +
+                     ".base' and a side panel; expected a base rim line (its name ends in "
+                     "'.base_<side>')");
+    }
+    if (k == 0) side_is_upper = !up_face;
+    if (side_is_upper == up_face) {
+      throw MshError(where + "physical group '" + line->name + "': edge " + std::to_string(k) +
+                     " has the base face on the other side than edge 0");
+    }
+  }
+  std::vector<int> side;
+  for (std::size_t k = 0; k < line->upper_panels.size(); ++k)
+    side.push_back(side_is_upper ? line->upper_panels[k] : line->lower_panels[k]);
+  if (!side_is_upper) {
+    std::reverse(line->nodes.begin(), line->nodes.end());
+    std::reverse(side.begin(), side.end());
+  }
+  line->upper_panels = side;
+  line->lower_panels.assign(side.size(), -1);
+  line->open_base = true;
+  line->open_face = face->panels;
+  const std::vector<Panel> panels = BuildPanels(mesh, mesh.nodes_body);
+  Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();
+  double area = 0.0;
+  for (int p : face->panels) {
+    centre += panels[p].area * panels[p].centroid;
+    normal += panels[p].area * panels[p].normal;
+    area += panels[p].area;
+  }
+  line->base_centre_body = centre / area;
+  line->base_normal_body = normal.normalized();
 }
 
 }  // namespace
@@ -354,6 +414,7 @@ Mesh ReadMsh(const std::string& path) {
       }
       if (!reversed) break;
     }
+    MarkOpenBase(mesh, where, &line);
     mesh.shedding_lines.push_back(std::move(line));
   }
   for (const Group& g : paths) {

@@ -11,7 +11,11 @@
 // - Shedding lines: curve groups (dimension 1) of 2-node line elements lying on panel edges,
 //   one open chain each, named as the line ("wing.te"); a name holding ".le" is a separation
 //   line (a leading edge). "<line>.start_path" / "<line>.end_path": the body nodes its wake edge
-//   follows (SheddingLine::start_path / end_path).
+//   follows (SheddingLine::start_path / end_path). A line "<component>.base_<side>" of a
+//   component with a face "base", running round that face's rim, is an open base's rim
+//   (SheddingLine::open_base, as Fuselage's shed_base writes it): its side panels are its upper
+//   panels, the face is open, and the base's centre and normal are the face's area-weighted
+//   centroid and normal.
 // - A component with edges of one panel (not shared with another component) is a thin sheet;
 //   components that share edges form one assembly (Component::assembly).
 // Throws MshError naming the file and the group, element or node that is wrong, or Gmsh's own

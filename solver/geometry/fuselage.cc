@@ -137,6 +137,10 @@ bool FuselageOptions::IsValid(std::string* error) const {
   if (disc_rings < 1) {
     return Fail(error, "disc_rings must be at least 1, got " + std::to_string(disc_rings));
   }
+  if (shed_base && base != FuselageEnd::kFlat) {
+    return Fail(error, "shed_base needs a flat base (its rim is where the wake leaves), got a " +
+                           std::string(EndName(base)) + " base");
+  }
   return true;
 }
 
@@ -503,6 +507,43 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   if (!out.nose_disc_panels.empty()) comp.faces.push_back({"nose", out.nose_disc_panels});
   if (!out.base_disc_panels.empty()) comp.faces.push_back({"base", out.base_disc_panels});
   mesh.components.push_back(std::move(comp));
+  if (o.shed_base) {
+    // Each directed panel edge to its panel: a rim edge in the line's direction is traversed by
+    // the side panel (the disc's panel traverses it the other way).
+    std::map<std::pair<int, int>, int> traversing;
+    for (int p = 0; p < mesh.PanelCount(); ++p) {
+      const std::array<int, 4>& q = mesh.panels[p];
+      for (int k = 0; k < 4; ++k)
+        if (q[k] != q[(k + 1) % 4]) traversing[{q[k], q[(k + 1) % 4]}] = p;
+    }
+    const std::vector<int>& rim = id[n_stations - 1];
+    const FuselageShape end = ShapeAt(plan[n_stations - 1].x);
+    const auto rim_line = [&](const std::vector<int>& nodes, const std::string& side) {
+      SheddingLine line;
+      line.name = o.name + ".base_" + side;
+      line.nodes = nodes;
+      for (size_t k = 0; k + 1 < nodes.size(); ++k) {
+        const auto up = traversing.find({nodes[k], nodes[k + 1]});
+        if (up == traversing.end()) {
+          throw std::invalid_argument("fuselage " + o.name + ": shed_base: the base rim's edge " +
+                                      std::to_string(k) + " on the " + side +
+                                      " side has no side panel (a wing root reaching the base?)");
+        }
+        line.upper_panels.push_back(up->second);
+        line.lower_panels.push_back(-1);
+      }
+      line.open_base = true;
+      line.open_face = out.base_disc_panels;
+      line.base_centre_body = Vec3(plan[n_stations - 1].x, 0.0, end.z0);
+      line.base_normal_body = Vec3::UnitX();
+      mesh.shedding_lines.push_back(std::move(line));
+    };
+    std::vector<int> starboard(rim.rend() - half - 1, rim.rend());  // top down to the bottom
+    std::vector<int> port = {rim.front()};
+    for (int j = ring - 1; j >= half; --j) port.push_back(rim[j]);  // bottom up to the top
+    rim_line(starboard, "starboard");
+    rim_line(port, "port");
+  }
   if (layout != nullptr) *layout = std::move(out);
   return mesh;
 }

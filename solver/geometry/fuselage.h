@@ -22,9 +22,16 @@
 //   starboard ones; axial stations cosine-spaced from nose to base (clustered at both ends).
 // - Panels counter-clockwise seen from outside; a pointed or rounded end is a fan of triangles
 //   about its tip node; a flat end a disc of rings about its centre node.
-// - No strips and no shedding lines. One component named `name`; a flat nose's and base's disc
-//   panels are its faces "nose" and "base" (Component::faces, and FuselageLayout), for inlet and
-//   exhaust transpiration patches.
+// - No strips. One component named `name`; a flat nose's and base's disc panels are its faces
+//   "nose" and "base" (Component::faces, and FuselageLayout), for inlet and exhaust transpiration
+//   patches.
+// - No shedding lines, unless `shed_base`: then a flat base sheds a wake from its rim, the
+//   separated shear layer of a blunt base, into a region open through the base (SheddingLine's
+//   open_base, mesh.h, says what the solver does with it). The rim is two lines,
+//   "<name>.base_starboard" from the top node down the starboard side to the bottom and
+//   "<name>.base_port" from the bottom up the port side to the top (each the other's mirror image
+//   reversed, as MirrorSymmetry pairs lines), sharing their end nodes; on each edge the side
+//   panel, which traverses it in the line's direction, is the upper panel, and there is no lower.
 #pragma once
 
 #include <string>
@@ -55,6 +62,7 @@ struct FuselageOptions {
   int axial_intervals = 24;            // nose tip (or face) to base, >= 4
   int circumferential_intervals = 24;  // around the full section, even, >= 6
   int disc_rings = 3;                  // rings of a flat end's disc, >= 1
+  bool shed_base = false;              // a flat base sheds a wake from its rim (see above)
 
   bool IsValid(std::string* error) const;
 };

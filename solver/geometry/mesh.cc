@@ -64,6 +64,7 @@ void Mesh::Append(const Mesh& other) {
     for (int& n : line.start_path) n += node_offset;
     for (int& n : line.end_path) n += node_offset;
     for (int& p : line.upper_panels) p += panel_offset;
+    for (int& p : line.open_face) p += panel_offset;
     for (int& p : line.lower_panels) {
       if (p >= 0) p += panel_offset;  // -1: a sheet edge has no lower panel
     }

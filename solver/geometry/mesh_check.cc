@@ -325,7 +325,7 @@ void CheckSheddingLine(const Mesh& mesh, int l) {
                       at + " = " + PanelNo(mesh, lower) +
                       "; expected -1 (a sheet edge has no lower panel)");
     }
-    if (!sheet && lower == -1) {
+    if (!sheet && lower == -1 && !line.open_base) {
       throw MeshError(where + "lower_panels" + at + " = -1 (a sheet edge), but upper_panels" + at +
                       " = " + PanelNo(mesh, upper) + " belongs to " + ComponentLabel(mesh, c) +
                       ", which is not thin; expected the panel below the edge");

@@ -123,7 +123,12 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     for (size_t k = 0; k < line.upper_panels.size(); ++k) {
       kutta_.push_back({line.upper_panels[k], line.lower_panels[k]});
     }
+    if (line.open_base) {
+      open_panel_.resize(mesh_.PanelCount(), 0);
+      for (int p : line.open_face) open_panel_.at(p) = 1;
+    }
   }
+  kutta_offset_.assign(kutta_.size(), 0.0);
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
   // On the whole system at t = 0 (a grouped one below factors only the groups' own blocks, and
   // two coincident groups are each sound alone).
@@ -629,7 +634,8 @@ std::vector<std::vector<double>> Simulation::KuttaDoublets(const Eigen::VectorXd
   size_t offset = 0;
   for (const SheddingLine& line : mesh_.shedding_lines) {
     std::vector<double> w(line.upper_panels.size());
-    for (size_t k = 0; k < w.size(); ++k, ++offset) w[k] = kutta_[offset].Doublet(mu);
+    for (size_t k = 0; k < w.size(); ++k, ++offset)
+      w[k] = kutta_[offset].Doublet(mu) + kutta_offset_[offset];
     out.push_back(std::move(w));
   }
   return out;
@@ -891,6 +897,7 @@ StepResult Simulation::Step() {
   r.timings.rhs = Seconds(t0, t1);
 
   // 4. Solve with the Kutta update.
+  ApplyKuttaOffsets(frame_states_, u, &b);
   Eigen::VectorXd mu = system_.Solve(b, u, kutta_);
   r.linear_residual = system_.last_relative_residual();
   {
@@ -942,7 +949,7 @@ StepResult Simulation::Step() {
   const double field_seconds = Seconds(t_field, Clock::now());
   const std::vector<Vec3> onset = OnsetAtCentroids();
   std::vector<double> dmu_dt;
-  loads_.Compute(onset, mu, mu_history_, dt, options_.reference.speed, mesh_.transpiration,
+  loads_.Compute(onset, mu, mu_history_, dt, options_.reference.speed, NormalVelocities(onset),
                  SheetVelocities({field.data(), sheet_points}), &velocity_, &cp_, &dmu_dt,
                  far_at_centroids);
   ComputeSheetSides(onset, dmu_dt, dt);
@@ -1188,6 +1195,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   }
   Eigen::VectorXd b = -(system_.SourceProduct(sigma));
   AddSheetOnset(frames, &b);
+  ApplyKuttaOffsets(frames, u, &b);
   mu_ = system_.Solve(b, u, kutta_);
   sigma_ = sigma;
   r.linear_residual = system_.last_relative_residual();
@@ -1216,7 +1224,7 @@ StepResult Simulation::SolveSteady(double t, double wake_length) {
   const std::vector<Vec3> at_sheets =
       neumann_.empty() ? std::vector<Vec3>() : InducedVelocity(SheetPoints());
   const std::vector<Vec3> onset = OnsetAtCentroids();
-  loads_.Compute(onset, mu_, {}, 0.0, options_.reference.speed, mesh_.transpiration,
+  loads_.Compute(onset, mu_, {}, 0.0, options_.reference.speed, NormalVelocities(onset),
                  SheetVelocities(at_sheets), &velocity_, &cp_);
   ComputeSheetSides(onset, {}, 0.0);
   if (!CorrectForCompressibility(onset, &r)) return r;
@@ -1234,9 +1242,46 @@ Eigen::VectorXd Simulation::Sources(const std::vector<MotionState>& frames,
     const double vn = mesh_.transpiration.empty() ? 0.0 : mesh_.transpiration[i];
     Vec3 onset = frames[panel_frame_[i]].OnsetVelocity(p.centroid);
     if (!external.empty()) onset += external[i];
-    sigma(i) = system_.Neumann(i) ? 0.0 : p.normal.dot(onset) - vn;
+    // An open base's panel passes the onset through (no source), unless a patch is on it.
+    const bool open = !open_panel_.empty() && open_panel_[i] && vn == 0.0;
+    sigma(i) = system_.Neumann(i) || open ? 0.0 : p.normal.dot(onset) - vn;
   }
   return sigma;
+}
+
+std::vector<double> Simulation::NormalVelocities(const std::vector<Vec3>& onset) const {
+  if (open_panel_.empty()) return mesh_.transpiration;
+  std::vector<double> vn = mesh_.transpiration;
+  vn.resize(mesh_.PanelCount(), 0.0);
+  for (int i = 0; i < mesh_.PanelCount(); ++i)
+    if (open_panel_[i] && vn[i] == 0.0) vn[i] = panels_body_[i].normal.dot(onset[i]);
+  return vn;
+}
+
+void Simulation::ApplyKuttaOffsets(const std::vector<MotionState>& frames, const Eigen::MatrixXd& u,
+                                   Eigen::VectorXd* b) {
+  // An open base's rim (SheddingLine::open_base): the region behind the base moves with the body
+  // across its axis, so its perturbation potential is -v_perp . r there (r from the base centre,
+  // across the axis), and the shed doublet, the jump from the outer potential mu_upper to it, is
+  // mu_upper + v_perp . r. With w = T mu + c in D mu + U w = b: D mu + U T mu = b - U c.
+  bool any = false;
+  size_t at = 0;
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    for (size_t k = 0; k < line.upper_panels.size(); ++k, ++at) {
+      if (!line.open_base) continue;
+      any = true;
+      const Vec3& n = line.base_normal_body;
+      const Vec3 mid = 0.5 * (mesh_.nodes_body[line.nodes[k]] + mesh_.nodes_body[line.nodes[k + 1]]);
+      const Vec3 onset = frames[panel_frame_[line.upper_panels[k]]].OnsetVelocity(mid);
+      Vec3 r = mid - line.base_centre_body;
+      r -= r.dot(n) * n;
+      kutta_offset_[at] = (onset - onset.dot(n) * n).dot(r);
+    }
+  }
+  if (!any) return;
+  const Eigen::Map<const Eigen::VectorXd> c(kutta_offset_.data(),
+                                            static_cast<Eigen::Index>(kutta_offset_.size()));
+  *b -= u * c;
 }
 
 void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b,
@@ -1505,7 +1550,7 @@ SimulationSnapshot Simulation::Snapshot() const {
   s.cp = cp_;
   s.cp_upper = cp_upper_;
   s.cp_lower = cp_lower_;
-  s.transpiration = mesh_.transpiration;
+  s.transpiration = open_panel_.empty() ? mesh_.transpiration : NormalVelocities(OnsetAtCentroids());
   auto rotation = [&](size_t i) -> const Mat3& { return frame_states_[panel_frame_[i]].body_to_inertial; };
   for (size_t i = 0; i < velocity_.size(); ++i) s.velocity_inertial.push_back(rotation(i) * velocity_[i]);
   for (size_t i = 0; i < panels_body_.size(); ++i)

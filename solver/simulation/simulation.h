@@ -21,6 +21,9 @@
 //   4. Solve: the factored body matrix with the newest row as a low-rank Kutta update
 //      (see BodySystem); the newest row's doublet = mu_upper - mu_lower, then frozen: the wake is
 //      closed doublet rings, so Kelvin holds by construction (CheckCirculation checks the field).
+//      On an open base's rim (SheddingLine::open_base) the doublet is mu_upper plus a known
+//      constant, the onset's cross-flow potential at the edge, taken to the right-hand side
+//      (ApplyKuttaOffsets); the base's panels then carry no source (Sources).
 //      The newest row's far end then moves to `wake.newest_row_fraction` of its length (0.5:
 //      the shed vorticity of the step sits at the middle of the stretch it was shed over).
 //   5. Loads: surface velocity, unsteady Bernoulli (Eq. 19), Cp, forces and moments; on a sheet
@@ -219,6 +222,9 @@ class Simulation {
 
   const SimulationOptions& options() const { return options_; }  // defaults resolved
   const Mesh& mesh() const { return mesh_; }
+  // Per Kutta edge (the shedding lines' edges in order), the constant its shed doublet adds to
+  // mu_upper - mu_lower: nonzero only on an open base's rim (SheddingLine::open_base).
+  const std::vector<double>& kutta_offsets() const { return kutta_offset_; }
   const Motion& motion() const { return motion_; }
   const Wake& wake() const { return wake_; }
   // The wake the latest solution goes with (InducedVelocity's): wake() after a Step(), the
@@ -328,6 +334,12 @@ class Simulation {
   std::vector<MotionState> FrameStates(const MotionState& body) const;
   const MotionState& PanelState(int panel) const { return frame_states_[panel_frame_[panel]]; }
   std::vector<Vec3> OnsetAtCentroids() const;  // per panel, in its frame's axes (state_'s time)
+  // Per panel, the outward normal velocity the loads see: the transpiration, and on an open
+  // base's panels the onset's normal part (the flow passes through them).
+  std::vector<double> NormalVelocities(const std::vector<Vec3>& onset) const;
+  // Sets kutta_offset_ for the frames' states and takes U c off the right-hand side.
+  void ApplyKuttaOffsets(const std::vector<MotionState>& frames, const Eigen::MatrixXd& u,
+                         Eigen::VectorXd* b);
   std::vector<MotionState> ComponentStates() const;  // per component, its frame's state now
   std::vector<int> EdgesPerLine() const;
   // A set of components turning on one ComponentFrame (a rotor): what the far-wake closure and
@@ -375,6 +387,10 @@ class Simulation {
   Wake steady_wake_;
   bool steady_ = false;
   std::vector<KuttaPair> kutta_;
+  // Per Kutta edge, a constant added to its shed doublet (an open base's rim; ApplyKuttaOffsets),
+  // and per panel whether it is an open base's (empty when none is).
+  std::vector<double> kutta_offset_;
+  std::vector<char> open_panel_;
   std::vector<int> neumann_, dirichlet_;  // the rows of each kind, in order
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities

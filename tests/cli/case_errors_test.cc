@@ -124,6 +124,13 @@ std::vector<Malformed> MalformedCases() {
       {"PointedNoseNeedsALength", Edit(wb, "{shape: pointed, length: 1}", "{shape: pointed}"),
        ":7:7: geometry.0.fuselage.nose.length: expected a number > 0 [m] (the length of a pointed or "
        "rounded end), got nothing"},
+      {"OnlyAFlatBaseSheds",
+       Edit(wb, "      circumferential_panels: 12\n",
+            "      base: {shape: rounded, length: 1, shed: true}\n      circumferential_panels: 12\n"),
+       ":8:47: geometry.0.fuselage.base.shed: expected shed only on a flat base (its rim is where "
+       "the wake leaves), got a rounded base"},
+      {"ANoseDoesNotShed", Edit(wb, "{shape: pointed, length: 1}", "{shape: flat, shed: true}"),
+       ":7:27: geometry.0.fuselage.nose.shed: expected one of shape, length, got unknown key 'shed'"},
       {"FuselageCircumferentialPanelsAreEven", Edit(wb, "circumferential_panels: 12", "circumferential_panels: 13"),
        ":8:31: geometry.0.fuselage.circumferential_panels: expected an even integer >= 6, got 13"},
       {"JoinedToNamesAFuselage", Edit(wb, "joined_to: fuselage", "joined_to: body"),

@@ -130,6 +130,63 @@ TEST(Fuselage, FlatBaseDiscClosesTheSection) {
   EXPECT_EQ(layout.base_disc_panels.size(), 4u * 64u);
 }
 
+TEST(Fuselage, AShedBaseHasTwoMirrorRimLinesOpenOntoTheBase) {
+  FuselageOptions o = Fighter();
+  o.shed_base = true;
+  FuselageLayout layout;
+  const Mesh m = Fuselage(o).Build({}, &layout);
+  CheckMesh(m);  // closed, consistently oriented; the rim lines' -1 lower panels accepted
+  ASSERT_EQ(m.shedding_lines.size(), 2u);
+  const SheddingLine& star = m.shedding_lines[0];
+  const SheddingLine& port = m.shedding_lines[1];
+  EXPECT_EQ(star.name, "fuselage.base_starboard");
+  EXPECT_EQ(port.name, "fuselage.base_port");
+  const int half = o.circumferential_intervals / 2;
+  ASSERT_EQ(star.nodes.size(), static_cast<size_t>(half + 1));
+  ASSERT_EQ(port.nodes.size(), static_cast<size_t>(half + 1));
+  const std::vector<Panel> panels = BuildPanels(m, m.nodes_body);
+  const double base_x = o.sections.back().x;
+  // Starboard runs from the top down to the bottom, port back up: each is the other's mirror
+  // image reversed (MirrorSymmetry's pairing), and they share the top and bottom nodes.
+  EXPECT_EQ(star.nodes.front(), port.nodes.back());
+  EXPECT_EQ(star.nodes.back(), port.nodes.front());
+  EXPECT_GT(m.nodes_body[star.nodes.front()].z(), m.nodes_body[star.nodes.back()].z());
+  for (size_t k = 0; k < star.nodes.size(); ++k) {
+    const Vec3& a = m.nodes_body[star.nodes[k]];
+    const Vec3& b = m.nodes_body[port.nodes[port.nodes.size() - 1 - k]];
+    EXPECT_EQ(a.x(), b.x());
+    EXPECT_EQ(a.y(), -b.y());
+    EXPECT_EQ(a.z(), b.z());
+    EXPECT_NEAR(a.x(), base_x, 1e-12);
+    if (k > 0 && k + 1 < star.nodes.size()) EXPECT_GT(a.y(), 0.0);
+  }
+  for (const SheddingLine* line : {&star, &port}) {
+    EXPECT_TRUE(line->open_base);
+    EXPECT_FALSE(line->separation);
+    EXPECT_EQ(line->open_face, layout.base_disc_panels);
+    EXPECT_NEAR((line->base_centre_body - Vec3(base_x, 0.0, 0.0)).norm(), 0.0, 1e-12);
+    for (size_t k = 0; k < line->upper_panels.size(); ++k) {
+      EXPECT_EQ(line->lower_panels[k], -1);
+      // The upper panel is the side panel at the rim (its normal across the axis), traversing the
+      // edge in the line's direction.
+      const Panel& p = panels[line->upper_panels[k]];
+      EXPECT_LT(std::abs(p.normal.x()), 0.5) << k;
+      const std::array<int, 4>& q = m.panels[line->upper_panels[k]];
+      bool forward = false;
+      for (int c = 0; c < 4; ++c)
+        forward |= q[c] == line->nodes[k] && q[(c + 1) % 4] == line->nodes[k + 1];
+      EXPECT_TRUE(forward) << k;
+    }
+  }
+  // Without shed_base, no lines; a pointed base cannot shed.
+  EXPECT_TRUE(Fuselage(Fighter()).Build().shedding_lines.empty());
+  o.base = FuselageEnd::kPointed;
+  o.base_length = 0.5;
+  std::string error;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "shed_base needs a flat base (its rim is where the wake leaves), got a pointed base");
+}
+
 TEST(Fuselage, RejectsInvalidOptionsWithTheField) {
   auto message = [](FuselageOptions o) {
     std::string error;

@@ -40,10 +40,16 @@ fs::path Scratch(const std::string& name) {
   return dir;
 }
 
-TEST(MeshImport, AWrittenMeshReadsBackToTheSameMeshAndTheSameLoads) {
+// The wing-body as built, and with its fuselage's base flat and shedding (an open base's rim
+// lines, which the reader recognises by their names and the face "base").
+class MeshRoundTrip : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MeshRoundTrip, AWrittenMeshReadsBackToTheSameMeshAndTheSameLoads) {
   if (!MshReadingAvailable()) GTEST_SKIP() << "built without the Gmsh library";
-  const Case built = LoadCase(kCases + "wing_body.yaml", {"simulation.steps=12"});
-  const fs::path dir = Scratch("roundtrip");
+  std::vector<std::string> overrides = {"simulation.steps=12"};
+  if (GetParam()) overrides.push_back("geometry.0.fuselage.base={shape: flat, shed: true}");
+  const Case built = LoadCase(kCases + "wing_body.yaml", overrides);
+  const fs::path dir = Scratch(GetParam() ? "roundtrip_base" : "roundtrip");
   const std::string file = (dir / "mesh.msh").string();
   {
     std::ofstream out(file);
@@ -76,7 +82,14 @@ TEST(MeshImport, AWrittenMeshReadsBackToTheSameMeshAndTheSameLoads) {
     EXPECT_EQ(b.shedding_lines[l].lower_panels, a.shedding_lines[l].lower_panels);
     EXPECT_EQ(b.shedding_lines[l].start_path, a.shedding_lines[l].start_path);
     EXPECT_EQ(b.shedding_lines[l].end_path, a.shedding_lines[l].end_path);
+    EXPECT_EQ(b.shedding_lines[l].open_base, a.shedding_lines[l].open_base);
+    EXPECT_EQ(b.shedding_lines[l].open_face, a.shedding_lines[l].open_face);
+    EXPECT_LT((b.shedding_lines[l].base_centre_body - a.shedding_lines[l].base_centre_body).norm(),
+              1e-12);
+    EXPECT_LT((b.shedding_lines[l].base_normal_body - a.shedding_lines[l].base_normal_body).norm(),
+              1e-12);
   }
+  EXPECT_EQ(a.shedding_lines.size(), GetParam() ? 4u : 2u);
 
   Simulation sb(read.mesh, Motion(read.motion_options), read.simulation_options);
   for (int i = 0; i < 12; ++i) {
@@ -87,6 +100,11 @@ TEST(MeshImport, AWrittenMeshReadsBackToTheSameMeshAndTheSameLoads) {
     EXPECT_NEAR(rb.total.Cm, ra.total.Cm, 1e-12) << "step " << i + 1;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(WingBody, MeshRoundTrip, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                           return std::string(i.param ? "ShedBase" : "AsBuilt");
+                         });
 
 // A unit square of two quadrilaterals (a thin sheet) with the line `line_nodes` as a shedding
 // line and the surface group named `surface`.
