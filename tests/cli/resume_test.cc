@@ -191,6 +191,11 @@ INSTANTIATE_TEST_SUITE_P(
         ResumeCase{"DeltaSheets", "delta_ar1_leading_edge.yaml",
                    {"simulation.steps=40", "outputs.spanwise_stations=[0.5, 0.8]"}, 40, 3, 30,
                    {"spanwise.csv"}},
+        // A wing-body whose flat base sheds into its open region: the rim's Kutta offsets follow
+        // the onset at each step (nothing of them in the checkpoint), the base panels no source.
+        ResumeCase{"ShedBase", "wing_body.yaml",
+                   {"simulation.steps=30", "geometry.0.fuselage.base={shape: flat, shed: true}"},
+                   30, 3, 25, {}},
         // 2-D: a long enough run (the wake's cost grows with its length) to be caught mid-way.
         ResumeCase{"TwoD", "coarse_2d.yaml", {"simulation.steps=800"}, 800, 20, 400,
                    {"chordwise.csv", "wake_vortices.csv"}}),
