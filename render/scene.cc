@@ -107,68 +107,64 @@ void ViewAxes(ViewPreset view, Vec3* direction, Vec3* up) {
   }
 }
 
-// The array, bar title and snapshot values of a surface quantity.
+// Each surface quantity once: its name, VTK array, bar title, snapshot values, whether its range
+// is centred on zero, what the captions call it and why a snapshot may lack it.
 struct SurfaceArray {
+  SurfaceQuantity quantity;
+  const char* name;
   const char* array;
   const char* title;
-  bool centred;  // range symmetric about zero
+  std::vector<double> SimulationSnapshot::*values;
+  bool centred;
+  const char* description;
+  const char* missing;
 };
 
-SurfaceArray SurfaceArrayOf(SurfaceQuantity q) {
-  switch (q) {
-    case SurfaceQuantity::kCpUpper: return {array_names::kCpUpper, "Cp\nupper", false};
-    case SurfaceQuantity::kCpLower: return {array_names::kCpLower, "Cp\nlower", false};
-    case SurfaceQuantity::kMu: return {array_names::kMu, "\u03bc\n[m\u00b2/s]", true};
-    case SurfaceQuantity::kSigma: return {array_names::kSigma, "\u03c3\n[m/s]", true};
-    case SurfaceQuantity::kTranspiration:
-      return {array_names::kTranspiration, "v\u2099\n[m/s]", true};
-    default: return {array_names::kCp, "Cp", false};
-  }
-}
+const SurfaceArray kSurfaceArrays[] = {
+    {SurfaceQuantity::kCp, "cp", array_names::kCp, "Cp", &SimulationSnapshot::cp, false, "Cp", ""},
+    {SurfaceQuantity::kCpUpper, "cp_upper", array_names::kCpUpper, "Cp\nupper",
+     &SimulationSnapshot::cp_upper, false, "Cp of the upper (normal) side of sheets",
+     " (each side's Cp is written only for meshes with thin sheets)"},
+    {SurfaceQuantity::kCpLower, "cp_lower", array_names::kCpLower, "Cp\nlower",
+     &SimulationSnapshot::cp_lower, false, "Cp of the lower side of sheets",
+     " (each side's Cp is written only for meshes with thin sheets)"},
+    {SurfaceQuantity::kMu, "mu", array_names::kMu, "\u03bc\n[m\u00b2/s]", &SimulationSnapshot::mu,
+     true, "the doublet strength mu (m^2/s)", ""},
+    {SurfaceQuantity::kSigma, "sigma", array_names::kSigma, "\u03c3\n[m/s]",
+     &SimulationSnapshot::sigma, true, "the source strength sigma (m/s)", ""},
+    {SurfaceQuantity::kTranspiration, "vn", array_names::kTranspiration, "v\u2099\n[m/s]",
+     &SimulationSnapshot::transpiration, true, "the transpiration velocity v_N (outward, m/s)",
+     " (the case has no transpiration patches)"},
+};
 
-const std::vector<double>& SnapshotValues(const SimulationSnapshot& s, SurfaceQuantity q) {
-  switch (q) {
-    case SurfaceQuantity::kCpUpper: return s.cp_upper;
-    case SurfaceQuantity::kCpLower: return s.cp_lower;
-    case SurfaceQuantity::kMu: return s.mu;
-    case SurfaceQuantity::kSigma: return s.sigma;
-    case SurfaceQuantity::kTranspiration: return s.transpiration;
-    default: return s.cp;
-  }
-}
-
-// Why a snapshot may lack a quantity, for the message.
-const char* MissingReason(SurfaceQuantity q) {
-  switch (q) {
-    case SurfaceQuantity::kCpUpper:
-    case SurfaceQuantity::kCpLower: return " (each side's Cp is written only for meshes with thin sheets)";
-    case SurfaceQuantity::kTranspiration: return " (the case has no transpiration patches)";
-    default: return "";
-  }
+const SurfaceArray& SurfaceArrayOf(SurfaceQuantity q) {
+  for (const SurfaceArray& a : kSurfaceArrays)
+    if (a.quantity == q) return a;
+  return kSurfaceArrays[0];
 }
 
 }  // namespace
 
 bool ParseSurfaceQuantity(const std::string& text, SurfaceQuantity* quantity) {
-  if (text == "cp") *quantity = SurfaceQuantity::kCp;
-  else if (text == "cp_upper") *quantity = SurfaceQuantity::kCpUpper;
-  else if (text == "cp_lower") *quantity = SurfaceQuantity::kCpLower;
-  else if (text == "mu") *quantity = SurfaceQuantity::kMu;
-  else if (text == "sigma") *quantity = SurfaceQuantity::kSigma;
-  else if (text == "vn") *quantity = SurfaceQuantity::kTranspiration;
-  else return false;
-  return true;
+  for (const SurfaceArray& a : kSurfaceArrays) {
+    if (text == a.name) {
+      *quantity = a.quantity;
+      return true;
+    }
+  }
+  return false;
 }
 
-const char* SurfaceQuantityName(SurfaceQuantity quantity) {
-  switch (quantity) {
-    case SurfaceQuantity::kCpUpper: return "cp_upper";
-    case SurfaceQuantity::kCpLower: return "cp_lower";
-    case SurfaceQuantity::kMu: return "mu";
-    case SurfaceQuantity::kSigma: return "sigma";
-    case SurfaceQuantity::kTranspiration: return "vn";
-    default: return "cp";
-  }
+const char* SurfaceQuantityName(SurfaceQuantity quantity) { return SurfaceArrayOf(quantity).name; }
+
+const char* SurfaceQuantityDescription(SurfaceQuantity quantity) {
+  return SurfaceArrayOf(quantity).description;
+}
+
+std::vector<std::string> SurfaceQuantityNames() {
+  std::vector<std::string> names;
+  for (const SurfaceArray& a : kSurfaceArrays) names.push_back(a.name);
+  return names;
 }
 
 bool ParseViewPreset(const std::string& text, ViewPreset* view) {
@@ -352,7 +348,7 @@ void SceneRenderer::Impl::Build() {
 void SceneRenderer::Impl::Frame(const SimulationSnapshot& s, vtkPolyData* surface,
                                 vtkPolyData* wake_data) {
   const SceneOptions& o = options;
-  const SurfaceArray quantity = SurfaceArrayOf(o.surface);
+  const SurfaceArray& quantity = SurfaceArrayOf(o.surface);
   const std::array<double, 2> cp = o.surface_range.automatic
                                        ? DataRange(surface, quantity.array, quantity.centred)
                                        : std::array<double, 2>{o.surface_range.min, o.surface_range.max};
@@ -465,11 +461,11 @@ bool SceneRenderer::Render(const SimulationSnapshot& snapshot, RgbImage* image,
     return false;
   }
   const SurfaceQuantity q = impl_->options.surface;
-  if (SnapshotValues(snapshot, q).size() != snapshot.body_panels.size()) {
+  const SurfaceArray& quantity = SurfaceArrayOf(q);
+  if ((snapshot.*quantity.values).size() != snapshot.body_panels.size()) {
     if (error)
-      *error = std::string("scene: the snapshot has no ") + SurfaceArrayOf(q).array +
-               " for every panel, so it cannot be coloured by " + SurfaceQuantityName(q) +
-               MissingReason(q);
+      *error = std::string("scene: the snapshot has no ") + quantity.array +
+               " for every panel, so it cannot be coloured by " + quantity.name + quantity.missing;
     return false;
   }
   vtkSmartPointer<vtkPolyData> surface = BodySurfacePolyData(snapshot);

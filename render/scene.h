@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 #include "solver/simulation/snapshot.h"
@@ -47,9 +48,13 @@ bool ParseCameraPose(const std::string& text, CameraPose* pose);
 // others are centred on zero, so the neutral colour is 0 (for v_N: blue into the body at an
 // inlet, red out of it at an exhaust).
 enum class SurfaceQuantity { kCp, kCpUpper, kCpLower, kMu, kSigma, kTranspiration };
-// "cp", "cp_upper", "cp_lower", "mu", "sigma", "vn"; false for anything else.
+// "cp", "cp_upper", "cp_lower", "mu", "sigma", "vn" (SurfaceQuantityNames, in that order);
+// false for anything else.
 bool ParseSurfaceQuantity(const std::string& text, SurfaceQuantity* quantity);
 const char* SurfaceQuantityName(SurfaceQuantity quantity);
+std::vector<std::string> SurfaceQuantityNames();
+// What figure captions call it ("Cp", "the transpiration velocity v_N (outward, m/s)", ...).
+const char* SurfaceQuantityDescription(SurfaceQuantity quantity);
 
 enum class WakeStyle { kHidden, kPanelEdges, kVortexLines };
 

@@ -15,19 +15,17 @@ void ReadEnd(const CaseNode& n, FuselageEnd fallback, FuselageEnd* end, double* 
              bool* shed = nullptr) {
   *end = fallback;
   *length = 0.0;
-  const std::string expected = shed != nullptr
-                                   ? "a map {shape: pointed | rounded | flat, length, shed}"
-                                   : "a map {shape: pointed | rounded | flat, length}";
+  std::vector<std::string> keys = {"shape", "length"};
+  if (shed != nullptr) keys.push_back("shed");
+  std::string expected = "a map {shape: pointed | rounded | flat";
+  for (size_t k = 1; k < keys.size(); ++k) expected += ", " + keys[k];
+  expected += "}";
   if (n.missing()) {
     if (fallback != FuselageEnd::kFlat) n.Fail(expected);
     return;
   }
   n.RequireMap(expected);
-  if (shed != nullptr) {
-    n.CheckKeys({"shape", "length", "shed"});
-  } else {
-    n.CheckKeys({"shape", "length"});
-  }
+  n.CheckKeys(keys);
   if (n.Has("shape")) {
     const std::string shape = n["shape"].String("pointed, rounded or flat");
     if (shape == "pointed") {

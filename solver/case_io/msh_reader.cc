@@ -11,7 +11,6 @@
 #ifdef UPANEL_HAVE_GMSH
 #include <gmsh.h>
 
-#include "solver/geometry/panel.h"
 #endif
 
 namespace upanel {
@@ -169,16 +168,6 @@ void MarkOpenBase(const Mesh& mesh, const std::string& where, SheddingLine* line
   line->lower_panels.assign(side.size(), -1);
   line->open_base = true;
   line->open_face = face->panels;
-  const std::vector<Panel> panels = BuildPanels(mesh, mesh.nodes_body);
-  Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();
-  double area = 0.0;
-  for (int p : face->panels) {
-    centre += panels[p].area * panels[p].centroid;
-    normal += panels[p].area * panels[p].normal;
-    area += panels[p].area;
-  }
-  line->base_centre_body = centre / area;
-  line->base_normal_body = normal.normalized();
 }
 
 }  // namespace

@@ -14,8 +14,7 @@
 //   follows (SheddingLine::start_path / end_path). A line "<component>.base_<side>" of a
 //   component with a face "base", running round that face's rim, is an open base's rim
 //   (SheddingLine::open_base, as Fuselage's shed_base writes it): its side panels are its upper
-//   panels, the face is open, and the base's centre and normal are the face's area-weighted
-//   centroid and normal.
+//   panels and the face is open.
 // - A component with edges of one panel (not shared with another component) is a thin sheet;
 //   components that share edges form one assembly (Component::assembly).
 // Throws MshError naming the file and the group, element or node that is wrong, or Gmsh's own

@@ -453,6 +453,8 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
     mesh.panels.push_back(TriangleLast(q));
     return mesh.PanelCount() - 1;
   };
+  // The last band's panel j borders the base rim's edge j+1 -> j (a shed base's line panels).
+  std::vector<int> rim_panels(ring, -1);
   for (int s = 0; s + 1 < n_stations; ++s) {
     const StationPlan& a = plan[s];
     const StationPlan& b = plan[s + 1];
@@ -462,7 +464,9 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
         const int jl = lines[a.cutout].j_lower;
         if (j == jl || j == ring - jl - 1) continue;
       }
-      add_panel({id[s][j], id[s][(j + 1) % ring], id[s + 1][(j + 1) % ring], id[s + 1][j]});
+      const int p =
+          add_panel({id[s][j], id[s][(j + 1) % ring], id[s + 1][(j + 1) % ring], id[s + 1][j]});
+      if (s + 2 == n_stations) rim_panels[j] = p;
     }
   }
 
@@ -508,39 +512,30 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
   if (!out.base_disc_panels.empty()) comp.faces.push_back({"base", out.base_disc_panels});
   mesh.components.push_back(std::move(comp));
   if (o.shed_base) {
-    // Each directed panel edge to its panel: a rim edge in the line's direction is traversed by
-    // the side panel (the disc's panel traverses it the other way).
-    std::map<std::pair<int, int>, int> traversing;
-    for (int p = 0; p < mesh.PanelCount(); ++p) {
-      const std::array<int, 4>& q = mesh.panels[p];
-      for (int k = 0; k < 4; ++k)
-        if (q[k] != q[(k + 1) % 4]) traversing[{q[k], q[(k + 1) % 4]}] = p;
-    }
+    // Rim edge rim[(j + 1) % ring] -> rim[j] is traversed that way by its side panel
+    // rim_panels[j], the line's upper panel.
     const std::vector<int>& rim = id[n_stations - 1];
-    const FuselageShape end = ShapeAt(plan[n_stations - 1].x);
-    const auto rim_line = [&](const std::vector<int>& nodes, const std::string& side) {
+    const auto rim_line = [&](const std::vector<int>& js, const std::string& side) {
       SheddingLine line;
       line.name = o.name + ".base_" + side;
-      line.nodes = nodes;
-      for (size_t k = 0; k + 1 < nodes.size(); ++k) {
-        const auto up = traversing.find({nodes[k], nodes[k + 1]});
-        if (up == traversing.end()) {
+      for (int j : js) line.nodes.push_back(rim[j]);
+      for (size_t k = 0; k + 1 < js.size(); ++k) {
+        const int p = rim_panels[js[k + 1]];
+        if (p < 0) {
           throw std::invalid_argument("fuselage " + o.name + ": shed_base: the base rim's edge " +
                                       std::to_string(k) + " on the " + side +
                                       " side has no side panel (a wing root reaching the base?)");
         }
-        line.upper_panels.push_back(up->second);
+        line.upper_panels.push_back(p);
         line.lower_panels.push_back(-1);
       }
       line.open_base = true;
       line.open_face = out.base_disc_panels;
-      line.base_centre_body = Vec3(plan[n_stations - 1].x, 0.0, end.z0);
-      line.base_normal_body = Vec3::UnitX();
       mesh.shedding_lines.push_back(std::move(line));
     };
-    std::vector<int> starboard(rim.rend() - half - 1, rim.rend());  // top down to the bottom
-    std::vector<int> port = {rim.front()};
-    for (int j = ring - 1; j >= half; --j) port.push_back(rim[j]);  // bottom up to the top
+    std::vector<int> starboard, port;  // top down the starboard side; bottom up the port side
+    for (int j = half; j >= 0; --j) starboard.push_back(j);
+    for (int j = ring; j >= half; --j) port.push_back(j % ring);
     rim_line(starboard, "starboard");
     rim_line(port, "port");
   }

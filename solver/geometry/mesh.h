@@ -48,14 +48,12 @@ struct SheddingLine {
   // shed_base). Its lower side is that region, not a panel (lower_panels -1 on a thick body); the
   // flow passes through `open_face` (the base's panels: no source, sigma = 0, unless a
   // transpiration patch on them says otherwise) into the region, whose fluid moves with the
-  // body across its axis `base_normal` (the slender-body picture of the dead air behind a blunt
-  // base, which carries the body's cross-flow momentum downstream). So the Kutta condition sheds
-  // mu_upper + v_onset_perp . (x - base_centre) at the edge: the jump from the outer potential
-  // to that region's (simulation.cc).
+  // body across the face's axis (its area-weighted normal through its centroid: the
+  // slender-body picture of the dead air behind a blunt base, which carries the body's cross-flow
+  // momentum downstream). So the Kutta condition sheds mu_upper + v_onset_perp . r at the edge,
+  // r from that axis: the jump from the outer potential to that region's (simulation.cc).
   bool open_base = false;
   std::vector<int> open_face;
-  Vec3 base_centre_body = Vec3::Zero();
-  Vec3 base_normal_body = Vec3::UnitX();
 };
 
 struct Strip {

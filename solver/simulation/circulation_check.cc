@@ -108,11 +108,7 @@ CirculationCheck CheckCirculation(const Simulation& sim, const CirculationCheckO
   const Mat3 to_body = state.body_to_inertial.transpose();
   const Eigen::VectorXd& mu = sim.mu();
   const Vec3 x_axis = Vec3::UnitX();
-  std::vector<int> offset_of_line;
-  for (int l = 0, at = 0; l < static_cast<int>(mesh.shedding_lines.size()); ++l) {
-    offset_of_line.push_back(at);
-    at += static_cast<int>(mesh.shedding_lines[l].upper_panels.size());
-  }
+  const std::vector<std::vector<double>> bound = sim.KuttaDoublets(mu);
   for (int l = 0; l < static_cast<int>(mesh.shedding_lines.size()); ++l) {
     const SheddingLine& line = mesh.shedding_lines[l];
     const WakeSheet& sheet = sim.field_wake().sheets()[l];
@@ -120,8 +116,7 @@ CirculationCheck CheckCirculation(const Simulation& sim, const CirculationCheckO
       EdgeCirculation e;
       e.line = l;
       e.edge = k;
-      e.bound = KuttaPair{line.upper_panels[k], line.lower_panels[k]}.Doublet(mu) +
-                sim.kutta_offsets()[offset_of_line[l] + k];
+      e.bound = bound[l][k];
       const Strip* strip = StripOf(mesh, line.upper_panels[k]);
       const Vec3 a = mesh.nodes_body[line.nodes[k]], b = mesh.nodes_body[line.nodes[k + 1]];
       const Vec3 along = (b - a).normalized();

@@ -123,10 +123,26 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
     for (size_t k = 0; k < line.upper_panels.size(); ++k) {
       kutta_.push_back({line.upper_panels[k], line.lower_panels[k]});
     }
+    OpenBaseAxis axis;
     if (line.open_base) {
+      // The face's axis: its area-weighted normal through its centroid (body frame).
       open_panel_.resize(mesh_.PanelCount(), 0);
-      for (int p : line.open_face) open_panel_.at(p) = 1;
+      double area = 0.0;
+      for (int p : line.open_face) {
+        open_panel_.at(p) = 1;
+        const Panel& panel = panels_body_.at(p);
+        axis.centre += panel.area * panel.centroid;
+        axis.normal += panel.area * panel.normal;
+        area += panel.area;
+      }
+      if (!(area > 0.0)) {
+        throw std::invalid_argument("simulation: shedding line '" + line.name +
+                                    "' is an open base's rim without a face of positive area");
+      }
+      axis.centre /= area;
+      axis.normal.normalize();
     }
+    open_base_axis_.push_back(axis);
   }
   kutta_offset_.assign(kutta_.size(), 0.0);
   for (int i = 0; i < mesh_.PanelCount(); ++i) (system_.Neumann(i) ? neumann_ : dirichlet_).push_back(i);
@@ -1266,14 +1282,18 @@ void Simulation::ApplyKuttaOffsets(const std::vector<MotionState>& frames, const
   // mu_upper + v_perp . r. With w = T mu + c in D mu + U w = b: D mu + U T mu = b - U c.
   bool any = false;
   size_t at = 0;
-  for (const SheddingLine& line : mesh_.shedding_lines) {
+  for (size_t l = 0; l < mesh_.shedding_lines.size(); ++l) {
+    const SheddingLine& line = mesh_.shedding_lines[l];
+    if (!line.open_base) {
+      at += line.upper_panels.size();
+      continue;
+    }
+    any = true;
+    const Vec3& n = open_base_axis_[l].normal;
     for (size_t k = 0; k < line.upper_panels.size(); ++k, ++at) {
-      if (!line.open_base) continue;
-      any = true;
-      const Vec3& n = line.base_normal_body;
       const Vec3 mid = 0.5 * (mesh_.nodes_body[line.nodes[k]] + mesh_.nodes_body[line.nodes[k + 1]]);
       const Vec3 onset = frames[panel_frame_[line.upper_panels[k]]].OnsetVelocity(mid);
-      Vec3 r = mid - line.base_centre_body;
+      Vec3 r = mid - open_base_axis_[l].centre;
       r -= r.dot(n) * n;
       kutta_offset_[at] = (onset - onset.dot(n) * n).dot(r);
     }

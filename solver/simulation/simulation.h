@@ -222,9 +222,11 @@ class Simulation {
 
   const SimulationOptions& options() const { return options_; }  // defaults resolved
   const Mesh& mesh() const { return mesh_; }
-  // Per Kutta edge (the shedding lines' edges in order), the constant its shed doublet adds to
-  // mu_upper - mu_lower: nonzero only on an open base's rim (SheddingLine::open_base).
-  const std::vector<double>& kutta_offsets() const { return kutta_offset_; }
+  // The Kutta doublet of every shedding edge for the doublets mu, line by line: mu_upper -
+  // mu_lower, plus on an open base's rim the region's potential (SheddingLine::open_base; the
+  // offsets of the latest step). The newest wake row's, the steady trailing wake's, the Trefftz
+  // trace's and the Kelvin check's (circulation_check.h).
+  std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
   const Motion& motion() const { return motion_; }
   const Wake& wake() const { return wake_; }
   // The wake the latest solution goes with (InducedVelocity's): wake() after a Step(), the
@@ -288,9 +290,6 @@ class Simulation {
   // and its previous-row part moved to the right-hand side b.
   void NewestRowColumns(const std::vector<Panel>& newest, const std::vector<Vec3>& collocation,
                         Eigen::MatrixXd* u, Eigen::VectorXd* b) const;
-  // mu_upper - mu_lower of every shedding edge, line by line: the Kutta doublet of the newest
-  // wake row, the steady trailing wake and the Trefftz trace.
-  std::vector<std::vector<double>> KuttaDoublets(const Eigen::VectorXd& mu) const;
   // sigma of every panel for the frames' states (FrameStates).
   // `external` (may be empty): per panel, a velocity added to the onset (FarWakeOnBody).
   Eigen::VectorXd Sources(const std::vector<MotionState>& frames,
@@ -391,6 +390,11 @@ class Simulation {
   // and per panel whether it is an open base's (empty when none is).
   std::vector<double> kutta_offset_;
   std::vector<char> open_panel_;
+  // Per shedding line, an open base's axis (SheddingLine::open_base; unused on other lines).
+  struct OpenBaseAxis {
+    Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();  // body frame
+  };
+  std::vector<OpenBaseAxis> open_base_axis_;
   std::vector<int> neumann_, dirichlet_;  // the rows of each kind, in order
   std::vector<SimulationObserver*> observers_;
   std::unique_ptr<InfluenceEvaluator> influence_;  // wake potential, rollup and field velocities

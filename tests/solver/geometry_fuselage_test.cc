@@ -164,7 +164,17 @@ TEST(Fuselage, AShedBaseHasTwoMirrorRimLinesOpenOntoTheBase) {
     EXPECT_TRUE(line->open_base);
     EXPECT_FALSE(line->separation);
     EXPECT_EQ(line->open_face, layout.base_disc_panels);
-    EXPECT_NEAR((line->base_centre_body - Vec3(base_x, 0.0, 0.0)).norm(), 0.0, 1e-12);
+    // The open face is the base disc: its axis (what the solver takes from it) is +x through
+    // the section's centre.
+    Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();
+    double area = 0.0;
+    for (int p : line->open_face) {
+      centre += panels[p].area * panels[p].centroid;
+      normal += panels[p].area * panels[p].normal;
+      area += panels[p].area;
+    }
+    EXPECT_NEAR((centre / area - Vec3(base_x, 0.0, 0.0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((normal.normalized() - Vec3::UnitX()).norm(), 0.0, 1e-12);
     for (size_t k = 0; k < line->upper_panels.size(); ++k) {
       EXPECT_EQ(line->lower_panels[k], -1);
       // The upper panel is the side panel at the rim (its normal across the axis), traversing the

@@ -26,27 +26,33 @@
 namespace upanel {
 namespace {
 
-// Nose (pointed, 3 m) + cylinder of diameter 1 m to x = 10 m, flat base; S_ref = the base area.
-std::string BodyCase(double alpha_deg, bool shed, int axial = 30, int round = 24) {
+// A pointed nose (3 m) ahead of `sections` (a YAML list), flat base, 5 deg unless told; S_ref
+// `area` [m^2].
+std::string ShapedCase(const std::string& sections, double area, double alpha_deg, bool shed,
+                       int axial, int round) {
   char text[1024];
   std::snprintf(text, sizeof text, R"(
-name: pointed_cylinder
+name: pointed_body
 geometry:
   - fuselage:
       name: body
-      sections:
-        - {x: 3.0, width: 1.0, height: 1.0}
-        - {x: 10.0, width: 1.0, height: 1.0}
+      sections: %s
       nose: {shape: pointed, length: 3.0}
       base: {shape: flat, shed: %s}
       axial_panels: %d
       circumferential_panels: %d
 motion: {speed: 10, alpha_deg: %.17g}
-reference: {area: 0.7853981633974483, chord: 1.0, span: 1.0, point: [0, 0, 0]}
+reference: {area: %.17g, chord: 1.0, span: 1.0, point: [0, 0, 0]}
 simulation: {steps: 40, time_step: 0.02, wake: {rollup: false}}
 )",
-                shed ? "true" : "false", axial, round, alpha_deg);
+                sections.c_str(), shed ? "true" : "false", axial, round, alpha_deg, area);
   return text;
+}
+
+// The cylinder of diameter 1 m from x = 3 to 10 m; S_ref = the base area.
+std::string BodyCase(double alpha_deg, bool shed, int axial = 30, int round = 24) {
+  return ShapedCase("[{x: 3.0, width: 1.0, height: 1.0}, {x: 10.0, width: 1.0, height: 1.0}]",
+                    0.25 * kPi, alpha_deg, shed, axial, round);
 }
 
 StepResult RunBody(const std::string& text) {
@@ -96,6 +102,27 @@ TEST(BaseWake, TheNormalForceConvergesWithTheMesh) {
   EXPECT_GT(middle, fine);
   EXPECT_LT(std::abs(fine - middle), std::abs(middle - coarse));
   EXPECT_NEAR(fine, theory, 0.12 * theory);
+}
+
+TEST(BaseWake, TheNormalForceFollowsTheBaseAreaAndTheCrossFlowSpan) {
+  // Two bodies the model was not tuned on. Slender-body theory's normal force is the base
+  // section's cross-flow apparent mass, rho pi a^2 per unit length for a semi-axis a across the
+  // cross flow: (1) a boat-tail narrowing the 1 m cylinder to 0.7 m over its last 2 m, on the
+  // largest section's area: CN = sin 2 alpha x 0.49; (2) an elliptic section 1.2 m wide and 0.8
+  // m high, on its own area: CN = sin 2 alpha x 0.6 / 0.4. Measured -1.4 % and -6.2 % (36 x 24).
+  const double sbt = std::sin(10.0 * kPi / 180.0);
+  const double boat = RunBody(ShapedCase("[{x: 3.0, width: 1.0, height: 1.0}, {x: 8.0, width: 1.0, "
+                                         "height: 1.0}, {x: 10.0, width: 0.7, height: 0.7}]",
+                                         0.25 * kPi, 5.0, true, 36, 24))
+                          .total.force_body.z();
+  const double ellipse = RunBody(ShapedCase("[{x: 3.0, width: 1.2, height: 0.8}, {x: 10.0, width: "
+                                            "1.2, height: 0.8}]",
+                                            kPi * 0.6 * 0.4, 5.0, true, 36, 24))
+                             .total.force_body.z();
+  std::printf("base wake CN: boat-tail %.4f (theory %.4f), elliptic section %.4f (theory %.4f)\n",
+              boat, 0.49 * sbt, ellipse, 1.5 * sbt);
+  EXPECT_NEAR(boat, 0.49 * sbt, 0.12 * 0.49 * sbt);
+  EXPECT_NEAR(ellipse, 1.5 * sbt, 0.12 * 1.5 * sbt);
 }
 
 }  // namespace

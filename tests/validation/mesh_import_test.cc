@@ -84,10 +84,6 @@ TEST_P(MeshRoundTrip, AWrittenMeshReadsBackToTheSameMeshAndTheSameLoads) {
     EXPECT_EQ(b.shedding_lines[l].end_path, a.shedding_lines[l].end_path);
     EXPECT_EQ(b.shedding_lines[l].open_base, a.shedding_lines[l].open_base);
     EXPECT_EQ(b.shedding_lines[l].open_face, a.shedding_lines[l].open_face);
-    EXPECT_LT((b.shedding_lines[l].base_centre_body - a.shedding_lines[l].base_centre_body).norm(),
-              1e-12);
-    EXPECT_LT((b.shedding_lines[l].base_normal_body - a.shedding_lines[l].base_normal_body).norm(),
-              1e-12);
   }
   EXPECT_EQ(a.shedding_lines.size(), GetParam() ? 4u : 2u);
 

@@ -88,10 +88,13 @@ bool FrameScene(const RenderCommandOptions& o, const CaseOutputs& outputs,
 
 // A 3-D view's file name as section 4 of RenderCommand writes it: QUANTITY_VIEW.png.
 bool IsSceneView(const std::string& file) {
-  for (const char* q : {"cp_upper", "cp_lower", "cp", "mu", "sigma", "vn"})
-    for (const char* v : {"iso", "top", "front", "side", "camera"})
-      if (file == std::string(q) + "_" + v + ".png") return true;
-  return false;
+  const std::size_t cut = file.rfind('_');
+  if (cut == std::string::npos || fs::path(file).extension() != ".png") return false;
+  const std::string view = fs::path(file.substr(cut + 1)).stem().string();
+  render::SurfaceQuantity q;
+  render::ViewPreset v;
+  return render::ParseSurfaceQuantity(file.substr(0, cut), &q) &&
+         (view == "camera" || render::ParseViewPreset(view, &v));
 }
 
 // A table of the run folder, or false with the reader's FILE:LINE message.
@@ -334,7 +337,7 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
                   "3-D views: colour the body by cp (default; a sheet's jump), cp_upper or cp_lower "
                   "(each side of a sheet), mu, sigma or vn (transpiration v_N); other than cp, the "
                   "files are named QUANTITY_VIEW.png and frames_QUANTITY/")
-      ->check(CLI::IsMember({"cp", "cp_upper", "cp_lower", "mu", "sigma", "vn"}));
+      ->check(CLI::IsMember(render::SurfaceQuantityNames()));
   cmd->add_option("--cp-range,--range", options->surface_range,
                   "Fixed colour range MIN,MAX of the 3-D views' surface quantity (default: automatic)");
   cmd->add_option("--reference", options->references,
@@ -865,14 +868,11 @@ int RenderCommand(const RenderCommandOptions& options) {
       std::fprintf(stderr, "upanel render: %s\n", error.c_str());
       return 1;
     }
-    const std::string what = cp ? std::string("Cp")
-                             : scene.surface == render::SurfaceQuantity::kTranspiration
-                                 ? std::string("the transpiration velocity v_N (outward, m/s)")
-                                 : quantity;
     figures.entries.push_back({file, name + ": " + (cp ? "Cp" : quantity) +
                                          " and wake, last written step (" + view + " view)",
-                               "Body surface coloured by " + what + ", wake panels coloured by "
-                               "their doublet strength, at t = " +
+                               std::string("Body surface coloured by ") +
+                                   render::SurfaceQuantityDescription(scene.surface) +
+                                   ", wake panels coloured by their doublet strength, at t = " +
                                    std::to_string(surfaces.back().time) + " s.",
                                name});
     if (options.images) {
