@@ -141,6 +141,10 @@ if(TARGET upanel)
     if(TARGET upanel::render)
       set(views --vtk --every 28 --images)
       set(render_command COMMAND $<TARGET_FILE:upanel> render ${out})
+      # Fig. 11 sets the wake picture into the lift history (the paper's inset).
+      if(figure STREQUAL 11_aircraft_heave)
+        list(APPEND render_command --inset)
+      endif()
     endif()
     add_custom_target(gallery_${figure}
       COMMAND $<TARGET_FILE:upanel> run ${aircraft_case} --out ${out} --quiet ${sets} ${views}

@@ -1,5 +1,7 @@
 #include "render/image.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -71,6 +73,37 @@ bool ReadPng(const std::string& path, RgbImage* image, std::string* error) {
     }
   }
   return true;
+}
+
+RgbImage Resampled(const RgbImage& image, int width, int height) {
+  RgbImage out;
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(static_cast<std::size_t>(width) * height * 3, 0);
+  const double sx = static_cast<double>(image.width) / width;
+  const double sy = static_cast<double>(image.height) / height;
+  for (int y = 0; y < height; ++y) {
+    const double y0 = y * sy, y1 = (y + 1) * sy;
+    for (int x = 0; x < width; ++x) {
+      const double x0 = x * sx, x1 = (x + 1) * sx;
+      double sum[3] = {0.0, 0.0, 0.0}, area = 0.0;
+      for (int j = static_cast<int>(y0); j < std::min(image.height, static_cast<int>(std::ceil(y1))); ++j) {
+        const double wy = std::min(y1, j + 1.0) - std::max(y0, static_cast<double>(j));
+        if (wy <= 0.0) continue;
+        for (int i = static_cast<int>(x0); i < std::min(image.width, static_cast<int>(std::ceil(x1))); ++i) {
+          const double wx = std::min(x1, i + 1.0) - std::max(x0, static_cast<double>(i));
+          if (wx <= 0.0) continue;
+          const Rgb p = image.At(i, j);
+          for (int c = 0; c < 3; ++c) sum[c] += wx * wy * p[c];
+          area += wx * wy;
+        }
+      }
+      const std::size_t o = (static_cast<std::size_t>(y) * width + x) * 3;
+      for (int c = 0; c < 3; ++c)
+        out.rgb[o + c] = static_cast<std::uint8_t>(std::lround(area > 0.0 ? sum[c] / area : 0.0));
+    }
+  }
+  return out;
 }
 
 }  // namespace upanel::render

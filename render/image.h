@@ -29,4 +29,8 @@ bool WritePng(const RgbImage& image, const std::string& path, std::string* error
 // Reads a PNG (RGB or RGBA; alpha dropped, grey expanded). False with a message on failure.
 bool ReadPng(const std::string& path, RgbImage* image, std::string* error);
 
+// `image` resampled to width x height (both >= 1): each new pixel the area-weighted mean of the
+// pixels it covers, so a smaller copy keeps thin lines as fainter lines instead of dropping them.
+RgbImage Resampled(const RgbImage& image, int width, int height);
+
 }  // namespace upanel::render

@@ -317,6 +317,51 @@ TEST(RenderCommand, ColouringByAQuantityTheRunDidNotWriteIsAnError) {
             std::string::npos);
 }
 
+// --inset: the lift history again, with the last step's 3-D view set into its top-left corner
+// (render/chart_inset.h tests the placement): a picture of the chart's size that differs from
+// the plain chart there, listed on the page; without the VTK series
+// it is an error that says what --inset needs.
+TEST(RenderCommand, InsetsTheLastViewIntoTheLiftHistory) {
+  std::vector<std::string> report;
+  const fs::path dir = MakeRunFolder("render_command_inset", &report);
+  RenderCommandOptions o;
+  o.run_dir = dir.string();
+  o.size = "480x360";
+  o.view = "top";
+  o.inset = true;
+  ASSERT_EQ(RenderCommand(o), 0);
+  const fs::path figures = dir / "figures";
+  render::RgbImage plain, inset;
+  std::string error;
+  ASSERT_TRUE(render::ReadPng((figures / "history_CL_wind.png").string(), &plain, &error)) << error;
+  ASSERT_TRUE(render::ReadPng((figures / "history_CL_wind_inset.png").string(), &inset, &error))
+      << error;
+  ASSERT_EQ(inset.width, plain.width);
+  ASSERT_EQ(inset.height, plain.height);
+  // The view (about 0.4 x 0.3 of the plot area) changed the top-left quadrant.
+  int top_left = 0;
+  for (int y = 0; y < plain.height / 2; ++y)
+    for (int x = 0; x < plain.width / 2; ++x) top_left += plain.At(x, y) != inset.At(x, y);
+  EXPECT_GT(top_left, 20000);
+  std::ifstream in(figures / "figures.tsv");
+  std::stringstream tsv;
+  tsv << in.rdbuf();
+  EXPECT_NE(tsv.str().find("history_CL_wind_inset.png"), std::string::npos);
+
+  const fs::path bare = render::testing::FreshDirectory("render_command_inset_bare");
+  fs::copy_file(dir / "history.csv", bare / "history.csv");
+  fs::copy_file(dir / "case.yaml", bare / "case.yaml");
+  o.run_dir = bare.string();
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RenderCommand(o), 1);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("(run with `upanel run ... --vtk`); --inset sets its last 3-D view into the "
+                     "lift history"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(bare / "figures" / "history_CL_wind_inset.png"));
+}
+
 TEST(RenderCommand, ACaseFileTheLoaderRefusesIsAnErrorWithItsPosition) {
   std::vector<std::string> report;
   const fs::path dir = MakeRunFolder("render_command_bad_case", &report);

@@ -1,7 +1,7 @@
 // upanel-bench: where the time of a step goes, against panel count and wake size, and what
 // factoring the body matrix once saves over refactoring it every step.
 //
-//   upanel-bench [--quick] [--wake] [--kernel]
+//   upanel-bench [--quick] [--wake] [--kernel] [--accuracy THETA]
 //   upanel-bench --case FILE [--steps N] [--solver direct|tree|both] [--accuracy THETA]
 //                [--set KEY=VALUE ...]
 //                [--repeat N]
@@ -12,7 +12,7 @@
 // Woodbury-updated solve against a fresh LU factorisation of the Kutta-coupled matrix, as a ratio
 // measured in the same run. Last (or alone, with --wake), the wake-velocity sum of rollup (every
 // wake node, every wake segment) on rolled-up sheets, DirectEvaluator against TreeEvaluator at
-// its default opening angle, with the tree's error: refined (1e3 to 6.4e4 panels, denser as it
+// its default opening angle (or --accuracy's), with the tree's error: refined (1e3 to 6.4e4 panels, denser as it
 // grows) and grown as a run's wake grows (100 edges, 10 to 1280 rows: 1e3 to 1.28e5 panels).
 // Before it (or alone, with --kernel), the direct kernel's segment-point evaluations per second,
 // scalar and SIMD, on one and two threads.
@@ -89,11 +89,12 @@ void RolledWake(int rows, int spans, std::vector<Vec3>* nodes, std::vector<Vorte
 // `sizes` (rows x spans). Above 1.6e4 panels the direct sum is timed on every k-th node (k the
 // panels over 1.6e4, so that it sums about 1.6e4 targets) and scaled by k (its cost is the same for every node); the error is taken on those nodes. slope:
 // d log(tree_s) / d log(wake_panels) from the size before.
-void WakeVelocitySeries(const std::vector<std::pair<int, int>>& sizes) {
+void WakeVelocitySeries(const std::vector<std::pair<int, int>>& sizes, double theta) {
   std::printf("%12s %10s %10s %12s %12s %10s %12s %8s\n", "wake_panels", "segments", "targets",
               "direct_s", "tree_s", "speedup", "max_rel_err", "slope");
   InfluenceOptions tree_options;
   tree_options.method = InfluenceOptions::Method::kTree;
+  tree_options.tree_theta = theta;
   const auto direct = InfluenceEvaluator::Create({});
   const auto tree = InfluenceEvaluator::Create(tree_options);
   double previous_s = 0.0, previous_n = 0.0;
@@ -126,17 +127,18 @@ void WakeVelocitySeries(const std::vector<std::pair<int, int>>& sizes) {
   }
 }
 
-void WakeVelocityBench() {
+// `theta`: the tree's opening angle (--accuracy; the default's otherwise).
+void WakeVelocityBench(double theta) {
   std::printf("\n# wake-velocity sum at the wake nodes (rollup): direct vs tree, theta = %.2f\n",
-              InfluenceOptions().tree_theta);
+              theta);
   // Refined: spans and rows double together, so the sheet grows denser as it grows longer.
   std::printf("# a sheet refined in span and grown in length (1e3 to 6.4e4 panels)\n");
-  WakeVelocitySeries({{50, 20}, {100, 40}, {200, 80}, {400, 160}});
+  WakeVelocitySeries({{50, 20}, {100, 40}, {200, 80}, {400, 160}}, theta);
   // Grown: a run's wake, 100 edges wide, one row a step, from 10 to 1280 rows.
   std::printf("# a sheet of 100 edges grown in length, as a run's wake (1e3 to 1.28e5 panels)\n");
   std::vector<std::pair<int, int>> grown;
   for (int rows = 10; rows <= 1280; rows *= 2) grown.push_back({rows, 100});
-  WakeVelocitySeries(grown);
+  WakeVelocitySeries(grown, theta);
 }
 
 // Segment-point evaluations per second of the direct velocity sum: the scalar kernel
@@ -365,7 +367,7 @@ int main(int argc, char** argv) {
       solver = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: upanel-bench [--quick] [--wake] [--kernel] | --case FILE [--steps N] "
+                   "usage: upanel-bench [--quick] [--wake] [--kernel] [--accuracy THETA] | --case FILE [--steps N] "
                    "[--solver direct|tree|both] [--accuracy THETA] [--repeat N] [--set KEY=VALUE]\n");
       return 2;
     }
@@ -380,8 +382,9 @@ int main(int argc, char** argv) {
     KernelBench();
     return 0;
   }
+  const double theta = accuracy.empty() ? InfluenceOptions().tree_theta : std::atof(accuracy.c_str());
   if (wake_only) {
-    WakeVelocityBench();
+    WakeVelocityBench(theta);
     return 0;
   }
   const int sizes[][2] = {{6, 6}, {10, 10}, {14, 16}};
@@ -461,6 +464,6 @@ int main(int argc, char** argv) {
                 refactor / woodbury, (x1 - x2).norm() / x2.norm());
   }
   KernelBench();
-  WakeVelocityBench();
+  WakeVelocityBench(theta);
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "render/chart_inset.h"
 #include "render/charts.h"
 #include "render/field_chart.h"
 #include "render/gallery_index.h"
@@ -338,6 +339,9 @@ void AddRenderCommand(CLI::App& app, std::function<int()>* run) {
                   "(each side of a sheet), mu, sigma or vn (transpiration v_N); other than cp, the "
                   "files are named QUANTITY_VIEW.png and frames_QUANTITY/")
       ->check(CLI::IsMember(render::SurfaceQuantityNames()));
+  cmd->add_flag("--inset", options->inset,
+                "Also draw the lift history with the last step's 3-D view set into its corner "
+                "(history_CL_wind_inset.png); needs the VTK series");
   cmd->add_option("--cp-range,--range", options->surface_range,
                   "Fixed colour range MIN,MAX of the 3-D views' surface quantity (default: automatic)");
   cmd->add_option("--reference", options->references,
@@ -600,6 +604,8 @@ int RenderCommand(const RenderCommandOptions& options) {
       {{schema::kCDWind.name, schema::kCD.name}, "induced drag coefficient"},
       {{schema::kCmPitch.name, schema::kCm.name},
        "pitching-moment coefficient about the reference point"}};
+  // The lift history's chart and column, kept for --inset.
+  std::optional<std::pair<render::ChartSpec, std::string>> lift_chart;
   for (const Coefficient& c : coefficients) {
     const std::string y = history.FirstOf(c.names);
     if (y.empty()) continue;
@@ -620,6 +626,7 @@ int RenderCommand(const RenderCommandOptions& options) {
         spec.options.title += " (first-step impulse off scale)";
       }
     }
+    if (&c == &coefficients.front()) lift_chart = {spec, y};
     Chart(*charts, spec, out, "history_" + y + ".png",
           std::string("The ") + c.what + " against " + render::ColumnTitle(x) + ".", name,
           &figures);
@@ -815,13 +822,14 @@ int RenderCommand(const RenderCommandOptions& options) {
   }
   charts.reset();
 
-  // 4. 3-D views from the VTK series.
+  // 4. 3-D views from the VTK series. The last one's file and view, for --inset.
+  std::optional<std::pair<std::string, std::string>> inset_view;
   const fs::path series = dir / kVtkFolder / (std::string(kSeriesName) + "_surface.pvd");
   const fs::path wake_series = dir / kVtkFolder / (std::string(kSeriesName) + "_wake.pvd");
   if (!fs::is_regular_file(series, ec)) {
-    if (options.vtk || options.images) {
-      std::fprintf(stderr, "upanel render: no VTK series %s (run with `upanel run ... --vtk`)\n",
-                   series.c_str());
+    if (options.vtk || options.images || options.inset) {
+      std::fprintf(stderr, "upanel render: no VTK series %s (run with `upanel run ... --vtk`)%s\n",
+                   series.c_str(), options.inset ? "; --inset sets its last 3-D view into the lift history" : "");
       return 1;
     }
   } else {
@@ -875,6 +883,7 @@ int RenderCommand(const RenderCommandOptions& options) {
                                    ", wake panels coloured by their doublet strength, at t = " +
                                    std::to_string(surfaces.back().time) + " s.",
                                name});
+    inset_view = {file, view};
     if (options.images) {
       const fs::path frames_dir =
           out / (cp ? std::string(kFramesFolder) : std::string(kFramesFolder) + "_" + quantity);
@@ -896,6 +905,32 @@ int RenderCommand(const RenderCommandOptions& options) {
       if (movie.status == render::MovieResult::Status::kFailed)
         figures.problems.push_back(movie.message);
     }
+  }
+
+  // 4a. --inset: the lift history with the view in its corner, drawn once the scene's context is
+  // gone (one offscreen context at a time).
+  if (options.inset && inset_view) {
+    const auto& [file, view] = *inset_view;
+    if (!lift_chart) {
+      std::fprintf(stderr, "upanel render: --inset: %s has no lift column to set the view into\n",
+                   history.source().c_str());
+      return 1;
+    }
+    render::RgbImage picture, chart;
+    const std::string inset_file = "history_" + lift_chart->second + "_inset.png";
+    auto inset_charts = render::ChartRenderer::Create(&error);
+    if (!inset_charts || !render::ReadPng((out / file).string(), &picture, &error) ||
+        !render::RenderChartWithInset(*inset_charts, lift_chart->first, picture,
+                                      render::InsetOptions(), &chart, nullptr, nullptr, &error) ||
+        !render::WritePng(chart, (out / inset_file).string(), &error)) {
+      std::fprintf(stderr, "upanel render: --inset: %s\n", error.c_str());
+      return 1;
+    }
+    figures.entries.push_back(
+        {inset_file, lift_chart->first.options.title + ", with the " + view + " view",
+         "The lift history, and in its corner the last written step's " + view + " view (" +
+             file + ").",
+         name});
   }
 
   // 5. The index page. The 3-D views of earlier calls into this folder (another --view, camera

@@ -2,7 +2,7 @@
 //
 // `upanel render DIR [--vtk] [--images] [--every N] [--view iso|top|front|side] [--size WxH]
 //                    [--camera PX,PY,PZ,FX,FY,FZ[,UX,UY,UZ[,ANGLE]]]
-//                    [--colour-by cp|cp_upper|cp_lower|mu|sigma|vn] [--range MIN,MAX]
+//                    [--colour-by cp|cp_upper|cp_lower|mu|sigma|vn] [--range MIN,MAX] [--inset]
 //                    [--reference FILE]... [--format png,pdf,svg] [--out FIGDIR]`
 // makes the figures of a finished run directory into FIGDIR (default DIR/figures):
 //   - from DIR/history.csv (required): CL, CD and Cm against revolutions, V t / c or time
@@ -15,7 +15,9 @@
 //     by --colour-by (Cp by default; FIGDIR/cp_VIEW.png, else QUANTITY_VIEW.png) with --range (alias
 //     --cp-range) as its colour range; `--vtk` makes the series required (exit 1 without it);
 //     `--images` also renders every N-th written step (--every) into FIGDIR/frames and makes
-//     FIGDIR/frames.mp4 when ffmpeg is on PATH;
+//     FIGDIR/frames.mp4 when ffmpeg is on PATH; `--inset` also draws the lift history with that
+//     view set into its top-left corner (FIGDIR/history_CL_wind_inset.png, render/chart_inset.h;
+//     exit 1 without the series);
 //   - FIGDIR/index.html listing every figure with its caption.
 // `upanel render SWEEPDIR` (a folder of `upanel sweep`: sweep.csv, no history.csv) draws each
 // coefficient of the completed points (final values and cycle means) against each numeric varied
@@ -76,6 +78,7 @@ struct RenderCommandOptions {
   std::string camera;                        // "" -> the view preset
   std::string colour_by = "cp";              // the 3-D views' surface quantity (SurfaceQuantity)
   std::string surface_range;                 // its colour range: "" automatic, else "MIN,MAX"
+  bool inset = false;                        // the lift history with the 3-D view inset too
   std::vector<std::string> references;
   std::string format = "png";                // charts: "png" plus any of "pdf", "svg"
 };
