@@ -32,6 +32,15 @@ Vec3 Unfold(const Vec3& x, const EdgeFrame& from, const EdgeFrame& to) {
   return to.origin + r.dot(from.along) * to.along - r.dot(from.inward) * to.inward;
 }
 
+// A full-rank fit (the quadratics, the plane) is refused, and the caller falls back to a
+// simpler one, when the scaled design's pivots fall below this fraction of the largest: such a
+// fit multiplies the data's noise by more than the inverse. Near-collinear stencils do this: a
+// fuselage panel beside a wing's wake path on a 7 m aircraft body had four of its seven
+// quadratic points on one line through its centroid (pivot ratio 1.6e-4, accepted at the 1e-9
+// used before), and a gradient of 58 per m where the linear fit of the same points gives 0.29
+// (Cp -910).
+constexpr double kFitConditioning = 1e-3;
+
 // Rows of the weighted least-squares pseudo-inverse for the first two unknowns (the gradient),
 // or an empty matrix when the design has fewer than `cols` independent columns.
 Eigen::Matrix<double, 2, Eigen::Dynamic> GradientRows(const Eigen::MatrixXd& design,
@@ -46,7 +55,7 @@ Eigen::Matrix<double, 2, Eigen::Dynamic> GradientRows(const Eigen::MatrixXd& des
   }
   Eigen::MatrixXd a = weight.cwiseSqrt().asDiagonal() * design * scale.asDiagonal();
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(a);
-  cod.setThreshold(1e-9);
+  cod.setThreshold(require_full_rank ? kFitConditioning : 1e-9);
   if (require_full_rank && cod.rank() < cols) return Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0);
   const Eigen::MatrixXd pinv = scale.asDiagonal() * cod.pseudoInverse() *
                                weight.cwiseSqrt().asDiagonal();
