@@ -53,6 +53,10 @@ double SignedPower(double v, double p) {
 
 // From 0 at t = 0 to 1 at t >= 1, leaving t = 0 with slope 2 (so the fuselage lines that close on a
 // root's leading or trailing edge open at once, without sliver panels) and t = 1 with slope 0.
+// Over how many line spacings (of the section there) a root's two lines part behind its TE and
+// meet ahead of its LE (Build).
+constexpr double kOpeningSpacings = 2.0;
+
 double OpeningBlend(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * (2.0 - t);
@@ -334,13 +338,20 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
         lo = l.theta_lower[sp.m];
         up = l.theta_upper[sp.m];
       } else {
-        // Over a root chord, or less where the nose or the base is nearer: the lines are back at
-        // their uniform places at both ends, so a flat nose's and base's rings are the same
-        // polygon scaled (an inlet and an exhaust of equal shape balance exactly).
-        const double chord = l.x_te - l.x_le;
+        // Over two line spacings of the section at the root's end, or less where the nose or the
+        // base is nearer: the lines are back at their uniform places at both ends, so a flat
+        // nose's and base's rings are the same polygon scaled (an inlet and an exhaust of equal
+        // shape balance exactly). The two lines meet at the root's LE and TE point, and between
+        // them the first panel is about as wide as it is long only if they part that fast: over a
+        // root chord (as before) a 7 m fuselage on 20 panels around had a panel of 0.0004 m^2
+        // behind the wing's TE, beside the wake's path, with Cp -2812 and a fuselage CL of -0.53.
         const bool ahead = sp.x < l.x_le;
+        const double end_x = ahead ? l.x_le : l.x_te;
+        const FuselageShape end_shape = ShapeAt(end_x);
+        const double spacing = dtheta * 0.5 * (end_shape.a + end_shape.b);
         const double end_theta = ahead ? l.theta_lower.front() : l.theta_lower.back();
-        const double reach = std::min(chord, ahead ? l.x_le - x_nose : x_base - l.x_te);
+        const double reach = std::min({l.x_te - l.x_le, kOpeningSpacings * spacing,
+                                       ahead ? l.x_le - x_nose : x_base - l.x_te});
         distance = ahead ? l.x_le - sp.x : sp.x - l.x_te;
         const double w = OpeningBlend(distance / reach);
         lo = end_theta + w * (l.j_lower * dtheta - end_theta);

@@ -1,7 +1,8 @@
 // The gallery's canard-wing-body aircraft (gallery/04_aircraft_impulsive_start/case.yaml, Figs.
 // 4-5) on a coarser mesh: one watertight surface of three components; every step the component
 // loads sum to the total (to 1e-12) and the symmetric aircraft at beta = 0 has no side force,
-// roll or yaw (below 1e-10); its inlet and exhaust balance to round-off.
+// roll or yaw (below 1e-10); its inlet and exhaust balance to round-off. No fuselage panel is a
+// sliver, and a fuselage stretched behind the wing keeps the lift of a finer mesh.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "solver/case_io/case_file.h"
 #include "solver/geometry/mesh_check.h"
+#include "solver/geometry/panel.h"
 #include "solver/simulation/simulation.h"
 
 namespace upanel {
@@ -49,6 +51,77 @@ TEST(Aircraft, ComponentLoadsSumToTheTotalAndTheSymmetricAircraftHasNoLateralLoa
     // Every component lifts at 10 deg (the fuselage by carry-over).
     for (const Coefficients& k : r.components) EXPECT_GT(k.CL, 0.0) << "step " << i + 1;
   }
+}
+
+// The fuselage with the base 1.27 m behind the wing's root trailing edge instead of 0.27 m.
+const std::string kStretched =
+    "geometry.0.fuselage.sections=[{x: 0.0, width: 0.5, height: 0.5}, {x: 1.5, width: 0.8, "
+    "height: 0.85, z: 0.02}, {x: 5.0, width: 0.8, height: 0.8}, {x: 7.0, width: 0.674, height: "
+    "0.674}]";
+
+// area / (longest edge)^2 of the worst fuselage panel: 0.43 for an equilateral triangle, 1 for a
+// square; a sliver tends to 0.
+double WorstFuselagePanelShape(const Mesh& m) {
+  const Component& f = m.components.front();
+  double worst = 1.0;
+  for (int p = f.first_panel; p < f.first_panel + f.panel_count; ++p) {
+    std::array<Vec3, 4> corners;
+    for (int k = 0; k < 4; ++k) corners[k] = m.nodes_body[m.panels[p][k]];
+    const Panel panel = Panel::FromCorners(corners);
+    double longest = 0.0;
+    for (int k = 0; k < 4; ++k) longest = std::max(longest, (corners[(k + 1) % 4] - corners[k]).norm());
+    worst = std::min(worst, panel.area / (longest * longest));
+  }
+  return worst;
+}
+
+// Where a root's two fuselage lines part behind its trailing edge (and meet ahead of its leading
+// edge), they part over two line spacings. Over a root chord, as before, they left slivers: area /
+// edge^2 0.049 (0.00044 m^2) ahead of the wing on the gallery's mesh, and on the stretched body a
+// panel of 0.00035 m^2 beside the wing's wake path whose mu was 0.28 off its neighbours'. Measured
+// now: 0.117 on both.
+TEST(Aircraft, TheFuselageHasNoSliversWhereTheRootsLinesPart) {
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{}, std::vector<std::string>{kStretched}}) {
+    const Case c = LoadCase(kAircraft, sets);
+    const double worst = WorstFuselagePanelShape(c.mesh);
+    RecordProperty(sets.empty() ? "gallery_worst_shape" : "stretched_worst_shape",
+                   std::to_string(worst));
+    EXPECT_GT(worst, 0.1) << (sets.empty() ? "gallery mesh" : "stretched body");
+  }
+}
+
+// The stretched body on 16 and on the gallery's 20 panels around: the fuselage's carry-over lift
+// agrees and no body panel's Cp runs away (measured at step 40: CL_fuselage 0.0525 and 0.0532,
+// lowest Cp -10.8 on both, at the base's rim). Before the two mends it was -0.53 on 20 panels,
+// with Cp -2812 on the sliver beside the wing's wake path, and then -910 on a panel whose
+// quadratic gradient stencil had four of its seven points on one line through its centroid
+// (surface_gradient.cc, kFitConditioning).
+// Not mended (the note): on 24 to 32 panels around, the triangle between a root's two
+// lines at its trailing-edge point sits where the newest wake row leaves the edge, and its mu is
+// about the shed doublet off its neighbours' (Cp -96, -89, -60 there; CL_fuselage 0.031 to 0.042).
+TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnTwoMeshes) {
+  std::array<double, 2> fuselage_cl{};
+  const std::array<int, 2> around = {16, 20};
+  for (int k = 0; k < 2; ++k) {
+    const Case c = LoadCase(kAircraft, {kStretched, "simulation.steps=40",
+                                        "geometry.0.fuselage.circumferential_panels=" +
+                                            std::to_string(around[k])});
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    StepResult r;
+    for (int i = 0; i < c.simulation.steps; ++i) {
+      r = sim.Step();
+      ASSERT_TRUE(r.ok) << r.message;
+    }
+    fuselage_cl[k] = r.components.front().CL;
+    double lowest = 0.0;
+    for (double cp : sim.cp()) lowest = std::min(lowest, cp);
+    RecordProperty("lowest_cp_" + std::to_string(around[k]), std::to_string(lowest));
+    RecordProperty("fuselage_cl_" + std::to_string(around[k]), std::to_string(fuselage_cl[k]));
+    EXPECT_GT(lowest, -20.0) << around[k] << " panels around";
+  }
+  EXPECT_GT(fuselage_cl[1], 0.0);
+  EXPECT_NEAR(fuselage_cl[0] / fuselage_cl[1], 1.0, 0.1);
 }
 
 }  // namespace
