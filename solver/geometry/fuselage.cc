@@ -436,10 +436,25 @@ Mesh Fuselage::Build(const std::vector<FuselageCutout>& cutouts, FuselageLayout*
     }
   }
 
-  // Wake paths: from each root's TE station aft along its lower line, to the base, or to the
-  // leading edge of a root further aft whose own lines it is (the edge goes free there).
+  // Wake paths: from each root's TE station aft along the one of its two lines that leaves the TE
+  // point nearer the direction of the root's TE bisector (where the Kutta condition sends the
+  // wake), to the base, or to the leading edge of a root further aft whose own lines it is (the
+  // edge goes free there). Along the other line, bending away from the bisector, the newest wake
+  // row's root panel is twisted (its root edge on the line, its outboard edge leaving along the
+  // bisector), and the triangle between the two lines at the TE point read the sheet from the
+  // wrong side: on the gallery aircraft with 24 panels around its doublet was the other surface's
+  // (Cp -96).
   for (size_t c = 0; c < lines.size(); ++c) {
-    const int jl = lines[c].j_lower;
+    const std::vector<Vec3>& root = cutouts[c].root_body;
+    const Vec3 te = root.front();
+    const Vec3 bisector = ((te - root[1]).normalized() + (te - root.back()).normalized()).normalized();
+    const int s_te = lines[c].first_station + lines[c].n;
+    auto along = [&](int j) {
+      if (s_te + 1 >= n_stations) return 0.0;
+      return (mesh.nodes_body[id[s_te + 1][j]] - te).normalized().dot(bisector);
+    };
+    const int jl = along(lines[c].j_lower) >= along(lines[c].j_lower + 1) ? lines[c].j_lower
+                                                                            : lines[c].j_lower + 1;
     std::vector<int> star, port;
     for (int s = lines[c].first_station + lines[c].n; s < n_stations; ++s) {
       const int other = plan[s].cutout;

@@ -91,19 +91,21 @@ TEST(Aircraft, TheFuselageHasNoSliversWhereTheRootsLinesPart) {
   }
 }
 
-// The stretched body on 16 and on the gallery's 20 panels around: the fuselage's carry-over lift
-// agrees and no body panel's Cp runs away (measured at step 40: CL_fuselage 0.0525 and 0.0532,
-// lowest Cp -10.8 on both, at the base's rim). Before the two mends it was -0.53 on 20 panels,
-// with Cp -2812 on the sliver beside the wing's wake path, and then -910 on a panel whose
-// quadratic gradient stencil had four of its seven points on one line through its centroid
-// (surface_gradient.cc, kFitConditioning).
-// Not mended (the note): on 24 to 32 panels around, the triangle between a root's two
-// lines at its trailing-edge point sits where the newest wake row leaves the edge, and its mu is
-// about the shed doublet off its neighbours' (Cp -96, -89, -60 there; CL_fuselage 0.031 to 0.042).
-TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnTwoMeshes) {
-  std::array<double, 2> fuselage_cl{};
-  const std::array<int, 2> around = {16, 20};
-  for (int k = 0; k < 2; ++k) {
+// The stretched body on 16, the gallery's 20 and 24 panels around: the fuselage's carry-over lift
+// agrees and no body panel's Cp runs away (measured at step 40: CL_fuselage 0.0525, 0.0532, 0.0563,
+// lowest Cp -10.8 on each, at the base's rim). Before the mends it was -0.53 on 20 panels, with
+// Cp -2812 on the sliver beside the wing's wake path, then -910 on a panel whose quadratic
+// gradient stencil had four of its seven points on one line through its centroid
+// (surface_gradient.cc, kFitConditioning), and on 24 panels -96 on the triangle between the
+// root's two lines at its trailing-edge point while the wake's path took the line bending away
+// from the TE bisector (fuselage.cc, wake paths).
+// Not mended (the note): on 32 panels around this body, and on 28 around the gallery's,
+// that triangle still reads the sheet from the wrong side (Cp -60 and -142): the path's line
+// bends away from the flow there, which the mesh does not know.
+TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnThreeMeshes) {
+  std::array<double, 3> fuselage_cl{};
+  const std::array<int, 3> around = {16, 20, 24};
+  for (int k = 0; k < 3; ++k) {
     const Case c = LoadCase(kAircraft, {kStretched, "simulation.steps=40",
                                         "geometry.0.fuselage.circumferential_panels=" +
                                             std::to_string(around[k])});
@@ -122,6 +124,7 @@ TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnTwoMeshes) {
   }
   EXPECT_GT(fuselage_cl[1], 0.0);
   EXPECT_NEAR(fuselage_cl[0] / fuselage_cl[1], 1.0, 0.1);
+  EXPECT_NEAR(fuselage_cl[2] / fuselage_cl[1], 1.0, 0.1);
 }
 
 }  // namespace
