@@ -51,12 +51,12 @@ double SignedPower(double v, double p) {
   return std::copysign(std::pow(std::abs(v), p), v);
 }
 
-// From 0 at t = 0 to 1 at t >= 1, leaving t = 0 with slope 2 (so the fuselage lines that close on a
-// root's leading or trailing edge open at once, without sliver panels) and t = 1 with slope 0.
 // Over how many line spacings (of the section there) a root's two lines part behind its TE and
 // meet ahead of its LE (Build).
 constexpr double kOpeningSpacings = 2.0;
 
+// From 0 at t = 0 to 1 at t >= 1, leaving t = 0 with slope 2 (so the fuselage lines that close on a
+// root's leading or trailing edge open at once, without sliver panels) and t = 1 with slope 0.
 double OpeningBlend(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * (2.0 - t);

@@ -37,7 +37,7 @@ Vec3 Unfold(const Vec3& x, const EdgeFrame& from, const EdgeFrame& to) {
 // fit multiplies the data's noise by more than the inverse. Near-collinear stencils do this: a
 // fuselage panel beside a wing's wake path on a 7 m aircraft body had four of its seven
 // quadratic points on one line through its centroid (pivot ratio 1.6e-4, accepted at the 1e-9
-// used before), and a gradient of 58 per m where the linear fit of the same points gives 0.29
+// used before), and a gradient of 59 per m where the linear fit of the same points gives 0.29
 // (Cp -910).
 constexpr double kFitConditioning = 1e-3;
 

@@ -38,7 +38,8 @@
 //   edge) cannot close the edge sum. They use a weighted (1/d^2) least-squares quadratic,
 //   mu - mu_i = g.x + x'Hx/2, over their edge neighbours and those neighbours' neighbours
 //   (unfolded through both hinges): at a trailing edge, a one-sided second-order difference as
-//   in the 2-D mode. Too few or collinear points: the linear fit of the edge neighbours, and with
+//   in the 2-D mode. Too few or collinear points (or nearly collinear: the scaled design's pivots
+//   below 1e-3 of the largest, kFitConditioning): the linear fit of the edge neighbours, and with
 //   fewer than two independent directions its minimum-norm solution.
 // - Panels of a thin sheet (Component::thin): Green-Gauss over every edge, with the value on a
 //   shedding edge equal to the panel's own (the wake continues it) and zero on a free edge (a
