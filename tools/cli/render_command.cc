@@ -822,8 +822,9 @@ int RenderCommand(const RenderCommandOptions& options) {
   }
   charts.reset();
 
-  // 4. 3-D views from the VTK series. The last one's file and view, for --inset.
+  // 4. 3-D views from the VTK series. The last one's picture, file and view, for --inset.
   std::optional<std::pair<std::string, std::string>> inset_view;
+  render::RgbImage inset_picture;
   const fs::path series = dir / kVtkFolder / (std::string(kSeriesName) + "_surface.pvd");
   const fs::path wake_series = dir / kVtkFolder / (std::string(kSeriesName) + "_wake.pvd");
   if (!fs::is_regular_file(series, ec)) {
@@ -862,17 +863,18 @@ int RenderCommand(const RenderCommandOptions& options) {
       return 1;
     }
     // The wake file of the same time, matched by position (both series list the same steps).
-    const auto render_step = [&](std::size_t i, const fs::path& png) {
+    // The picture stays in *image too (the last step's, for --inset).
+    const auto render_step = [&](std::size_t i, const fs::path& png, render::RgbImage* image) {
       const fs::path base = series.parent_path();
       const std::string wake =
           i < wakes.size() ? (base / wakes[i].file).string() : std::string();
       SimulationSnapshot s;
       return render::ReadVtkStep((base / surfaces[i].file).string(), wake, &s, &error) &&
-             renderer->RenderPng(s, png.string(), &error);
+             renderer->Render(s, image, &error) && render::WritePng(*image, png.string(), &error);
     };
     const std::string quantity = render::SurfaceQuantityName(scene.surface);
     const std::string file = quantity + "_" + view + ".png";
-    if (!render_step(surfaces.size() - 1, out / file)) {
+    if (!render_step(surfaces.size() - 1, out / file, &inset_picture)) {
       std::fprintf(stderr, "upanel render: %s\n", error.c_str());
       return 1;
     }
@@ -892,7 +894,8 @@ int RenderCommand(const RenderCommandOptions& options) {
       for (std::size_t i = 0; i < surfaces.size(); i += options.every) {
         char frame[64];
         std::snprintf(frame, sizeof frame, "frame_%06zu.png", i);
-        if (!render_step(i, frames_dir / frame)) {
+        render::RgbImage frame_image;
+        if (!render_step(i, frames_dir / frame, &frame_image)) {
           std::fprintf(stderr, "upanel render: %s\n", error.c_str());
           return 1;
         }
@@ -916,11 +919,11 @@ int RenderCommand(const RenderCommandOptions& options) {
                    history.source().c_str());
       return 1;
     }
-    render::RgbImage picture, chart;
+    render::RgbImage chart;
     const std::string inset_file = "history_" + lift_chart->second + "_inset.png";
     auto inset_charts = render::ChartRenderer::Create(&error);
-    if (!inset_charts || !render::ReadPng((out / file).string(), &picture, &error) ||
-        !render::RenderChartWithInset(*inset_charts, lift_chart->first, picture,
+    if (!inset_charts ||
+        !render::RenderChartWithInset(*inset_charts, lift_chart->first, inset_picture,
                                       render::InsetOptions(), &chart, nullptr, nullptr, &error) ||
         !render::WritePng(chart, (out / inset_file).string(), &error)) {
       std::fprintf(stderr, "upanel render: --inset: %s\n", error.c_str());
