@@ -1068,7 +1068,12 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
     for (size_t row = 0; row < sheet.node_rows.size(); ++row) {
       const size_t count = sheet.node_rows[row].size();
       attached.insert(attached.end(), count, -1);
-      if (row == 0 || count == 0) continue;  // row 0 is on the edge itself
+      // Row 0 too: it is on the edge now and will be the newest row's far end. Left free, that
+      // root node went with the flow across the fuselage triangle between the root's two lines
+      // at its TE point (the path's line bends away from the flow there), so that the triangle
+      // straddled the sheet and its centroid read it from the wrong side (Cp -142 on 28 panels
+      // around the gallery aircraft, -54 at 15 deg on 20).
+      if (count == 0) continue;
       if (!line.start_path.empty()) attached[attached.size() - count] = 2 * static_cast<int>(l);
       if (!line.end_path.empty()) attached.back() = 2 * static_cast<int>(l) + 1;
     }

@@ -237,10 +237,11 @@ class Simulation {
   // `treated` flags the nodes it applies to (rows 2 and older), in Wake::Nodes order.
   std::unique_ptr<SurfaceProximity> Proximity(std::vector<char>* treated) const;
   // Per wake node (Wake::Nodes order): the body path it follows, 2 l for shedding line l's
-  // start_path and 2 l + 1 for its end_path (rows 1 and older of that column), or -1; empty when
-  // no line has a path. Attached moves *x to the nearest point of that path placed with the body
-  // state `body`; past the path's last node, onto the line through it along body x. False
-  // (leaving *x) for a path of fewer than two nodes.
+  // start_path and 2 l + 1 for its end_path (every row of that column, the edge row included: it
+  // becomes the newest row's far end as it convects), or -1; empty when no line has a path.
+  // Attached moves *x to the nearest point of that path placed with the body state `body`; past
+  // the path's last node, onto the line through it along body x. False (leaving *x) for a path of
+  // fewer than two nodes.
   std::vector<int> AttachedEdgeNodes() const;
   bool Attached(int path, const MotionState& body, Vec3* x) const;
   const std::vector<Panel>& panels_body() const { return panels_body_; }

@@ -2,11 +2,15 @@
 // 4-5) on a coarser mesh: one watertight surface of three components; every step the component
 // loads sum to the total (to 1e-12) and the symmetric aircraft at beta = 0 has no side force,
 // roll or yaw (below 1e-10); its inlet and exhaust balance to round-off. No fuselage panel is a
-// sliver, and a fuselage stretched behind the wing keeps the lift of a finer mesh.
+// sliver, and the fuselage's lift (also stretched behind the wing, and at 15 deg) agrees on
+// several meshes around.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "solver/case_io/case_file.h"
 #include "solver/geometry/mesh_check.h"
@@ -91,40 +95,78 @@ TEST(Aircraft, TheFuselageHasNoSliversWhereTheRootsLinesPart) {
   }
 }
 
-// The stretched body on 16, the gallery's 20 and 24 panels around: the fuselage's carry-over lift
-// agrees and no body panel's Cp runs away (measured at step 40: CL_fuselage 0.0525, 0.0532, 0.0563,
-// lowest Cp -10.8 on each, at the base's rim). Before the mends it was -0.53 on 20 panels, with
-// Cp -2812 on the sliver beside the wing's wake path, then -910 on a panel whose quadratic
-// gradient stencil had four of its seven points on one line through its centroid
-// (surface_gradient.cc, kFitConditioning), and on 24 panels -96 on the triangle between the
-// root's two lines at its trailing-edge point while the wake's path took the line bending away
-// from the TE bisector (fuselage.cc, wake paths).
-// Not mended (the note): on 32 panels around this body, and on 28 around the gallery's,
-// that triangle still reads the sheet from the wrong side (Cp -60 and -142): the path's line
-// bends away from the flow there, which the mesh does not know.
-TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnThreeMeshes) {
-  std::array<double, 3> fuselage_cl{};
-  const std::array<int, 3> around = {16, 20, 24};
-  for (int k = 0; k < 3; ++k) {
-    const Case c = LoadCase(kAircraft, {kStretched, "simulation.steps=40",
-                                        "geometry.0.fuselage.circumferential_panels=" +
-                                            std::to_string(around[k])});
-    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
-    StepResult r;
-    for (int i = 0; i < c.simulation.steps; ++i) {
-      r = sim.Step();
-      ASSERT_TRUE(r.ok) << r.message;
-    }
-    fuselage_cl[k] = r.components.front().CL;
-    double lowest = 0.0;
-    for (double cp : sim.cp()) lowest = std::min(lowest, cp);
-    RecordProperty("lowest_cp_" + std::to_string(around[k]), std::to_string(lowest));
-    RecordProperty("fuselage_cl_" + std::to_string(around[k]), std::to_string(fuselage_cl[k]));
-    EXPECT_GT(lowest, -20.0) << around[k] << " panels around";
+struct AircraftRun {
+  double cl = 0.0;             // total, wind axes
+  double fuselage_cl = 0.0;
+  double fuselage_lowest_cp = 0.0;
+};
+
+AircraftRun RunAircraft(std::vector<std::string> sets, int around) {
+  sets.push_back("simulation.steps=40");
+  sets.push_back("geometry.0.fuselage.circumferential_panels=" + std::to_string(around));
+  const Case c = LoadCase(kAircraft, sets);
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  StepResult r;
+  for (int i = 0; i < c.simulation.steps; ++i) {
+    r = sim.Step();
+    EXPECT_TRUE(r.ok) << r.message;
+    if (!r.ok) return {};
   }
-  EXPECT_GT(fuselage_cl[1], 0.0);
-  EXPECT_NEAR(fuselage_cl[0] / fuselage_cl[1], 1.0, 0.1);
-  EXPECT_NEAR(fuselage_cl[2] / fuselage_cl[1], 1.0, 0.1);
+  AircraftRun out;
+  out.cl = r.total.CL;
+  out.fuselage_cl = r.components.front().CL;
+  const Component& f = c.mesh.components.front();
+  for (int p = f.first_panel; p < f.first_panel + f.panel_count; ++p)
+    out.fuselage_lowest_cp = std::min(out.fuselage_lowest_cp, sim.cp()[p]);
+  return out;
+}
+
+// The stretched body on 16 to 32 panels around: the fuselage's carry-over lift and the total
+// agree and no fuselage panel's Cp runs away. Measured at step 40 on 16 / 20 / 24 / 28 / 32:
+// CL_fuselage 0.0530 / 0.0540 / 0.0564 / 0.0547 / 0.0555, CL 0.4880 / 0.4908 / 0.4965 / 0.4946 /
+// 0.4960, the fuselage's lowest Cp -4.5 to -5.9 (at the base's rim). Before the mends it was -0.53
+// on 20 panels, with Cp -2812 on a sliver beside the wing's wake path, then -910 on a panel whose
+// quadratic gradient stencil had four of its seven points on one line through its centroid
+// (surface_gradient.cc, kFitConditioning), and on 24 panels -96 on the triangle between the root's
+// two lines at its trailing-edge point while the wake's path took the line bending away from the
+// TE bisector (fuselage.cc, wake paths); and on 32 panels Cp -60 on that triangle while the
+// newest wake row's root node was left free (below).
+TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnFiveMeshes) {
+  const std::array<int, 5> around = {16, 20, 24, 28, 32};
+  std::array<AircraftRun, 5> runs;
+  for (int k = 0; k < 5; ++k) {
+    runs[k] = RunAircraft({kStretched}, around[k]);
+    RecordProperty("fuselage_cl_" + std::to_string(around[k]), std::to_string(runs[k].fuselage_cl));
+    RecordProperty("lowest_cp_" + std::to_string(around[k]),
+                   std::to_string(runs[k].fuselage_lowest_cp));
+    EXPECT_GT(runs[k].fuselage_lowest_cp, -10.0) << around[k] << " panels around";
+  }
+  EXPECT_GT(runs[1].fuselage_cl, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(runs[k].fuselage_cl / runs[1].fuselage_cl, 1.0, 0.1) << around[k] << " around";
+    EXPECT_NEAR(runs[k].cl / runs[1].cl, 1.0, 0.02) << around[k] << " panels around";
+  }
+}
+
+// The newest wake row's root node is kept on the wake's path as it leaves the trailing edge, as
+// the older rows' are. Left free, it went with the flow across the triangle between the root's
+// two fuselage lines at the TE point, so that part of the triangle lay above the sheet and part
+// below and its centroid read the sheet from the wrong side wherever the path's line bent away
+// from the flow: at 10 deg on 28 panels around Cp -142 there and CL 0.423 with a three-step
+// swing (0.4604 now, 24 around 0.4596, after 80 steps), and at 15 deg on the gallery's 20 Cp -54
+// at the canard's TE point and CL_fuselage 0.092 against 0.059 on 24. Measured now at step 40, 20
+// / 24 / 28 around: at 10 deg CL_fuselage 0.0434 / 0.0462 / 0.0459 and the fuselage's lowest Cp
+// -2.6 / -2.4 / -2.8; at 15 deg 0.0548 / 0.0594 / 0.0583 and -4.1 / -4.3 / -4.8.
+TEST(Aircraft, TheTrailingEdgeTriangleReadsTheSheetFromItsOwnSideAtTwoIncidences) {
+  for (const char* alpha : {"motion.alpha_deg=10", "motion.alpha_deg=15"}) {
+    const AircraftRun fine = RunAircraft({alpha}, 24);
+    for (int around : {20, 28}) {
+      const AircraftRun run = RunAircraft({alpha}, around);
+      EXPECT_GT(run.fuselage_lowest_cp, -10.0) << alpha << ", " << around << " panels around";
+      EXPECT_NEAR(run.fuselage_cl / fine.fuselage_cl, 1.0, 0.1) << alpha << ", " << around;
+      EXPECT_NEAR(run.cl / fine.cl, 1.0, 0.03) << alpha << ", " << around << " panels around";
+    }
+  }
 }
 
 }  // namespace
