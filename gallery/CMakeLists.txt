@@ -113,12 +113,14 @@ if(TARGET upanel)
 
   # Figs. 11 and 13: the same aircraft in heave (h/c = 0.1, k = 0.5, 28 steps a cycle as the
   # paper) and pitching about its assumed centre of gravity (the moment point, x = 4.2 m;
-  # 10 +- 2 deg, k = 0.2, 56 steps a cycle), five and four cycles, with their fits.
+  # 10 +- 2 deg, k = 0.2, 112 steps a cycle: at 56, V dt = 0.57 m is twice the 0.27 m from the
+  # wing's root trailing edge to the shedding base, and the wing's and the base's first rows
+  # meet behind it, a node flung at step 1), five and four cycles, with their fits.
   set(heave_sets --set "motion.heave={amplitude: 0.2039, reduced_frequency: 0.5}"
     --set simulation.steps=140 --set simulation.time_step=0.45755053004782775)
   set(pitch_sets --set "motion.pitch={mean_deg: 0, amplitude_deg: 2, reduced_frequency: 0.2}"
-    --set "motion.pivot=[4.2, 0, 0]" --set simulation.steps=225
-    --set simulation.time_step=0.5719381625597847)
+    --set "motion.pivot=[4.2, 0, 0]" --set simulation.steps=450
+    --set simulation.time_step=0.28596908127989235)
   set(aircraft_coarse --set simulation.steps=8)
   foreach(s IN LISTS aircraft_coarse_mesh)
     list(APPEND aircraft_coarse --set ${s})

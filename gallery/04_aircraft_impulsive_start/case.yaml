@@ -14,7 +14,7 @@ geometry:
         - {x: 5.0, width: 0.8, height: 0.8}
         - {x: 6.0, width: 0.6741998624632421, height: 0.6741998624632421}
       nose: {shape: flat}
-      base: {shape: flat}
+      base: {shape: flat, shed: true}
       axial_panels: 20
       circumferential_panels: 20
   - wing:

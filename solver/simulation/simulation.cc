@@ -1062,6 +1062,7 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
                                  return !l.start_path.empty() || !l.end_path.empty();
                                });
   if (!any) return attached;
+  const int paths = 2 * static_cast<int>(mesh_.shedding_lines.size());
   for (size_t l = 0; l < wake_.sheets().size(); ++l) {
     const WakeSheet& sheet = wake_.sheets()[l];
     const SheddingLine& line = mesh_.shedding_lines[l];
@@ -1076,12 +1077,35 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
       if (count == 0) continue;
       if (!line.start_path.empty()) attached[attached.size() - count] = 2 * static_cast<int>(l);
       if (!line.end_path.empty()) attached.back() = 2 * static_cast<int>(l) + 1;
+      if (!line.open_base) continue;
+      // A shedding base's column from the rim node a path ends on goes on with that path's edge
+      // (behind the base, along body x from the node): there the tube's doublet jumps by about
+      // the path sheet's root doublet (the side panels above and below the path, whose mu the
+      // rim's Kutta condition sheds, differ by it), so that the two edges' vortices cancel where
+      // they lie together. Left free, the tube's column and the sheet's root edge ran apart
+      // behind the base, a vortex pair of the root's strength beside the body.
+      for (size_t k = 0; k < line.nodes.size(); ++k) {
+        const int path = PathEndingAt(line.nodes[k]);
+        if (path >= 0) attached[attached.size() - count + k] = path + paths;
+      }
     }
   }
   return attached;
 }
 
+int Simulation::PathEndingAt(int node) const {
+  for (size_t l = 0; l < mesh_.shedding_lines.size(); ++l) {
+    const SheddingLine& line = mesh_.shedding_lines[l];
+    if (!line.start_path.empty() && line.start_path.back() == node) return 2 * static_cast<int>(l);
+    if (!line.end_path.empty() && line.end_path.back() == node) return 2 * static_cast<int>(l) + 1;
+  }
+  return -1;
+}
+
 bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
+  const int paths = 2 * static_cast<int>(mesh_.shedding_lines.size());
+  const bool behind_only = path >= paths;
+  if (behind_only) path -= paths;
   const SheddingLine& line = mesh_.shedding_lines[path / 2];
   const std::vector<int>& chain = path % 2 == 0 ? line.start_path : line.end_path;
   if (chain.size() < 2) return false;
@@ -1089,8 +1113,8 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
   // free.
   double best = std::numeric_limits<double>::max();
   Vec3 on = *x;
-  bool past_end = false;
-  for (size_t k = 0; k + 1 < chain.size(); ++k) {
+  bool past_end = behind_only;
+  for (size_t k = 0; k + 1 < chain.size() && !behind_only; ++k) {
     const Vec3 a = body.ToInertial(mesh_.nodes_body[chain[k]]);
     const Vec3 b = body.ToInertial(mesh_.nodes_body[chain[k + 1]]);
     const Vec3 ab = b - a;
@@ -1116,6 +1140,7 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
     //   region behind the base would carry it.
     const Vec3& end = mesh_.nodes_body[chain.back()];
     Vec3 x_body = body.body_to_inertial.transpose() * (*x - body.origin_inertial);
+    x_body.x() = std::max(x_body.x(), end.x());  // a base column's node never ahead of its rim
     x_body.y() = end.y();
     x_body.z() = end.z();
     *x = body.ToInertial(x_body);

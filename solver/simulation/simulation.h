@@ -238,12 +238,17 @@ class Simulation {
   std::unique_ptr<SurfaceProximity> Proximity(std::vector<char>* treated) const;
   // Per wake node (Wake::Nodes order): the body path it follows, 2 l for shedding line l's
   // start_path and 2 l + 1 for its end_path (every row of that column, the edge row included: it
-  // becomes the newest row's far end as it convects), or -1; empty when no line has a path.
+  // becomes the newest row's far end as it convects), or -1; empty when no line has a path. A
+  // shedding base's column from the rim node a path ends on gets that path + 2 L (L lines):
+  // Attached puts such a node on the line behind the path's end only, never on the chain (on the
+  // body's side it would fold the base's sheet onto it).
   // Attached moves *x to the nearest point of that path placed with the body state `body`; past
   // the path's last node, onto the line through it along body x. False (leaving *x) for a path of
   // fewer than two nodes.
   std::vector<int> AttachedEdgeNodes() const;
   bool Attached(int path, const MotionState& body, Vec3* x) const;
+  // The path (2 l, 2 l + 1 as above) whose chain ends at mesh node `node`, or -1.
+  int PathEndingAt(int node) const;
   const std::vector<Panel>& panels_body() const { return panels_body_; }
   const BodySystem& system() const { return system_; }
   int step() const { return step_; }

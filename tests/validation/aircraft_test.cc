@@ -63,6 +63,10 @@ const std::string kStretched =
     "height: 0.85, z: 0.02}, {x: 5.0, width: 0.8, height: 0.8}, {x: 7.0, width: 0.674, height: "
     "0.674}]";
 
+// These were found on the closed base the gallery aircraft had before (its afterbody's closure
+// carries a down-load of its own, below), and are checked there.
+const std::string kClosedBase = "geometry.0.fuselage.base={shape: flat}";
+
 // area / (longest edge)^2 of the worst fuselage panel: 0.43 for an equilateral triangle, 1 for a
 // square; a sliver tends to 0.
 double WorstFuselagePanelShape(const Mesh& m) {
@@ -83,7 +87,7 @@ double WorstFuselagePanelShape(const Mesh& m) {
 // edge), they part over two line spacings. Over a root chord, as before, they left slivers: area /
 // edge^2 0.049 (0.00044 m^2) ahead of the wing on the gallery's mesh, and on the stretched body a
 // panel of 0.00035 m^2 beside the wing's wake path whose mu was 0.28 off its neighbours'. Measured
-// now: 0.117 on both.
+// now: 0.117 and 0.127.
 TEST(Aircraft, TheFuselageHasNoSliversWhereTheRootsLinesPart) {
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{}, std::vector<std::string>{kStretched}}) {
@@ -121,7 +125,7 @@ AircraftRun RunAircraft(std::vector<std::string> sets, int around) {
   return out;
 }
 
-// The stretched body on 16 to 32 panels around: the fuselage's carry-over lift and the total
+// The stretched body (closed base) on 16 to 32 panels around: the fuselage's carry-over lift and the total
 // agree and no fuselage panel's Cp runs away. Measured at step 40 on 16 / 20 / 24 / 28 / 32:
 // CL_fuselage 0.0530 / 0.0540 / 0.0564 / 0.0547 / 0.0555, CL 0.4880 / 0.4908 / 0.4965 / 0.4946 /
 // 0.4960, the fuselage's lowest Cp -4.5 to -5.9 (at the base's rim). Before the mends it was -0.53
@@ -135,7 +139,8 @@ TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnFiveMeshes) {
   const std::array<int, 5> around = {16, 20, 24, 28, 32};
   std::array<AircraftRun, 5> runs;
   for (int k = 0; k < 5; ++k) {
-    runs[k] = RunAircraft({kStretched}, around[k]);
+    runs[k] = RunAircraft({kStretched, kClosedBase}, around[k]);
+    RecordProperty("cl_" + std::to_string(around[k]), std::to_string(runs[k].cl));
     RecordProperty("fuselage_cl_" + std::to_string(around[k]), std::to_string(runs[k].fuselage_cl));
     RecordProperty("lowest_cp_" + std::to_string(around[k]),
                    std::to_string(runs[k].fuselage_lowest_cp));
@@ -159,14 +164,71 @@ TEST(Aircraft, AFuselageStretchedBehindTheWingKeepsItsLiftOnFiveMeshes) {
 // -2.6 / -2.4 / -2.8; at 15 deg 0.0548 / 0.0594 / 0.0583 and -4.1 / -4.3 / -4.8.
 TEST(Aircraft, TheTrailingEdgeTriangleReadsTheSheetFromItsOwnSideAtTwoIncidences) {
   for (const char* alpha : {"motion.alpha_deg=10", "motion.alpha_deg=15"}) {
-    const AircraftRun fine = RunAircraft({alpha}, 24);
+    const AircraftRun fine = RunAircraft({alpha, kClosedBase}, 24);
+    const std::string tag = std::string(alpha).substr(std::string("motion.alpha_deg=").size());
+    RecordProperty("cl_" + tag + "_24", std::to_string(fine.cl));
+    RecordProperty("fuselage_cl_" + tag + "_24", std::to_string(fine.fuselage_cl));
     for (int around : {20, 28}) {
-      const AircraftRun run = RunAircraft({alpha}, around);
+      const AircraftRun run = RunAircraft({alpha, kClosedBase}, around);
+      const std::string key = tag + "_" + std::to_string(around);
+      RecordProperty("cl_" + key, std::to_string(run.cl));
+      RecordProperty("fuselage_cl_" + key, std::to_string(run.fuselage_cl));
+      RecordProperty("lowest_cp_" + key, std::to_string(run.fuselage_lowest_cp));
       EXPECT_GT(run.fuselage_lowest_cp, -10.0) << alpha << ", " << around << " panels around";
       EXPECT_NEAR(run.fuselage_cl / fine.fuselage_cl, 1.0, 0.1) << alpha << ", " << around;
       EXPECT_NEAR(run.cl / fine.cl, 1.0, 0.03) << alpha << ", " << around << " panels around";
     }
   }
+}
+
+// The gallery aircraft's base sheds (and its exhaust blows into the region behind it). The two
+// wakes' root edges reach the base's rim along the fuselage and go on behind it along body x; the
+// base's wake tube leaves the same rim nodes, and its doublet jumps there by about the root's (the
+// side panels above and below each path differ by it). The tube's column from each such node now
+// goes on with the root edge, so that the two edges' vortices cancel; left free, the column and
+// the root edge ran apart behind the base, a vortex pair of the root's strength beside the body:
+// on 20 axial panels CL 0.6146 and Cm -0.0547 against 0.5524 and -0.0167 on 40, and the wing's CL
+// see-sawed (largest second difference 0.116 over V t / c 0.4-1.5). Measured now after 80 steps,
+// 20 / 40 axial: CL 0.5526 / 0.5519, Cm -0.0200 / -0.0193, second difference 0.039 on 20. (With
+// the closed base Cm did not converge: 0.0277 / 0.0243 / 0.0222 on 20 / 30 / 40, the closure's
+// own down-load on the last half metre resolving slowly.)
+TEST(Aircraft, AShedBaseTakesTheRootEdgesOnAndConvergesInTheAxialCount) {
+  std::array<double, 2> cl{}, cm{};
+  double largest_second_difference = 0.0;
+  const std::array<int, 2> axial = {20, 40};
+  for (int k = 0; k < 2; ++k) {
+    const Case c =
+        LoadCase(kAircraft, {"geometry.0.fuselage.axial_panels=" + std::to_string(axial[k])});
+    ASSERT_TRUE(c.mesh.shedding_lines.front().open_base);
+    int wing = -1;
+    for (size_t i = 0; i < c.mesh.components.size(); ++i)
+      if (c.mesh.components[i].name == "wing") wing = static_cast<int>(i);
+    ASSERT_GE(wing, 0);
+    Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+    std::vector<double> wing_cl, travel;
+    StepResult r;
+    for (int i = 0; i < c.simulation.steps; ++i) {
+      r = sim.Step();
+      ASSERT_TRUE(r.ok) << r.message;
+      wing_cl.push_back(r.components[wing].CL);
+      travel.push_back(r.time * c.motion_options.speed / c.simulation_options.reference.chord);
+    }
+    cl[k] = r.total.CL;
+    cm[k] = r.total.Cm;
+    RecordProperty("cl_" + std::to_string(axial[k]), std::to_string(cl[k]));
+    RecordProperty("cm_" + std::to_string(axial[k]), std::to_string(cm[k]));
+    if (k == 0) {
+      for (size_t i = 1; i + 1 < wing_cl.size(); ++i) {
+        if (travel[i] < 0.4 || travel[i] > 1.5) continue;
+        largest_second_difference = std::max(
+            largest_second_difference, std::abs(wing_cl[i + 1] - 2.0 * wing_cl[i] + wing_cl[i - 1]));
+      }
+      RecordProperty("wing_cl_second_difference", std::to_string(largest_second_difference));
+    }
+  }
+  EXPECT_NEAR(cl[0] / cl[1], 1.0, 0.01);
+  EXPECT_NEAR(cm[0] / cm[1], 1.0, 0.1);
+  EXPECT_LT(largest_second_difference, 0.06);
 }
 
 }  // namespace
