@@ -1066,6 +1066,19 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
   for (size_t l = 0; l < wake_.sheets().size(); ++l) {
     const WakeSheet& sheet = wake_.sheets()[l];
     const SheddingLine& line = mesh_.shedding_lines[l];
+    // A shedding base's column from the rim node a path ends on goes on with that path's edge
+    // (behind the base, along body x from the node): there the tube's doublet jumps by about the
+    // path sheet's root doublet (the side panels above and below the path, whose mu the rim's
+    // Kutta condition sheds, differ by it), so that the two edges' vortices cancel where they lie
+    // together. Left free, the tube's column and the sheet's root edge ran apart behind the base,
+    // a vortex pair of the root's strength beside the body. The same for every row.
+    std::vector<int> column_path(line.nodes.size(), -1);
+    if (line.open_base) {
+      for (size_t k = 0; k < line.nodes.size(); ++k) {
+        const int path = PathEndingAt(line.nodes[k]);
+        if (path >= 0) column_path[k] = path + paths;
+      }
+    }
     for (size_t row = 0; row < sheet.node_rows.size(); ++row) {
       const size_t count = sheet.node_rows[row].size();
       attached.insert(attached.end(), count, -1);
@@ -1077,17 +1090,8 @@ std::vector<int> Simulation::AttachedEdgeNodes() const {
       if (count == 0) continue;
       if (!line.start_path.empty()) attached[attached.size() - count] = 2 * static_cast<int>(l);
       if (!line.end_path.empty()) attached.back() = 2 * static_cast<int>(l) + 1;
-      if (!line.open_base) continue;
-      // A shedding base's column from the rim node a path ends on goes on with that path's edge
-      // (behind the base, along body x from the node): there the tube's doublet jumps by about
-      // the path sheet's root doublet (the side panels above and below the path, whose mu the
-      // rim's Kutta condition sheds, differ by it), so that the two edges' vortices cancel where
-      // they lie together. Left free, the tube's column and the sheet's root edge ran apart
-      // behind the base, a vortex pair of the root's strength beside the body.
-      for (size_t k = 0; k < line.nodes.size(); ++k) {
-        const int path = PathEndingAt(line.nodes[k]);
-        if (path >= 0) attached[attached.size() - count + k] = path + paths;
-      }
+      for (size_t k = 0; k < count && k < column_path.size(); ++k)
+        if (column_path[k] >= 0) attached[attached.size() - count + k] = column_path[k];
     }
   }
   return attached;
@@ -1140,7 +1144,7 @@ bool Simulation::Attached(int path, const MotionState& body, Vec3* x) const {
     //   region behind the base would carry it.
     const Vec3& end = mesh_.nodes_body[chain.back()];
     Vec3 x_body = body.body_to_inertial.transpose() * (*x - body.origin_inertial);
-    x_body.x() = std::max(x_body.x(), end.x());  // a base column's node never ahead of its rim
+    x_body.x() = std::max(x_body.x(), end.x());  // never ahead of the path's end (into the body)
     x_body.y() = end.y();
     x_body.z() = end.z();
     *x = body.ToInertial(x_body);
