@@ -94,7 +94,10 @@
 //               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
 //               momentum-theory vortex cylinder under a hovering rotor's wake | off),
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
-//               the free wake's near-surface treatment, 0 off)},
+//               the free wake's near-surface treatment, 0 off), potential_rows (1: a thick
+//               body feels another's wake by potential in its newest row, older rows by
+//               velocity; 0: all by potential), own_potential_chords (10: its own wake by
+//               potential to this many reference chords of travel, by velocity beyond)},
 //               far_field_factor (5),
 //               max_node_step_chords (1), compressibility (none | prandtl_glauert: each
 //               panel's Cp over sqrt(1 - M^2) on its onset Mach number), speed_of_sound (340.29
@@ -472,7 +475,7 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     if (three_d) {
       w.CheckKeys({"rollup", "max_rows", "core_radius", "core_growth_viscosity",
                    "newest_row_fraction", "solver", "accuracy", "far_wake", "max_revolutions",
-                   "surface_standoff"});
+                   "surface_standoff", "potential_rows", "own_potential_chords"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -513,6 +516,16 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
       s->surface_standoff = w.NumberOr(
           "surface_standoff", s->surface_standoff,
           "a number >= 0 (standoff of the free wake from the body, in sqrt(panel area); 0: off)",
+          NonNegative);
+      s->potential_rows = w.IntegerOr(
+          "potential_rows", s->potential_rows,
+          "an integer >= 0 (the newest wake rows a thick body feels by potential, older ones by "
+          "velocity; 0: every row by potential)",
+          [](int v) { return v >= 0; });
+      s->own_potential_chords = w.NumberOr(
+          "own_potential_chords", s->own_potential_chords,
+          "a number >= 0 (a body's own wake by potential while younger than this many reference "
+          "chords of travel, by velocity when older; 0: all by potential)",
           NonNegative);
     }
   }
@@ -951,6 +964,8 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
                                                      : WakeOptions::FarWake::kAuto;
   so.wake.max_revolutions = c->simulation.max_revolutions;
   so.wake.surface_standoff = c->simulation.surface_standoff;
+  so.wake.potential_rows = c->simulation.potential_rows;
+  so.wake.own_potential_chords = c->simulation.own_potential_chords;
   so.influence.method = c->simulation.wake_solver == "tree" ? InfluenceOptions::Method::kTree
                                                             : InfluenceOptions::Method::kDirect;
   so.influence.tree_theta = c->simulation.wake_accuracy;

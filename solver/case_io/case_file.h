@@ -208,6 +208,8 @@ struct CaseSimulation {
   std::string far_wake = "auto";     // 3-D: auto | off (WakeOptions::far_wake)
   double max_revolutions = WakeOptions().max_revolutions;    // 3-D, >= 0
   double surface_standoff = WakeOptions().surface_standoff;  // 3-D, >= 0
+  int potential_rows = WakeOptions().potential_rows;         // 3-D, >= 0
+  double own_potential_chords = WakeOptions().own_potential_chords;  // 3-D, >= 0
   double far_field_factor = 5.0;     // 3-D
   double max_node_step_chords = 1.0; // 3-D
   std::string compressibility = "none";                              // 3-D: none | prandtl_glauert

@@ -54,6 +54,7 @@ void SurfaceLoads::Compute(const std::vector<Vec3>& onset_at_centroids, const Ei
       for (int k = 0; k < earlier; ++k) samples[k + 1] = at_centroid(hist[hist.size() - 1 - k]);
       dmu = BackwardDerivative(samples, std::max(earlier, 1), 3, dt);
     }
+    if (!external.empty() && !sheet_[i]) dmu -= onset.dot(external[i]);
     (*velocity)[i] = v;
     (*cp)[i] = sheet_[i] ? 2.0 * (v.dot(grad) + dmu) / (v_ref * v_ref)
                          : UnsteadyBernoulliCp(onset.squaredNorm(), v.squaredNorm(), dmu, v_ref);

@@ -79,9 +79,12 @@ class SurfaceLoads {
   // last), for dmu/dt, taken at the panel fixed in its frame. sheet_velocity: per panel, the mean
   // velocity of a sheet's two sides [same axes, m/s], read on thin panels only (may be empty
   // without sheets). On a sheet, velocity is that mean and cp the jump dCp.
-  // external: per panel (may be empty), a velocity of a flow outside the panels and their wake
-  // (a rotor's far-wake cylinder) in the same axes: it adds to the surface velocity but not to
-  // the |v_onset|^2 of Bernoulli, which is the kinematic part; its own time derivative is left out.
+  // external: per panel (may be empty), a velocity of a flow outside the panels' doublets (a
+  // rotor's far-wake cylinder, wake rows felt by velocity) in the same axes: it adds to the
+  // surface velocity but not to the |v_onset|^2 of Bernoulli, which is the kinematic part. Its
+  // potential's rate at a thick panel is that of a field frozen in the air, -v_onset . external,
+  // added to dmu/dt (the body moves through it far faster than it drifts); a sheet's pressure
+  // jump has none of it (that potential is continuous through the sheet).
   void Compute(const std::vector<Vec3>& onset, const Eigen::VectorXd& mu,
                const std::vector<Eigen::VectorXd>& mu_history, double dt, double v_ref,
                const std::vector<double>& transpiration,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,6 +82,9 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!(speed_of_sound > 0.0)) return fail("speed_of_sound must be > 0");
   if (!(wake.max_revolutions >= 0.0)) return fail("wake.max_revolutions must be >= 0 (0: no limit)");
   if (!(wake.surface_standoff >= 0.0)) return fail("wake.surface_standoff must be >= 0 (0: off)");
+  if (wake.potential_rows < 0) return fail("wake.potential_rows must be >= 0 (0: every row by potential)");
+  if (!(wake.own_potential_chords >= 0.0))
+    return fail("wake.own_potential_chords must be >= 0 (0: its own wake all by potential)");
   if (std::string e; !influence.IsValid(&e)) return fail("influence: " + e);
   return true;
 }
@@ -586,6 +590,74 @@ std::vector<int> Simulation::MaxRowsPerLine() const {
   return rows;
 }
 
+std::vector<Simulation::VelocityRows> Simulation::VelocityRowGroups() const {
+  if (dirichlet_.empty() || !options_.wake.rollup) return {};
+  if (options_.wake.potential_rows <= 0 && options_.wake.own_potential_chords <= 0.0) return {};
+  // The closed surface a panel bounds: its assembly's, or its component's alone.
+  auto surface = [&](int panel) {
+    const int c = mesh_.ComponentOf(panel);
+    const int assembly = mesh_.components[c].assembly;
+    return assembly >= 0 ? -1 - assembly : c;
+  };
+  const int far = std::numeric_limits<int>::max();
+  std::vector<int> line_surface;
+  for (const SheddingLine& line : mesh_.shedding_lines) {
+    const bool on_body = line.open_base || !line.start_path.empty() || !line.end_path.empty();
+    line_surface.push_back(on_body || line.upper_panels.empty() ? far : surface(line.upper_panels.front()));
+  }
+  // A surface's own wake: its first row shed more than own_potential_chords reference chords
+  // of travel ago.
+  std::vector<int> own_first(line_surface.size(), far);
+  const double own_length = options_.wake.own_potential_chords * options_.reference.chord;
+  for (size_t l = 0; l < line_surface.size(); ++l) {
+    const std::vector<double>& age = wake_.sheets()[l].age;
+    for (int r = 1; r < static_cast<int>(age.size()) && own_length > 0.0; ++r) {
+      if (age[r] * options_.reference.speed >= own_length) {
+        own_first[l] = r;
+        break;
+      }
+    }
+  }
+  std::map<int, VelocityRows> groups;
+  bool any = false;
+  for (int i : dirichlet_) {
+    const int s = surface(i);
+    auto [it, added] = groups.try_emplace(s);
+    it->second.panels.push_back(i);
+    if (!added) continue;
+    for (size_t l = 0; l < line_surface.size(); ++l) {
+      const int first = line_surface[l] == far ? far
+                        : line_surface[l] == s ? own_first[l]
+                        : options_.wake.potential_rows > 0 ? options_.wake.potential_rows
+                                                           : far;
+      it->second.first_rows.push_back(first);
+      any = any || first < wake_.sheets()[l].PanelRows();
+    }
+  }
+  if (!any) return {};
+  std::vector<VelocityRows> out;
+  for (auto& [s, g] : groups) out.push_back(std::move(g));
+  return out;
+}
+
+std::vector<Vec3> Simulation::OldRowsOnBody() const {
+  const std::vector<VelocityRows> groups = VelocityRowGroups();
+  if (groups.empty()) return {};
+  std::vector<Vec3> out(mesh_.PanelCount(), Vec3::Zero());
+  for (const VelocityRows& g : groups) {
+    VelocitySources old_rows;
+    const std::vector<VortexSegment> segments = wake_.SegmentsFrom(g.first_rows, WakeCore());
+    if (segments.empty()) continue;
+    old_rows.vortices = {segments, options_.wake.core_radius};
+    std::vector<Vec3> at;
+    for (int i : g.panels) at.push_back(panels_inertial_[i].centroid);
+    const std::vector<Vec3> v = influence_->Velocity(old_rows, at);
+    for (size_t r = 0; r < g.panels.size(); ++r)
+      out[g.panels[r]] = PanelState(g.panels[r]).body_to_inertial.transpose() * v[r];
+  }
+  return out;
+}
+
 std::vector<int> Simulation::EdgesPerLine() const {
   std::vector<int> edges;
   for (const SheddingLine& line : mesh_.shedding_lines)
@@ -898,7 +970,13 @@ StepResult Simulation::Step() {
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
   // A rotor's far-wake cylinder (strength from the latest step) is felt by the body as an onset.
-  const std::vector<Vec3> far_at_centroids = FarWakeOnBody(false);
+  // So are the rows older than WakeOptions::potential_rows, at the thick panels.
+  std::vector<Vec3> far_at_centroids = FarWakeOnBody(false);
+  const std::vector<Vec3> old_rows = OldRowsOnBody();
+  if (!old_rows.empty()) {
+    if (far_at_centroids.empty()) far_at_centroids.assign(old_rows.size(), Vec3::Zero());
+    for (size_t i = 0; i < old_rows.size(); ++i) far_at_centroids[i] += old_rows[i];
+  }
   sigma_ = Sources(frame_states_, far_at_centroids);
   Eigen::VectorXd b = -(system_.SourceProduct(sigma_));
   AddSheetOnset(frame_states_, &b, neumann_.empty() ? std::vector<Vec3>() : FarWakeOnBody(true));
@@ -1351,17 +1429,20 @@ void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::Ve
 }
 
 void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const {
-  // Dirichlet rows: the frozen rows' doublet potential.
-  std::vector<Vec3> inside;
-  for (int i : dirichlet_) inside.push_back(collocation[i]);
-  if (!inside.empty()) {
+  // Dirichlet rows: the frozen rows' doublet potential, surface by surface when some rows are
+  // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody).
+  std::vector<VelocityRows> groups = VelocityRowGroups();
+  if (groups.empty() && !dirichlet_.empty()) groups.push_back({dirichlet_, {}});
+  for (const VelocityRows& g : groups) {
+    std::vector<Vec3> inside;
+    for (int i : g.panels) inside.push_back(collocation[i]);
     std::vector<Panel> frozen;
     std::vector<double> frozen_mu;
-    wake_.FrozenPanels(&frozen, &frozen_mu);
+    wake_.PanelsFrom(1, &frozen, &frozen_mu, g.first_rows);
     PotentialSources frozen_wake;
     frozen_wake.doublet_panels = {frozen, frozen_mu};
     const std::vector<double> phi = influence_->Potential(frozen_wake, inside);
-    for (size_t r = 0; r < phi.size(); ++r) (*b)(dirichlet_[r]) -= phi[r];
+    for (size_t r = 0; r < phi.size(); ++r) (*b)(g.panels[r]) -= phi[r];
   }
   // Neumann rows: the frozen rows' normal velocity. The frozen rows start a row behind the edge,
   // so the cores (which the body rings do not have) only regularise wake passing close by.

@@ -125,6 +125,29 @@ struct WakeOptions {
   // node closer than standoff x sqrt(panel area) to the body takes its velocity that far off the
   // surface, and a node convected into a thick body or that close to it is put back there. 0: off.
   double surface_standoff = 0.5;
+  // How a thick (Dirichlet) surface feels the frozen rows of the wake: by the rows' doublet
+  // potential (the paper's method), or by their cored velocity as part of its onset (in its
+  // sources, its surface velocity, and in Bernoulli the rate -v_onset . v of that field frozen
+  // in the air). Off the sheet both are the same flow (Green's identity on the surface). Why
+  // the velocity: a blade that runs through a sheet (a rotor's next blade through its
+  // predecessor's, an advancing blade through its own in forward flight; rows longer than the
+  // chord, so no node need be inside it) puts the potential's jump, the sheet's whole strength,
+  // between neighbouring collocation points, and the Kutta condition made spikes of shed
+  // circulation of it, then a non-physical stop; a cored sheet's velocity is continuous
+  // through the blade. Why not every row so: where the two parts meet, the row they split at
+  // is a vortex of the whole shed strength, felt half by potential and half through the
+  // sources, and near the surface that costs the sources' discretisation error (an AR 6 wing
+  // split at its own row 3, 0.75 chord behind it: CL -2.0, -1.7, -1.3 % on 10, 20, 40
+  // chordwise panels; split at 6, 12, 24 rows -0.66, -0.20, -0.05 %).
+  // potential_rows: another surface's wake is felt by potential in its newest n rows, by
+  // velocity beyond (0: all by potential). own_potential_chords: a surface's own wake by
+  // potential while it is younger than this many reference chords of travel at the reference
+  // speed, by velocity when older (0: all by potential). "Surface": a component closed on its
+  // own, or an assembly joined at its junctions. Lines whose wake edge follows a body path (a
+  // root on a fuselage) or leaves an open base stay potential for every surface (their sheet's
+  // edge is on the body). Thin sheets (Neumann rows) feel every frozen row by velocity anyway.
+  int potential_rows = 1;
+  double own_potential_chords = 10.0;
 };
 
 struct SimulationOptions {
@@ -368,6 +391,18 @@ class Simulation {
   // with r->message when a panel's onset Mach number is 0.9 or more.
   bool CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r);
   std::vector<int> MaxRowsPerLine() const;
+  // WakeOptions::potential_rows: the thick panels grouped by the closed surface they bound (a
+  // component alone, or an assembly), each with the first row of every line that it feels by
+  // velocity (past the line's oldest row: none, all by potential). Empty when no surface feels
+  // any row by velocity.
+  struct VelocityRows {
+    std::vector<int> panels;
+    std::vector<int> first_rows;
+  };
+  std::vector<VelocityRows> VelocityRowGroups() const;
+  // Per panel, in its frame's axes: at a thick panel's centroid, the velocity of the rows that
+  // its VelocityRowGroups entry gives (zero on sheets); empty when there are none.
+  std::vector<Vec3> OldRowsOnBody() const;
   // The convection's last part on thin sheets: a wake node (rows 1 to last_row) whose step from
   // `before` to `after` would pass through a sheet, relative to it (its frame now and at t_next),
   // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide); a separation sheet's

@@ -1,5 +1,6 @@
 #include "solver/wake/wake.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -139,11 +140,14 @@ void Wake::PlaceNewestRowEnd(double fraction) {
   }
 }
 
-void Wake::PanelsFrom(int first_row, std::vector<Panel>* panels, std::vector<double>* mu) const {
+void Wake::PanelsFrom(int first_row, std::vector<Panel>* panels, std::vector<double>* mu,
+                      const std::vector<int>& end_rows) const {
   panels->clear();
   mu->clear();
-  for (const WakeSheet& s : sheets_) {
-    for (int r = first_row; r < s.PanelRows(); ++r) {
+  for (size_t l = 0; l < sheets_.size(); ++l) {
+    const WakeSheet& s = sheets_[l];
+    const int end = end_rows.empty() ? s.PanelRows() : std::min(s.PanelRows(), end_rows.at(l));
+    for (int r = first_row; r < end; ++r) {
       for (int k = 0; k < s.Edges(); ++k) {
         panels->push_back(SheetPanel(s, r, k));
         mu->push_back(s.mu[r][k]);
@@ -153,11 +157,18 @@ void Wake::PanelsFrom(int first_row, std::vector<Panel>* panels, std::vector<dou
 }
 
 std::vector<VortexSegment> Wake::Segments(int first_row, const VortexCore& core) const {
+  return SegmentsFrom(std::vector<int>(sheets_.size(), first_row), core);
+}
+
+std::vector<VortexSegment> Wake::SegmentsFrom(const std::vector<int>& first_rows,
+                                              const VortexCore& core) const {
   // A panel's ring carries -mu along its corner order (kernels' convention). Streamwise segment
   // N[r][k] -> N[r+1][k]: -mu(r,k) + mu(r,k-1). Spanwise segment N[r][k] -> N[r][k+1]:
   // +mu(r,k) - mu(r-1,k).
   std::vector<VortexSegment> out;
-  for (const WakeSheet& s : sheets_) {
+  for (size_t l = 0; l < sheets_.size(); ++l) {
+    const WakeSheet& s = sheets_[l];
+    const int first_row = first_rows.at(l);
     const int rows = s.PanelRows(), m = s.Edges();
     if (rows <= first_row) continue;
     for (int r = first_row; r < rows; ++r) {

@@ -71,7 +71,9 @@ class Wake {
   void FrozenPanels(std::vector<Panel>* panels, std::vector<double>* mu) const { PanelsFrom(1, panels, mu); }
   // The panels of rows >= first_row of every sheet with their strengths (0: the whole wake, the
   // potential of the latest solution off the body).
-  void PanelsFrom(int first_row, std::vector<Panel>* panels, std::vector<double>* mu) const;
+  // end_rows: per line, the row to stop before (empty: every row to the oldest).
+  void PanelsFrom(int first_row, std::vector<Panel>* panels, std::vector<double>* mu,
+                  const std::vector<int>& end_rows = {}) const;
   // Vortex segments of the whole wake with net circulations (the newest row included), for
   // velocities. The segments along the shedding edges themselves (row 0) are included too; they
   // cancel the body's trailing-edge segments. With first_row = 1: the frozen rows only (the
@@ -79,6 +81,11 @@ class Wake {
   // Each segment's core is `core` at its age: a streamwise segment's that of its panel row, a
   // spanwise one's the mean of the rows on either side.
   std::vector<VortexSegment> Segments(int first_row = 0, const VortexCore& core = {}) const;
+  // The same with a first row per line (a line whose first row is past its oldest gives none):
+  // the rows from first_rows[l] on as a lattice of their own, closed by a spanwise segment of
+  // strength mu along their youngest edge.
+  std::vector<VortexSegment> SegmentsFrom(const std::vector<int>& first_rows,
+                                          const VortexCore& core = {}) const;
 
   // All node positions, flattened line by line, row by row; and the inverse.
   std::vector<Vec3> Nodes() const;

@@ -12,10 +12,15 @@
 // for the periodicity; at mu 0.1 the wake still passes close under the disk after three
 // revolutions and the loading is not periodic yet, so 25 % there.
 //
-// Thick blades (the Dirichlet rows of a closed NACA 0012) do not yet run three revolutions in
-// forward flight: each blade cuts the sheet the other left in the disk plane, and the run stops
-// after 0.8 to 1.8 revolutions (README); thin blades take the wake's influence as cored
-// velocities and run.
+// Thick blades (closed NACA 0012, Dirichlet rows): each blade cuts the sheets left in the disk
+// plane, its own included, and while every wake row acted on them by its potential the runs
+// stopped at steps 61, 45 and 26 (mu 0.1, 0.2, 0.3: a root strip's shed doublet of -68 against
+// the blade's 2). With the older rows felt by velocity (WakeOptions::potential_rows,
+// own_potential_chords) they run three revolutions: CT over the third 0.00666, 0.00770,
+// 0.00813, against the thin blades' 0.00656, 0.00748, 0.00795 (+1.5, +3.1, +2.3 %). Reference:
+// thin-aerofoil theory, in which a symmetric section's thickness leaves its lift unchanged to
+// first order; the 12 % section's panel lift-curve slope is a few per cent above the sheet's.
+// Asserted: three revolutions without a stop, and CT within 6 % of the thin blades'.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,6 +35,38 @@ namespace upanel {
 namespace {
 
 constexpr int kStepsPerRevolution = 36;
+
+// Mean CT over the third revolution of rotor_forward_flight.yaml at advance ratio mu, with
+// `sets`; NaN (and a failure) when the run stops.
+double ThirdRevolutionCt(double mu, std::vector<std::string> sets) {
+  const double tip_speed = 1250.0 * 2.0 * kPi / 60.0 * 1.143;
+  sets.push_back("motion.speed=" + std::to_string(mu * tip_speed));
+  const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/rotor_forward_flight.yaml", sets);
+  Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
+  double third = 0.0;
+  for (int i = 0; i < 3 * kStepsPerRevolution; ++i) {
+    const StepResult r = sim.Step();
+    if (!r.ok) {
+      ADD_FAILURE() << r.message;
+      return std::nan("");
+    }
+    if (i >= 2 * kStepsPerRevolution) third += 0.5 * r.total.force_body.z() / kStepsPerRevolution;
+  }
+  return third;
+}
+
+TEST(RotorForwardFlight, ThickBladesRunThreeRevolutionsAndCarryTheThinBladesThrust) {
+  const std::vector<std::string> thick = {"geometry.0.rotor.airfoil=naca0012",
+                                          "geometry.0.rotor.thin=false"};
+  for (double mu : {0.1, 0.2, 0.3}) {
+    SCOPED_TRACE("advance ratio " + std::to_string(mu));
+    const double ct_thick = ThirdRevolutionCt(mu, thick);
+    const double ct_thin = ThirdRevolutionCt(mu, {});
+    std::printf("mu %.1f: CT over the third revolution, thick blades %.5f, thin %.5f (%+.1f %%)\n",
+                mu, ct_thick, ct_thin, 100.0 * (ct_thick / ct_thin - 1.0));
+    EXPECT_NEAR(ct_thick, ct_thin, 0.06 * ct_thin);
+  }
+}
 
 TEST(RotorForwardFlight, ThreeRevolutionsRunAtAdvanceRatiosFromOneToThreeTenths) {
   const double tip_speed = 1250.0 * 2.0 * kPi / 60.0 * 1.143;

@@ -5,10 +5,14 @@
 // azimuth a step, free wake.
 // - With the far-wake closure (WakeOptions::far_wake, a momentum-theory vortex cylinder under the
 //   oldest rows) two revolutions run, the starting vortex having been carried out of the rotor
-//   plane; without it blade 2 meets blade 1's starting vortex near half a turn and the run stops
-//   before one revolution (the behaviour the rotor issue reported).
-// - CT after two revolutions is within 20 % of the measurement: the wake is not developed yet
-//   (CT still falls), so this bounds the start-up, it does not validate the hover thrust.
+//   plane; without it blade 2 meets blade 1's starting vortex near half a turn: with every wake
+//   row felt by its potential the run stops before one revolution (the behaviour the rotor issue
+//   reported); with the older rows felt by velocity (the default) it runs, the vortex still
+//   close under the disk.
+// - CT after two revolutions is within 25 % of the measurement: the wake is not developed yet
+//   (CT still falls), so this bounds the start-up, it does not validate the hover thrust. 20 %
+//   until the seventeenth session: the velocity coupling raised it from 0.00548 to 0.00567 (on
+//   the case-file mesh, +19.4 to +23.5 %; the ten-revolution CT moved 0.00520 -> 0.00525).
 // - Ten revolutions with a truncated wake (see that test).
 // - The two blades carry equal thrust at every step (images under a half turn): to 1e-13 over the
 //   first 20 steps, and then round-off (the two blades' influence sums run in different orders)
@@ -97,7 +101,7 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
   std::printf("Caradonna-Tung hover, 2 revolutions: CT %.5f over the last half revolution (last "
               "step %.5f; measured %.5f, %+.1f %%)\n",
               ct, ct_last, measured, 100.0 * (ct / measured - 1.0));
-  EXPECT_NEAR(ct, measured, 0.2 * measured);
+  EXPECT_NEAR(ct, measured, 0.25 * measured);
 }
 
 // Ten revolutions with 1.5 revolutions of free wake kept (wake.max_revolutions) and the cylinder
@@ -110,7 +114,8 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
 // -3.5 % with Gauss-Legendre). Three revolutions' means do settle: revolutions 8-10 against 5-7,
 // +0.23 % (+0.52 % with the sub-rows), asserted at the rotor issue's 1 %. CT over 8-10 lies
 // within 20 % of the measurement (this coarse mesh, 8 x 10 panels a blade and 10 deg steps:
-// +12.6 %).
+// +12.6 %). With the older rows felt by velocity (the defaults since the seventeenth session):
+// CT 0.00523 over 8-10, +14.0 %, -0.04 % from 5-7.
 TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
   SimulationOptions so = Hover(10);
   so.wake.max_revolutions = 1.5;
@@ -155,6 +160,9 @@ TEST(RotorHover, TenRevolutionsWithATruncatedWakeSettleNearTheMeasuredThrust) {
 // would need symmetric summation orders, as for the two-bladed rotor); the
 // run stopped at 1.2 revolutions before the wake panels' potential was taken over their bilinear
 // surface (DoubletPotential) and at 1.5 with cores growing at 0.001 m^2/s instead of 0.003.
+// With the older rows felt by velocity (the defaults since the seventeenth session; the
+// refinement that used to stop is wake_coupling_test.cc's): CT 0.00618 over the last
+// revolution, -0.95 % from the one before, the blades' thrust equal to 5.2e-9.
 // No measurement exists for this rotor; the bounds on the thrust are physical: CT > 0 and below
 // the blade-loading limit sigma cl_max / 6 (sigma = B c / (pi R) = 0.0764, cl_max 1.2: 0.0153).
 TEST(RotorHover, AnUntunedThreeBladedRotorRunsTenRevolutionsAndSettles) {
@@ -232,15 +240,41 @@ TEST(RotorHover, PrandtlGlauertRaisesTheThrustByTheLoadedSpansFactor) {
       << r.message;
 }
 
-TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStopsTheRun) {
+// The depth below the disk of the oldest wake row (the starting vortex) after one revolution.
+double StartingVortexDepth(const Simulation& sim) {
+  double z = 0.0;
+  int n = 0;
+  for (const WakeSheet& sheet : sim.wake().sheets()) {
+    for (const Vec3& x : sheet.node_rows.back()) z += x.z();
+    n += static_cast<int>(sheet.node_rows.back().size());
+  }
+  return -z / n;
+}
+
+TEST(RotorHover, WithoutTheFarWakeClosureTheStartingVortexStaysInTheRotorPlane) {
   SimulationOptions so = Hover(1);
   so.wake.far_wake = WakeOptions::FarWake::kOff;
-  Simulation sim(CaradonnaTung(), Motion(MotionOptions()), so);
-  const SimulationSummary s = sim.Run();
-  std::printf("without the far-wake closure: %s after %d steps\n",
+  // With every wake row felt by its potential the run stops before one revolution, when blade 2
+  // cuts blade 1's starting vortex (the behaviour the rotor issue reported).
+  SimulationOptions potential = so;
+  potential.wake.potential_rows = 0;
+  potential.wake.own_potential_chords = 0.0;
+  Simulation stopped(CaradonnaTung(), Motion(MotionOptions()), potential);
+  const SimulationSummary s = stopped.Run();
+  std::printf("without the far-wake closure, every row by potential: %s after %d steps\n",
               s.termination == Termination::kCompleted ? "completed" : "stopped", s.steps);
   EXPECT_EQ(s.termination, Termination::kNonPhysical);
   EXPECT_LT(s.steps, 36);
+  // Felt by velocity, the blades pass it and the revolution runs, but the starting vortex is
+  // still close under the disk: the closure is what carries it down.
+  Simulation open(CaradonnaTung(), Motion(MotionOptions()), so);
+  ASSERT_EQ(open.Run().termination, Termination::kCompleted);
+  Simulation closed(CaradonnaTung(), Motion(MotionOptions()), Hover(1));
+  ASSERT_EQ(closed.Run().termination, Termination::kCompleted);
+  const double without = StartingVortexDepth(open), with = StartingVortexDepth(closed);
+  std::printf("starting vortex after one revolution: %.4f m under the disk without the closure, "
+              "%.4f m with it\n", without, with);
+  EXPECT_GT(with, 2.0 * without);
 }
 
 TEST(RotorHover, AStateCopiedMidRunContinuesBitIdenticallyWithTheFarWakeClosure) {

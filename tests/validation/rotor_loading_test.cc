@@ -178,8 +178,9 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
 }
 
 // The issue's tolerance, 10 % of the measurement, holds at r/R 0.68 to 0.89 (measured, mean of the
-// last three revolutions: +0.1 %, +3.3 %, +6.1 %). It does not hold at r/R 0.50: +11.6 % (+11.7 %
-// with the newest row's 33 sub-rows), asserted at 15 %. The last revolution alone had given
+// last three revolutions: +0.1 %, +3.3 %, +6.1 %; with the older wake rows felt by velocity, the
+// defaults since the seventeenth session, +1.8, +4.9, +6.5 %). It does not hold at r/R 0.50:
+// +11.6 % (+11.7 % with the newest row's 33 sub-rows; +12.9 % by velocity), asserted at 15 %. The last revolution alone had given
 // +8.7 % and passed, but that was one sample of a mean that moves between +5.4 and +17.2 % from one
 // revolution to the next (kAveragedRevolutions); the inboard sections sit in the inflow of the
 // truncated wake's root vortices and the cylinder, which this coarse model does not settle. Nor
@@ -199,7 +200,8 @@ void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
   }
 }
 
-// Measured RMS (mean of the last three revolutions): 0.161, 0.085, 0.122, 0.094, 0.078 at r/R
+// Measured RMS (mean of the last three revolutions; by velocity, the defaults since the
+// seventeenth session: 0.151, 0.079, 0.116, 0.091, 0.076): 0.161, 0.085, 0.122, 0.094, 0.078 at r/R
 // 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.174, 0.092, 0.127, 0.099, 0.081; with one
 // revolution's mean 0.163, 0.089, 0.122, 0.094, 0.077 before). Largest at 0.50 and
 // 0.80, where the upper surface's suction peak near x/c 0.03 is sharper than eight cosine panels
@@ -237,7 +239,9 @@ void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
 
 // Momentum theory: a hovering rotor's mean induced inflow is sqrt(CT / 2) of the tip speed; the
 // issue asks 15 %. Measured over the last three revolutions: 0.0455 against 0.0510 at CT 0.00520
-// (-10.8 %; -10.1 % with the newest row's 33 sub-rows; over the last revolution -9.2 %).
+// (-10.8 %; -10.1 % with the newest row's 33 sub-rows; over the last revolution -9.2 %); with
+// the older rows felt by velocity (the defaults since the seventeenth session) 0.0461 against
+// 0.0512 at CT 0.00525 (-10.0 %).
 void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
   const double momentum = std::sqrt(h.ct / 2.0);
   std::printf("disk inflow %.5f of Omega R (mean of the last three revolutions), momentum theory "

@@ -1,33 +1,34 @@
 // The Caradonna-Tung hover (tests/data/cases/caradonna_tung_hover.yaml: 2 blades, 8 deg, 1250
 // rpm, 1.5 revolutions of free wake kept) refined in span and in time, ten revolutions each,
-// with the wake's core set to 1 cm (0.052 of the chord; simulation.wake.core_radius).
+// with the default wake core (a tenth of the mean chordwise panel at the shedding edges, 2.4 mm).
 //
-// Why the core is set: the default, a tenth of the mean chordwise panel at the shedding edges
-// (2.4 mm here), lets the refined meshes meet the blades' root vortices, which linger near the
-// rotor plane: measured in the thirteenth session, 16 cosine spanwise panels stop as non-physical
-// at step 85 (at 69 with cores growing at 3e-4 m^2/s), 20 uniform at step 177 and 5 deg steps
-// at step 218, while 12, 14 and 20 cosine run (a chaotic sensitivity, not a trend). A 5 mm core
-// still stops two of them (16 cosine at 127, 5 deg at 110). With 1 cm every mesh below runs, in
-// the range of the initial tip-vortex cores measured on model rotors (a few per cent of the
-// chord, Bhagwat & Leishman 2000). It is this rotor's cure, not a general one: the three-bladed
-// rotor of rotor_hover_test.cc on 16 or 20 spanwise panels stops within two revolutions with
-// cores of 0.05 to 0.15 of its chord as well (README, "Where it stands").
+// Until the seventeenth session this test set a 1 cm core (0.052 c): while the blades felt every
+// wake row by its potential, 16 cosine spanwise panels stopped as non-physical at step 85, 20
+// uniform at step 177 and 5 deg steps at step 218 with the default core (each blade meets the
+// root vortices that linger near the rotor plane, a sheet it cuts). With the older rows felt by
+// velocity (WakeOptions::potential_rows, own_potential_chords: the defaults) every mesh runs with
+// the default core. Measured with the 1 cm core, all rows by potential (thirteenth session):
+// CT 0.00532 / 0.00512 / 0.00511 / 0.00510 (10 cosine / 16 cosine / 20 uniform / 5 deg); with the
+// 1 cm core and the velocity coupling 0.00537 / 0.00518 / 0.00516 / 0.00515, cl at r/R 0.50 on
+// 16 cosine +13.6 % and +15.8 % (+14.2 and +15.0 % with either part of the coupling alone: this
+// station's three-revolution mean moves by about that much with any change to the wake).
 //
-// Measured (CT over revolutions 8-10; the change from 5-7; against the measured 0.00459):
-//   10 cosine, 10 deg   0.00532  +0.33 %  +15.8 %
-//   16 cosine, 10 deg   0.00512  +0.13 %  +11.6 %
-//   20 uniform, 10 deg  0.00511  -0.48 %  +11.3 %
-//   10 cosine, 5 deg    0.00510  -0.17 %  +11.2 %
-// so the thrust converges in span and in time to about 0.0051, 11 % above the experiment (an
+// Measured with the default core (CT over revolutions 8-10; the change from 5-7; against the
+// measured 0.00459):
+//   10 cosine, 10 deg   0.00525  -0.08 %  +14.3 %
+//   16 cosine, 10 deg   0.00517  -0.64 %  +12.7 %
+//   20 uniform, 10 deg  0.00521  -0.64 %  +13.5 %
+//   10 cosine, 5 deg    0.00518  -0.14 %  +12.8 %
+// so the thrust converges in span and in time to about 0.0052, 13 % above the experiment (an
 // inviscid, incompressible model at M_tip 0.44: the rotor issue's 10 % is not met by refining).
 // Section cl over revolutions 8-10 against Table 17 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 on 16
-// cosine panels: +13.6, +1.9, +2.8, +3.2, +7.4 % (on the coarse 10: +11.3 ... +21.9 % at the tip;
-// 20 uniform, coarse at the tip: +18.9 % there; 10 cosine at 5 deg: +17.3 % there). Asserted: every run completes; each settles to
+// cosine panels: +14.4, +3.4, +5.6, +4.3, +7.0 % (r/R 0.50 on the others +12.9, +16.3, +14.7 %;
+// the tip station +18.3 and +16.8 % on the coarse-tipped 10 cosine and 20 uniform). Asserted: every run completes; each settles to
 // the rotor issue's 1 % on three-revolution means; the three refined runs agree within 1.5 % of
 // their mean; the coarse one lies within 6 % of them; all within 20 % of the measurement; on 16
 // cosine panels the cl within the 10 % at r/R 0.68-0.96 and within 15 % at 0.50, which
-// stays 11-14 % above on every mesh (the inboard sections sit in the inflow of the truncated
-// wake's root vortices and the far-wake cylinder).
+// stays 11-16 % above on every mesh and coupling (the inboard sections sit in the inflow of the
+// truncated wake's root vortices and the far-wake cylinder).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,9 +66,7 @@ double MeasuredCl(double station) {
 }
 
 Settled RunRefined(const std::vector<std::string>& sets, int steps_per_revolution) {
-  std::vector<std::string> all = {"simulation.wake.core_radius=0.01"};
-  all.insert(all.end(), sets.begin(), sets.end());
-  const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/caradonna_tung_hover.yaml", all);
+  const Case c = LoadCase(std::string(UPANEL_TEST_DATA_DIR) + "/cases/caradonna_tung_hover.yaml", sets);
   Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
   const CaseRotor& rotor = *c.FirstRotor();
   const std::vector<int> blades = testing::RotorBlades(c);
@@ -101,7 +100,7 @@ Settled RunRefined(const std::vector<std::string>& sets, int steps_per_revolutio
   return s;
 }
 
-TEST(RotorRefinement, HoverThrustConvergesInSpanAndTimeWithACentimetreCore) {
+TEST(RotorRefinement, HoverThrustConvergesInSpanAndTimeWithTheDefaultCore) {
   struct Refinement {
     const char* name;
     std::vector<std::string> sets;
