@@ -640,8 +640,7 @@ std::vector<Simulation::VelocityRows> Simulation::VelocityRowGroups() const {
   return out;
 }
 
-std::vector<Vec3> Simulation::OldRowsOnBody() const {
-  const std::vector<VelocityRows> groups = VelocityRowGroups();
+std::vector<Vec3> Simulation::OldRowsOnBody(const std::vector<VelocityRows>& groups) const {
   if (groups.empty()) return {};
   std::vector<Vec3> out(mesh_.PanelCount(), Vec3::Zero());
   for (const VelocityRows& g : groups) {
@@ -972,7 +971,8 @@ StepResult Simulation::Step() {
   // A rotor's far-wake cylinder (strength from the latest step) is felt by the body as an onset.
   // So are the rows older than WakeOptions::potential_rows, at the thick panels.
   std::vector<Vec3> far_at_centroids = FarWakeOnBody(false);
-  const std::vector<Vec3> old_rows = OldRowsOnBody();
+  const std::vector<VelocityRows> velocity_rows = VelocityRowGroups();
+  const std::vector<Vec3> old_rows = OldRowsOnBody(velocity_rows);
   if (!old_rows.empty()) {
     if (far_at_centroids.empty()) far_at_centroids.assign(old_rows.size(), Vec3::Zero());
     for (size_t i = 0; i < old_rows.size(); ++i) far_at_centroids[i] += old_rows[i];
@@ -981,7 +981,7 @@ StepResult Simulation::Step() {
   Eigen::VectorXd b = -(system_.SourceProduct(sigma_));
   AddSheetOnset(frame_states_, &b, neumann_.empty() ? std::vector<Vec3>() : FarWakeOnBody(true));
   const std::vector<Vec3> collocation = CollocationPoints(true);
-  AddFrozenWake(collocation, &b);
+  AddFrozenWake(collocation, velocity_rows, &b);
   // The newest row's unit influences are matrix columns of the Kutta update, not a sum.
   const std::vector<Panel> newest = wake_.NewestPanels();
   const int m = static_cast<int>(newest.size());
@@ -1428,10 +1428,10 @@ void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::Ve
   }
 }
 
-void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const {
+void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation,
+                               std::vector<VelocityRows> groups, Eigen::VectorXd* b) const {
   // Dirichlet rows: the frozen rows' doublet potential, surface by surface when some rows are
   // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody).
-  std::vector<VelocityRows> groups = VelocityRowGroups();
   if (groups.empty() && !dirichlet_.empty()) groups.push_back({dirichlet_, {}});
   for (const VelocityRows& g : groups) {
     std::vector<Vec3> inside;

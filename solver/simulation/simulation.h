@@ -146,6 +146,7 @@ struct WakeOptions {
   // own, or an assembly joined at its junctions. Lines whose wake edge follows a body path (a
   // root on a fuselage) or leaves an open base stay potential for every surface (their sheet's
   // edge is on the body). Thin sheets (Neumann rows) feel every frozen row by velocity anyway.
+  // Free wakes only: a frozen wake (rollup: false) is felt by potential, every row.
   int potential_rows = 1;
   double own_potential_chords = 10.0;
 };
@@ -326,9 +327,24 @@ class Simulation {
   // b_i += v_N - n_i . v_onset on the Neumann rows (thin sheets), for the frames' states.
   void AddSheetOnset(const std::vector<MotionState>& frames, Eigen::VectorXd* b,
                      const std::vector<Vec3>& external = {}) const;
-  // b -= the frozen wake's influence: its potential on Dirichlet rows, its normal velocity on
-  // Neumann rows (collocation points inertial).
-  void AddFrozenWake(const std::vector<Vec3>& collocation, Eigen::VectorXd* b) const;
+  // WakeOptions::potential_rows: the thick panels grouped by the closed surface they bound (a
+  // component alone, or an assembly), each with the first row of every line that it feels by
+  // velocity (past the line's oldest row: none, all by potential). Empty when no surface feels
+  // any row by velocity.
+  struct VelocityRows {
+    std::vector<int> panels;
+    std::vector<int> first_rows;
+  };
+  std::vector<VelocityRows> VelocityRowGroups() const;
+  // Per panel, in its frame's axes: at a thick panel's centroid, the velocity of the rows that
+  // its group gives (zero on sheets); empty when there are none. Once per step, with the
+  // groups the step's AddFrozenWake takes too.
+  std::vector<Vec3> OldRowsOnBody(const std::vector<VelocityRows>& groups) const;
+  // b -= the frozen wake's influence: its potential on Dirichlet rows (each group's rows by
+  // potential only; empty groups: every row), its normal velocity on Neumann rows
+  // (collocation points inertial).
+  void AddFrozenWake(const std::vector<Vec3>& collocation, std::vector<VelocityRows> groups,
+                     Eigen::VectorXd* b) const;
   // Row `row`'s influence of a unit doublet on a wake panel: its potential at the row's
   // collocation point x (Dirichlet) or its velocity along the row's normal there (Neumann).
   // x, normal and the wake panel in one frame.
@@ -391,18 +407,6 @@ class Simulation {
   // with r->message when a panel's onset Mach number is 0.9 or more.
   bool CorrectForCompressibility(const std::vector<Vec3>& onset, StepResult* r);
   std::vector<int> MaxRowsPerLine() const;
-  // WakeOptions::potential_rows: the thick panels grouped by the closed surface they bound (a
-  // component alone, or an assembly), each with the first row of every line that it feels by
-  // velocity (past the line's oldest row: none, all by potential). Empty when no surface feels
-  // any row by velocity.
-  struct VelocityRows {
-    std::vector<int> panels;
-    std::vector<int> first_rows;
-  };
-  std::vector<VelocityRows> VelocityRowGroups() const;
-  // Per panel, in its frame's axes: at a thick panel's centroid, the velocity of the rows that
-  // its VelocityRowGroups entry gives (zero on sheets); empty when there are none.
-  std::vector<Vec3> OldRowsOnBody() const;
   // The convection's last part on thin sheets: a wake node (rows 1 to last_row) whose step from
   // `before` to `after` would pass through a sheet, relative to it (its frame now and at t_next),
   // stops a standoff off it on its own side (SurfaceProximity::KeptOnSide); a separation sheet's
