@@ -969,7 +969,8 @@ StepResult Simulation::Step() {
   auto t0 = Clock::now();
   const int n = mesh_.PanelCount();
   // A rotor's far-wake cylinder (strength from the latest step) is felt by the body as an onset.
-  // So are the rows older than WakeOptions::potential_rows, at the thick panels.
+  // So, at the thick panels, are the wake rows they feel by velocity (WakeOptions::
+  // potential_rows for other surfaces' wakes, own_potential_chords for their own).
   std::vector<Vec3> far_at_centroids = FarWakeOnBody(false);
   const std::vector<VelocityRows> velocity_rows = VelocityRowGroups();
   const std::vector<Vec3> old_rows = OldRowsOnBody(velocity_rows);
