@@ -168,7 +168,7 @@ if(TARGET upanel)
     COARSE simulation.steps=9 simulation.time_step=0.0013333333333333333
     geometry.0.rotor.chordwise_panels=6 geometry.0.rotor.spanwise_panels=6
     RUN --vtk --every 9)
-  # Figs. 7-9: the Caradonna-Tung rotor in developed hover (ten revolutions, about 25 s each on
+  # Figs. 7-9: the Caradonna-Tung rotor in developed hover (ten revolutions, about 30 s each on
   # two cores); coarse: one revolution on 6 x 6 panels a blade.
   set(rotor_coarse simulation.steps=36 geometry.0.rotor.chordwise_panels=6
     geometry.0.rotor.spanwise_panels=6)

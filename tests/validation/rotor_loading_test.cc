@@ -1,14 +1,15 @@
 // The Caradonna-Tung rotor's blade loading in hover against the experiment (NASA TM-81232,
 // theta 8 deg, 1250 rpm; tests/data/caradonna_tung_spanwise_cl_theta8_1250rpm.csv and
 // tests/data/caradonna_tung_table17_cp_theta8_1250rpm.csv): the case file
-// tests/data/cases/caradonna_tung_hover.yaml (8 chordwise x 10 spanwise panels a blade, 10 deg
-// steps, ten revolutions with 1.5 kept, as rotor_hover_test.cc), run once for all three checks.
+// tests/data/cases/caradonna_tung_hover.yaml (8 chordwise panels a blade, 10 deg steps, ten
+// revolutions) with 20 cosine spanwise panels and 4 revolutions of free wake kept (kConverged),
+// run once for all five checks; the gallery's Figs. 7-9 run the same.
 //
 // What is compared, and how:
 // - Section cl on the local speed Omega r (as the experiment's), linear in r/R between the strip
 //   centres, averaged over both blades and every step of the last three revolutions. The average,
-//   because the instantaneous loading of this coarse free wake moves from step to step (inboard
-//   by up to +-40 % at single steps, on both blades at once and all along the span: the inflow
+//   because the instantaneous loading of the free wake moves from step to step (on the case
+//   file's 10 strips and 1.5 kept revolutions, inboard by up to +-40 % at single steps, on both blades at once and all along the span: the inflow
 //   of the truncated wake and its cylinder, not a local event), while the experiment is a time
 //   mean. Cp likewise: BladeChordwise (the case's rotor_stations) at every step of the last
 //   three revolutions, both blades, averaged.
@@ -27,6 +28,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "solver/case_io/case_file.h"
@@ -39,12 +41,21 @@ namespace upanel {
 namespace {
 
 constexpr int kStepsPerRevolution = 36;
-// The developed loading is the mean over the last three revolutions (revolutions 8-10): one
-// revolution's mean of the inboard cl moves by +-6 % from one revolution to the next (r/R 0.50:
-// +12.5, +16.5, +5.4, +17.2, +7.3, +10.2 % over the measurement in revolutions 5 to 10).
+// The developed loading is the mean over the last three revolutions (revolutions 8-10): on the
+// case file's 10 strips and 1.5 kept revolutions one revolution's mean of the inboard cl moved by
+// +-6 % from one revolution to the next (r/R 0.50: +12.5, +16.5, +5.4, +17.2, +7.3, +10.2 % over
+// the measurement in revolutions 5 to 10).
 constexpr int kAveragedRevolutions = 3;
 constexpr int kAveragedSteps = kAveragedRevolutions * kStepsPerRevolution;
 constexpr int kQuarterRevolution = 9;
+// The case file with the two settings the loading converges in (rotor_refinement_test.cc): 20
+// cosine strips a blade (the tip stations are set by how finely the tip vortex's roll-up and path
+// are resolved: r/R 0.96 +20 / +10 / +7 / +6 / +5 % on 10 / 16 / 20 / 24 / 32 with 4 revolutions
+// kept) and 4 revolutions of free wake kept (the far-wake cylinder under fewer does not stand in
+// fully for the rows it replaces: r/R 0.50 +13 % with 1.5 kept, +0.5 to +5 % with 2.5 to 6). The
+// gallery's Figs. 7-9 run the same.
+const std::vector<std::string> kConverged = {"geometry.0.rotor.spanwise_panels=20",
+                                             "simulation.wake.max_revolutions=4"};
 
 std::string Data(const std::string& name) { return std::string(UPANEL_TEST_DATA_DIR) + "/" + name; }
 
@@ -62,6 +73,7 @@ struct HoverLoading {
   std::map<double, StationLoading> at;
   // Over the last three revolutions: the mean CT and the mean axial inflow through the disk on Omega R.
   double ct = 0.0, inflow_ratio = 0.0;
+  double ct_before = 0.0;  // the mean CT over the three revolutions before (5-7)
   std::string error;  // why the run stopped, empty when it completed
 };
 
@@ -91,7 +103,7 @@ double DiskInflowRatio(const Simulation& sim, const CaseRotor& rotor, double bla
 
 HoverLoading RunHover() {
   HoverLoading h;
-  const Case c = LoadCase(Data("cases/caradonna_tung_hover.yaml"));
+  const Case c = LoadCase(Data("cases/caradonna_tung_hover.yaml"), kConverged);
   h.stations = c.outputs.rotor_stations;
   const CaseRotor& rotor = *c.FirstRotor();
   const std::vector<int> blades = testing::RotorBlades(c);
@@ -106,6 +118,8 @@ HoverLoading RunHover() {
       return h;
     }
     const bool last_revolution = i > steps - kAveragedSteps;  // of the averaged ones
+    if (!last_revolution && i > steps - 2 * kAveragedSteps)
+      h.ct_before += 0.5 * r.total.force_body.z() / kAveragedSteps;
     if (last_revolution) {
       h.ct += 0.5 * r.total.force_body.z() / kAveragedSteps;  // CZ / 2 on these references
       // Blade 1 starts along +y and turns with the rotor's +z rotation.
@@ -177,35 +191,29 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
   return *used > 0 ? std::sqrt(sum / *used) : std::nan("");
 }
 
-// The issue's tolerance, 10 % of the measurement, holds at r/R 0.68 to 0.89 (measured, mean of the
-// last three revolutions: +0.1 %, +3.3 %, +6.1 %; with the older wake rows felt by velocity, the
-// defaults since the seventeenth session, +1.8, +4.9, +6.5 %). It does not hold at r/R 0.50:
-// +11.6 % (+11.7 % with the newest row's 33 sub-rows; +12.9 % by velocity), asserted at 15 %. The last revolution alone had given
-// +8.7 % and passed, but that was one sample of a mean that moves between +5.4 and +17.2 % from one
-// revolution to the next (kAveragedRevolutions); the inboard sections sit in the inflow of the
-// truncated wake's root vortices and the cylinder, which this coarse model does not settle. Nor
-// at r/R 0.96: +18.3 %, asserted at 20 %, for this reason: the strip centres there are at
-// r/R 0.952 and 0.990, and the 0.952 strip lies just outboard of the preceding blade's contracted
-// tip vortex, whose upwash raises it above both neighbours (cl 0.36 against 0.33 and 0.32 at the
-// last step), where the experiment's loading falls from 0.89 to 0.96. With ten spanwise panels a
-// blade and the wake's 1.5 kept revolutions the tip vortex's path below the blade, which sets that
-// upwash, is not resolved; the 10 % there is not met.
+// The issue's tolerance, 10 % of the measurement, at every station. Measured (eighteenth session,
+// mean of the last three revolutions): +2.0, -2.9, +1.0, +4.8, +7.4 % at r/R 0.50, 0.68, 0.80,
+// 0.89, 0.96. Before, on the case file's own 10 strips and 1.5 revolutions kept: +12.9, +1.8,
+// +4.9, +6.5, +18.3 %, the inboard station held up by the short kept wake (its cylinder does not
+// stand in fully for the rows it replaces) and the outermost by the coarse tip strips (the strip
+// at r/R 0.952 sat just outboard of the preceding blade's tip vortex, whose upwash ten strips
+// overstate); rotor_refinement_test.cc has the two studies. One revolution's mean still moves by
+// a few per cent at r/R 0.50 (the kept wake's vortices wander), hence the three-revolution mean.
 void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
   for (double station : h.stations) {
     const double cl = h.at.at(station).cl_developed, measured = MeasuredCl(station);
     std::printf("r/R %.2f: cl %.4f (mean of the last three revolutions), measured %.4f, %+.1f %%\n",
                 station, cl, measured, 100.0 * (cl / measured - 1.0));
-    const double tolerance = station < 0.55 ? 0.15 : station < 0.95 ? 0.10 : 0.20;
-    EXPECT_NEAR(cl, measured, tolerance * measured) << "r/R " << station;
+    EXPECT_NEAR(cl, measured, 0.10 * measured) << "r/R " << station;
   }
 }
 
-// Measured RMS (mean of the last three revolutions; by velocity, the defaults since the
-// seventeenth session: 0.151, 0.079, 0.116, 0.091, 0.076): 0.161, 0.085, 0.122, 0.094, 0.078 at r/R
-// 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.174, 0.092, 0.127, 0.099, 0.081; with one
-// revolution's mean 0.163, 0.089, 0.122, 0.094, 0.077 before). Largest at 0.50 and
-// 0.80, where the upper surface's suction peak near x/c 0.03 is sharper than eight cosine panels
-// resolve. Bounds: the measured value plus 0.035.
+// Measured RMS (mean of the last three revolutions, eighteenth session): 0.156, 0.087, 0.117,
+// 0.091, 0.078 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.157, 0.090, 0.118,
+// 0.090, 0.078); on the case file's own 10 strips and 1.5 kept 0.151, 0.079, 0.116, 0.091, 0.076:
+// the pressures' difference is not the wake's. Largest at 0.50 and 0.80, where the upper
+// surface's suction peak near x/c 0.03 is sharper than eight cosine panels resolve. Bounds: about
+// the measured value plus 0.04.
 void ExpectChordwiseCpNearTable17(const HoverLoading& h) {
   const std::map<double, double> bound = {{0.50, 0.20}, {0.68, 0.125}, {0.80, 0.16}, {0.89, 0.13},
                                           {0.96, 0.115}};
@@ -238,10 +246,9 @@ void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
 }
 
 // Momentum theory: a hovering rotor's mean induced inflow is sqrt(CT / 2) of the tip speed; the
-// issue asks 15 %. Measured over the last three revolutions: 0.0455 against 0.0510 at CT 0.00520
-// (-10.8 %; -10.1 % with the newest row's 33 sub-rows; over the last revolution -9.2 %); with
-// the older rows felt by velocity (the defaults since the seventeenth session) 0.0461 against
-// 0.0512 at CT 0.00525 (-10.0 %).
+// issue asks 15 %. Measured over the last three revolutions (eighteenth session): 0.0448 against
+// 0.0498 at CT 0.00497 (-10.0 %; on the case file's 10 strips and 1.5 kept 0.0461 against 0.0512,
+// -10.0 %).
 void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
   const double momentum = std::sqrt(h.ct / 2.0);
   std::printf("disk inflow %.5f of Omega R (mean of the last three revolutions), momentum theory "
@@ -250,12 +257,27 @@ void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
   EXPECT_NEAR(h.inflow_ratio, momentum, 0.15 * momentum);
 }
 
-// One run for the four comparisons (CTest runs each discovered test in a process of its own, so
-// a fixture shared by several tests would run the 25 s hover once for each).
+// The rotor issue's thrust check: CT within 10 % of the measured 0.00459 (tests/data/
+// caradonna_tung_ct_theta8.csv, 1250 rpm) and settled, its three-revolution mean changing by less
+// than 1 % (one revolution's mean still moves by a few per cent: the kept wake's vortices wander).
+void ExpectTheMeasuredThrust(const HoverLoading& h) {
+  constexpr double kMeasuredCT = 0.00459;
+  std::printf("CT %.5f over revolutions 8-10 (%+.1f %% on the measured %.5f), %+.2f %% from 5-7\n",
+              h.ct, 100.0 * (h.ct / kMeasuredCT - 1.0), kMeasuredCT, 100.0 * (h.ct / h.ct_before - 1.0));
+  EXPECT_NEAR(h.ct, kMeasuredCT, 0.10 * kMeasuredCT);
+  EXPECT_LT(std::abs(h.ct / h.ct_before - 1.0), 0.01);
+}
+
+// One run for the five comparisons (CTest runs each discovered test in a process of its own, so
+// a fixture shared by several tests would run the 30 s hover once for each).
 TEST(CaradonnaTungHover, BladeLoadingAgainstTheExperimentAndAfterAQuarterRevolution) {
   const HoverLoading h = RunHover();
   ASSERT_TRUE(h.error.empty()) << h.error;
   ASSERT_EQ(h.stations.size(), 5u);
+  {
+    SCOPED_TRACE("thrust, developed hover");
+    ExpectTheMeasuredThrust(h);
+  }
   {
     SCOPED_TRACE("spanwise cl, developed hover");
     ExpectSpanwiseClNearTheExperiment(h);

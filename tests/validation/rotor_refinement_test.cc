@@ -20,7 +20,8 @@
 //   20 uniform, 10 deg  0.00521  -0.64 %  +13.5 %
 //   10 cosine, 5 deg    0.00518  -0.14 %  +12.8 %
 // so the thrust converges in span and in time to about 0.0052, 13 % above the experiment (an
-// inviscid, incompressible model at M_tip 0.44: the rotor issue's 10 % is not met by refining).
+// inviscid, incompressible model at M_tip 0.44: with 1.5 revolutions kept the rotor issue's
+// 10 % is not met by refining the mesh; see below for the wake's length).
 // Section cl over revolutions 8-10 against Table 17 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 on 16
 // cosine panels: +14.4, +3.4, +5.6, +4.3, +7.0 % (r/R 0.50 on the others +12.9, +16.3, +14.7 %;
 // the tip station +18.3 and +16.8 % on the coarse-tipped 10 cosine and 20 uniform). Asserted: every run completes; each settles to
@@ -29,6 +30,18 @@
 // cosine panels the cl within the 10 % at r/R 0.68-0.96 and within 15 % at 0.50, which
 // stays 11-16 % above on every mesh and coupling (the inboard sections sit in the inflow of the
 // truncated wake's root vortices and the far-wake cylinder).
+//
+// The free wake's length, not the mesh, holds r/R 0.50 above the experiment here (eighteenth
+// session): with the velocity coupling a longer kept wake runs, and thrust and inboard loading
+// fall as it grows (10 cosine strips, CT over revolutions 8-10 with 0.75 / 1 / 1.5 / 2 / 2.5 / 3 /
+// 4 / 6 revolutions kept: 0.00561 / 0.00537 / 0.00525 / 0.00523 / 0.00516 / 0.00518 / 0.00510 /
+// 0.00518; r/R 0.50 +31 / +21 / +13 / +9 / +4 / +5 / +0.5 / +4 %): the far-wake cylinder does not
+// stand in fully for the rows it replaces until about 2.5 revolutions are kept. With 4 kept the
+// tip strips decide the outer stations: 10 / 16 / 20 / 24 / 32 cosine give CT 0.00510 / 0.00504 /
+// 0.00497 / 0.00499 / 0.00496 (+8.1 % on the measurement at 32) and r/R 0.96 +20 / +10 / +7 / +6
+// / +5 %; 24 cosine with 3 / 4 / 6 kept 0.00506 / 0.00499 / 0.00498. rotor_loading_test.cc
+// asserts the 10 % on 20 cosine with 4 kept; this test keeps the case file's 1.5 to stay
+// cheap.
 #include <gtest/gtest.h>
 
 #include <algorithm>
