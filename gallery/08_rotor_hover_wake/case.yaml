@@ -2,11 +2,12 @@
 # The Caradonna-Tung model rotor in developed hover (NASA TM-81232: 2 blades, NACA 0012,
 # untwisted, R = 1.143 m, c = 0.1905 m, 0.5 deg precone), collective 8 deg, 1250 rpm, started
 # impulsively: 8 chordwise panels per surface, 20 spanwise (cosine) per blade, 10 deg of azimuth
-# a step (time_step = 10 / 360 / (1250 / 60) s), ten revolutions with 4 revolutions of free wake
+# a step (time_step = 10 / 360 / (1250 / 60) s), sixteen revolutions with 4 revolutions of free wake
 # kept and the far-wake cylinder standing for the rest (README, "How a rotor runs"; with fewer
 # kept, or fewer strips, the loading has not converged: tests/validation/rotor_refinement_test.cc).
 # The same rotor and run as tests/validation/rotor_loading_test.cc (the case file
-# tests/data/cases/caradonna_tung_hover.yaml with 20 spanwise panels and 4 revolutions kept).
+# tests/data/cases/caradonna_tung_hover.yaml with 20 spanwise panels and 4 revolutions kept),
+# run six revolutions longer to show how one revolution's mean settles.
 # view top: the last step's Cp and wake picture of `upanel render`; the gallery run adds frames
 # every revolution in the front view (--images --view front).
 name: rotor_hover_wake
@@ -26,7 +27,7 @@ geometry:
 motion:
   speed: 0
 simulation:
-  steps: 360
+  steps: 576
   time_step: 0.0013333333333333333
   wake: {max_revolutions: 4}
 outputs:
