@@ -1,6 +1,6 @@
 # The rotor issue's forward-flight case (no figure of the paper to compare with; it shows the
-# moving-rotor path): the Caradonna-Tung rotor's planform (2 blades, R = 1.143 m, c = 0.1905 m,
-# 0.5 deg precone, collective 8 deg, 1250 rpm) with thin flat-plate blades, the hub flying at
+# moving-rotor path): the Caradonna-Tung rotor (2 blades, R = 1.143 m, c = 0.1905 m,
+# 0.5 deg precone, collective 8 deg, 1250 rpm) with its NACA 0012 blades, the hub flying at
 # advance ratio 0.2 (29.92 m/s) with the disk tilted 4 deg nose down, impulsively started;
 # 8 chordwise and 10 spanwise panels a blade, 10 deg of azimuth a step, three revolutions, all
 # the wake kept, its cores growing with an apparent viscosity of 0.003 m^2/s.
@@ -12,8 +12,7 @@ geometry:
       radius: 1.143
       root_cutout: 0.2
       chord: 0.1905
-      airfoil: flat
-      thin: true
+      airfoil: naca0012
       collective_deg: 8
       precone_deg: 0.5
       rpm: 1250
