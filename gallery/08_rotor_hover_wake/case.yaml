@@ -4,10 +4,12 @@
 # impulsively: 8 chordwise panels per surface, 20 spanwise (cosine) per blade, 10 deg of azimuth
 # a step (time_step = 10 / 360 / (1250 / 60) s), sixteen revolutions with 4 revolutions of free wake
 # kept and the far-wake cylinder standing for the rest (README, "How a rotor runs"; with fewer
-# kept, or fewer strips, the loading has not converged: tests/validation/rotor_refinement_test.cc).
+# kept, or fewer strips, the loading has not converged: tests/validation/rotor_refinement_test.cc),
+# the vortex cores growing with age at nu_t = 3e-4 m^2/s (Squire's delta = 19 for this rotor's tip
+# vortex: without it a deep-wake node can run away at a higher collective or a shorter step).
 # The same rotor and run as tests/validation/rotor_loading_test.cc (the case file
-# tests/data/cases/caradonna_tung_hover.yaml with 20 spanwise panels and 4 revolutions kept),
-# run six revolutions longer to show how one revolution's mean settles.
+# tests/data/cases/caradonna_tung_hover.yaml with 20 spanwise panels, 4 revolutions kept and
+# the core growth), run six revolutions longer to show how one revolution's mean settles.
 # view top: the last step's Cp and wake picture of `upanel render`; the gallery run adds frames
 # every revolution in the front view (--images --view front).
 name: rotor_hover_wake
@@ -29,6 +31,6 @@ motion:
 simulation:
   steps: 576
   time_step: 0.0013333333333333333
-  wake: {max_revolutions: 4}
+  wake: {max_revolutions: 4, core_growth_viscosity: 3.0e-4}
 outputs:
   view: top

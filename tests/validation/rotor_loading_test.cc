@@ -2,8 +2,8 @@
 // theta 8 deg, 1250 rpm; tests/data/caradonna_tung_spanwise_cl_theta8_1250rpm.csv and
 // tests/data/caradonna_tung_table17_cp_theta8_1250rpm.csv): the case file
 // tests/data/cases/caradonna_tung_hover.yaml (8 chordwise panels a blade, 10 deg steps, ten
-// revolutions) with 20 cosine spanwise panels and 4 revolutions of free wake kept (kConverged),
-// run once for all five checks; the gallery's Figs. 7-9 run the same.
+// revolutions) with 20 cosine spanwise panels, 4 revolutions of free wake kept and cores growing
+// with age (kConverged), run once for all five checks; the gallery's Figs. 7-9 run the same.
 //
 // What is compared, and how:
 // - Section cl on the local speed Omega r (as the experiment's), linear in r/R between the strip
@@ -52,10 +52,16 @@ constexpr int kQuarterRevolution = 9;
 // cosine strips a blade (the tip stations are set by how finely the tip vortex's roll-up and path
 // are resolved: r/R 0.96 +20 / +10 / +7 / +6 / +5 % on 10 / 16 / 20 / 24 / 32 with 4 revolutions
 // kept) and 4 revolutions of free wake kept (the far-wake cylinder under fewer does not stand in
-// fully for the rows it replaces: r/R 0.50 +13 % with 1.5 kept, +0.5 to +5 % with 2.5 to 6). The
-// gallery's Figs. 7-9 run the same.
+// fully for the rows it replaces: r/R 0.50 +13 % with 1.5 kept, +0.5 to +5 % with 2.5 to 6); and
+// cores that grow with age as a diffusing vortex's (Squire), nu_t = delta nu = 3e-4 m^2/s: delta
+// = 1 + a1 Gamma / nu = 19 for this tip vortex (Gamma about 4.2 m^2/s, nu 1.5e-5 m^2/s, a1 6.5e-5,
+// Bhagwat & Leishman 2000). Without the growth this run completes too (CT 0.00497), but its deep
+// wake's constant 2.4 mm cores let a node run away at 12 deg collective (steps 77 and 161 with 1.5
+// and 4 kept) and with 5 deg steps (step 318); with it all three run (CT 0.00884, 0.00860 and
+// 0.00495). The gallery's Figs. 7-9 run the same.
 const std::vector<std::string> kConverged = {"geometry.0.rotor.spanwise_panels=20",
-                                             "simulation.wake.max_revolutions=4"};
+                                             "simulation.wake.max_revolutions=4",
+                                             "simulation.wake.core_growth_viscosity=3e-4"};
 
 std::string Data(const std::string& name) { return std::string(UPANEL_TEST_DATA_DIR) + "/" + name; }
 
@@ -74,6 +80,7 @@ struct HoverLoading {
   // Over the last three revolutions: the mean CT and the mean axial inflow through the disk on Omega R.
   double ct = 0.0, inflow_ratio = 0.0;
   double ct_before = 0.0;  // the mean CT over the three revolutions before (5-7)
+  double ct_last = 0.0, ct_ninth = 0.0;  // one revolution's mean CT: the tenth, the ninth
   std::string error;  // why the run stopped, empty when it completed
 };
 
@@ -120,6 +127,10 @@ HoverLoading RunHover() {
     const bool last_revolution = i > steps - kAveragedSteps;  // of the averaged ones
     if (!last_revolution && i > steps - 2 * kAveragedSteps)
       h.ct_before += 0.5 * r.total.force_body.z() / kAveragedSteps;
+    if (i > steps - kStepsPerRevolution)
+      h.ct_last += 0.5 * r.total.force_body.z() / kStepsPerRevolution;
+    else if (i > steps - 2 * kStepsPerRevolution)
+      h.ct_ninth += 0.5 * r.total.force_body.z() / kStepsPerRevolution;
     if (last_revolution) {
       h.ct += 0.5 * r.total.force_body.z() / kAveragedSteps;  // CZ / 2 on these references
       // Blade 1 starts along +y and turns with the rotor's +z rotation.
@@ -192,8 +203,8 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
 }
 
 // The issue's tolerance, 10 % of the measurement, at every station. Measured (eighteenth session,
-// mean of the last three revolutions): +2.0, -2.9, +1.0, +4.8, +7.4 % at r/R 0.50, 0.68, 0.80,
-// 0.89, 0.96. Before, on the case file's own 10 strips and 1.5 revolutions kept: +12.9, +1.8,
+// mean of the last three revolutions): +2.0, -3.0, +0.8, +4.9, +8.0 % at r/R 0.50, 0.68, 0.80,
+// 0.89, 0.96 (+2.0, -2.9, +1.0, +4.8, +7.4 % without the cores' growth). Before, on the case file's own 10 strips and 1.5 revolutions kept: +12.9, +1.8,
 // +4.9, +6.5, +18.3 %, the inboard station held up by the short kept wake (its cylinder does not
 // stand in fully for the rows it replaces) and the outermost by the coarse tip strips (the strip
 // at r/R 0.952 sat just outboard of the preceding blade's tip vortex, whose upwash ten strips
@@ -209,8 +220,8 @@ void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
 }
 
 // Measured RMS (mean of the last three revolutions, eighteenth session): 0.156, 0.087, 0.117,
-// 0.091, 0.078 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.157, 0.090, 0.118,
-// 0.090, 0.078); on the case file's own 10 strips and 1.5 kept 0.151, 0.079, 0.116, 0.091, 0.076:
+// 0.091, 0.078 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.160, 0.094, 0.119,
+// 0.091, 0.078; without the cores' growth the means alike to 0.001); on the case file's own 10 strips and 1.5 kept 0.151, 0.079, 0.116, 0.091, 0.076:
 // the pressures' difference is not the wake's. Largest at 0.50 and 0.80, where the upper
 // surface's suction peak near x/c 0.03 is sharper than eight cosine panels resolve. Bounds: about
 // the measured value plus 0.04.
@@ -246,9 +257,9 @@ void ExpectQuarterRevolutionAboveTheDevelopedHover(const HoverLoading& h) {
 }
 
 // Momentum theory: a hovering rotor's mean induced inflow is sqrt(CT / 2) of the tip speed; the
-// issue asks 15 %. Measured over the last three revolutions (eighteenth session): 0.0448 against
-// 0.0498 at CT 0.00497 (-10.0 %; on the case file's 10 strips and 1.5 kept 0.0461 against 0.0512,
-// -10.0 %).
+// issue asks 15 %. Measured over the last three revolutions (eighteenth session): 0.0443 against
+// 0.0499 at CT 0.00497 (-11.3 %; -10.0 % without the cores' growth; on the case file's 10 strips
+// and 1.5 kept 0.0461 against 0.0512, -10.0 %).
 void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
   const double momentum = std::sqrt(h.ct / 2.0);
   std::printf("disk inflow %.5f of Omega R (mean of the last three revolutions), momentum theory "
@@ -258,14 +269,21 @@ void ExpectTheDiskInflowOfMomentumTheory(const HoverLoading& h) {
 }
 
 // The rotor issue's thrust check: CT within 10 % of the measured 0.00459 (tests/data/
-// caradonna_tung_ct_theta8.csv, 1250 rpm) and settled, its three-revolution mean changing by less
-// than 1 % (one revolution's mean still moves by a few per cent: the kept wake's vortices wander).
+// caradonna_tung_ct_theta8.csv, 1250 rpm), and settled: changing by less than 1 % over the last
+// revolution (the tenth's mean on the ninth's) and on three-revolution means (8-10 on 5-7).
+// Measured: CT 0.00497 (+8.4 %), the tenth revolution +0.2 % on the ninth, 8-10 +0.5 % on 5-7.
+// Without the cores' growth one revolution's mean wandered by up to 2 % until the eleventh (the
+// tenth +1.4 % on the ninth); run on to sixteen revolutions (gallery 08) with it, every
+// revolution from the ninth on is within 0.8 % of the one before.
 void ExpectTheMeasuredThrust(const HoverLoading& h) {
   constexpr double kMeasuredCT = 0.00459;
-  std::printf("CT %.5f over revolutions 8-10 (%+.1f %% on the measured %.5f), %+.2f %% from 5-7\n",
-              h.ct, 100.0 * (h.ct / kMeasuredCT - 1.0), kMeasuredCT, 100.0 * (h.ct / h.ct_before - 1.0));
+  std::printf("CT %.5f over revolutions 8-10 (%+.1f %% on the measured %.5f), %+.2f %% from 5-7; "
+              "the tenth revolution %.5f, %+.2f %% on the ninth\n",
+              h.ct, 100.0 * (h.ct / kMeasuredCT - 1.0), kMeasuredCT, 100.0 * (h.ct / h.ct_before - 1.0),
+              h.ct_last, 100.0 * (h.ct_last / h.ct_ninth - 1.0));
   EXPECT_NEAR(h.ct, kMeasuredCT, 0.10 * kMeasuredCT);
   EXPECT_LT(std::abs(h.ct / h.ct_before - 1.0), 0.01);
+  EXPECT_LT(std::abs(h.ct_last / h.ct_ninth - 1.0), 0.01);
 }
 
 // One run for the five comparisons (CTest runs each discovered test in a process of its own, so
