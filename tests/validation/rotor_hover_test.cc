@@ -105,9 +105,11 @@ TEST(RotorHover, TwoRevolutionsFromAnImpulsiveStartWithTheFarWakeClosure) {
 }
 
 // Ten revolutions with 1.5 revolutions of free wake kept (wake.max_revolutions) and the cylinder
-// standing for the rest, felt by the blades once rows are dropped: the run goes on (without the
-// truncation the wake tangles near the blade roots after about three revolutions and the run
-// stops), and the thrust settles. One revolution's mean is not a settled statistic: the kept
+// standing for the rest, felt by the blades once rows are dropped: the run goes on (before the
+// seventeenth session's wake coupling, without the truncation the wake tangled near the blade
+// roots after about three revolutions and the run stopped), and the thrust settles. How much wake
+// is kept is a convergence parameter: rotor_refinement_test.cc has the study, and
+// rotor_loading_test.cc the converged run (4 kept) against the experiment. One revolution's mean is not a settled statistic: the kept
 // wake's vortices wander from revolution to revolution, and the per-revolution means change by
 // -9.1, +0.9, +3.6, -3.8, +1.9, +1.4 and -3.5 % over revolutions 4 to 10 (a last-on-one-before
 // check at 3 % passed or failed with the newest row's quadrature, -1.6 % with 33 sub-rows,
