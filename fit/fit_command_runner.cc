@@ -600,13 +600,21 @@ void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& input
     out << cl_column << "_alpha = " << Plus(c.slope_per_rad, " 1/rad") << " = "
         << Plus(c.SlopePerDeg(), " 1/deg") << ", alpha0 = " << Plus(c.alpha0_deg, " deg") << '\n';
   } else {
-    const PolhamusLiftCurve c = FitPolhamusLiftCurve(alpha, cl, range);
+    const PolhamusLiftCurve c =
+        o.kp ? FitPolhamusVortexLift(alpha, cl, *o.kp, range) : FitPolhamusLiftCurve(alpha, cl, range);
     j["form"] = "CL = Kp sin(alpha) cos^2(alpha) + Kv cos(alpha) sin^2(alpha) (Polhamus suction analogy)";
     j["Kp"] = EstimateJson(c.kp, "1");
+    j["Kp_held"] = c.kp_held;  // true: Kp given (--kp), sigma 0; Kv fitted alone
     j["Kv"] = EstimateJson(c.kv, "1");
     j["fit"] = FitQualityJson(c.least_squares);
     WritePointsCsv(csv, schema::kAlpha.name, cl_column, c.alpha_deg, c.cl, c.fitted);
-    out << "Kp = " << Plus(c.kp) << ", Kv = " << Plus(c.kv) << '\n';
+    out << "Kp = ";
+    if (c.kp_held) {
+      out << c.kp.value << " (held)";
+    } else {
+      out << Plus(c.kp);
+    }
+    out << ", Kv = " << Plus(c.kv) << '\n';
   }
 }
 
@@ -825,6 +833,10 @@ int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& e
     if (o.model != "linear" && o.model != "polhamus") {
       throw FitError("--model must be linear or polhamus, not '" + o.model + "'");
     }
+    if (o.kp && (o.kind != "lift-curve" || o.model != "polhamus")) {
+      throw FitError("--kp holds Polhamus' Kp: it needs lift-curve --model polhamus");
+    }
+    if (o.kp && !std::isfinite(*o.kp)) throw FitError("--kp must be a finite number");
     for (const auto* v : {&o.speed, &o.chord, &o.span, &o.omega, &o.reduced_frequency, &o.amplitude_m}) {
       if (*v && !(**v > 0.0)) throw FitError("speed, chord, span, omega, reduced frequency and amplitude must be positive");
     }

@@ -10,7 +10,7 @@
 //   heave          lift amplitude and phase against the heave displacement (HeaveResponse).
 //   lift-curve     CL against alpha: one input = every row of a slow ramp; several inputs = each
 //                  run's final value (mean of the last --tail-rows rows). --model linear (CL_alpha,
-//                  alpha0) or polhamus (Kp, Kv), over [--alpha-min, --alpha-max].
+//                  alpha0) or polhamus (Kp, Kv; --kp holds Kp and fits Kv alone), over [--alpha-min, --alpha-max].
 //   indicial       CL(s) = CL_inf (1 - A1 e^(-b1 s) - A2 e^(-b2 s)), s = 2 V t / c.
 //   rate-slope     across inputs: a moment (default Cl_roll) against a rate (--rates, else the
 //                  case's coning rate, else the mean of --rate-column), slope per deg/s, per rad/s
@@ -65,6 +65,7 @@ struct FitCommandOptions {
   std::optional<double> phase_deg;                 // motion phase: motion = A sin(omega t + phase)
   std::vector<double> rates_deg_s;                 // rate-slope: one per input
   std::string model = "linear";                    // lift-curve: linear | polhamus
+  std::optional<double> kp;                        // lift-curve polhamus: Kp held, Kv fitted alone
   std::optional<double> alpha_min_deg, alpha_max_deg;
   std::optional<double> s_min, s_max;
   int tail_rows = 1;

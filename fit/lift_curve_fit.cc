@@ -72,4 +72,20 @@ PolhamusLiftCurve FitPolhamusLiftCurve(const std::vector<double>& alpha_deg,
   return c;
 }
 
+PolhamusLiftCurve FitPolhamusVortexLift(const std::vector<double>& alpha_deg,
+                                        const std::vector<double>& cl, double kp,
+                                        const AlphaRange& range, const LeastSquaresOptions& options) {
+  if (!std::isfinite(kp)) throw FitError("the held Kp must be finite, got " + std::to_string(kp));
+  PolhamusLiftCurve c;
+  SelectRange(alpha_deg, cl, range, &c.alpha_deg, &c.cl);
+  const std::vector<double> alpha = ToRadians(c.alpha_deg);
+  const PolhamusVortexModel model(kp);
+  c.least_squares = LeastSquaresFit(model, alpha, c.cl, {std::numbers::pi}, options);
+  c.kp = Estimate{kp, 0.0};
+  c.kp_held = true;
+  c.kv = c.least_squares.Get("Kv");
+  c.fitted = EvaluateModel(model, alpha, c.least_squares.values);
+  return c;
+}
+
 }  // namespace upanel::fit

@@ -3,7 +3,10 @@
 // Linear: CL = CL_alpha (alpha - alpha0) over a chosen alpha range (CL_alpha [1/rad] and [1/deg],
 // alpha0 [deg]). Polhamus suction analogy (sharp-edged delta wings, NASA TN D-3767 eq. 15):
 // CL = Kp sin a cos^2 a + Kv cos a sin^2 a. Angles come in degrees (the history's alpha_deg) and
-// are fitted in radians.
+// are fitted in radians. Over 5-30 deg the two Polhamus terms are nearly proportional, so a free
+// fit trades Kp against Kv: fitted to Polhamus' own AR 1 points (experiment to 25 deg, theory at
+// 30) it gives Kp 1.09 and Kv 3.45, not his 1.34 and 3.10. FitPolhamusVortexLift holds Kp (from
+// potential theory or the attached-flow slope, as Polhamus took it) and fits Kv alone.
 #pragma once
 
 #include <limits>
@@ -29,7 +32,8 @@ struct LinearLiftCurve {
 };
 
 struct PolhamusLiftCurve {
-  Estimate kp, kv;
+  Estimate kp, kv;       // with Kp held: kp is the held value, sigma 0
+  bool kp_held = false;
   LeastSquaresResult least_squares;
   std::vector<double> alpha_deg, cl, fitted;
 };
@@ -41,5 +45,10 @@ LinearLiftCurve FitLinearLiftCurve(const std::vector<double>& alpha_deg, const s
 PolhamusLiftCurve FitPolhamusLiftCurve(const std::vector<double>& alpha_deg,
                                        const std::vector<double>& cl, const AlphaRange& range = {},
                                        const LeastSquaresOptions& options = {});
+// Kv alone with Kp held at `kp` (finite, else FitError); fewer than 2 points in the range refused.
+PolhamusLiftCurve FitPolhamusVortexLift(const std::vector<double>& alpha_deg,
+                                        const std::vector<double>& cl, double kp,
+                                        const AlphaRange& range = {},
+                                        const LeastSquaresOptions& options = {});
 
 }  // namespace upanel::fit

@@ -67,6 +67,13 @@ double PolhamusModel::Evaluate(double alpha, const double* p, double* gradient) 
   return p[0] * potential + p[1] * vortex;
 }
 
+double PolhamusVortexModel::Evaluate(double alpha, const double* p, double* gradient) const {
+  const double s = std::sin(alpha), c = std::cos(alpha);
+  const double vortex = c * s * s;
+  if (gradient) gradient[0] = vortex;
+  return kp_ * s * c * c + p[0] * vortex;
+}
+
 double IndicialModel::Evaluate(double s, const double* p, double* gradient) const {
   const double e1 = std::exp(-p[2] * s), e2 = std::exp(-p[4] * s);
   const double shape = 1.0 - p[1] * e1 - p[3] * e2;

@@ -49,6 +49,19 @@ class PolhamusModel final : public Model {
   double Evaluate(double alpha, const double* p, double* gradient) const override;
 };
 
+// The same with Kp held at a given value (Polhamus' own split: Kp from potential theory or the
+// attached-flow slope, Kv from the separated lift): CL = kp sin a cos^2 a + Kv cos a sin^2 a.
+class PolhamusVortexModel final : public Model {
+ public:
+  explicit PolhamusVortexModel(double kp) : kp_(kp) {}
+  int NumParameters() const override { return 1; }
+  std::vector<std::string> ParameterNames() const override { return {"Kv"}; }
+  double Evaluate(double alpha, const double* p, double* gradient) const override;
+
+ private:
+  double kp_;
+};
+
 // Wagner-Jones indicial form: CL(s) = CL_inf (1 - A1 exp(-b1 s) - A2 exp(-b2 s)), s in
 // semi-chords travelled. Parameters CL_inf, A1, b1, A2, b2; b1, b2 kept >= 0.
 class IndicialModel final : public Model {

@@ -123,6 +123,16 @@ TEST(FitCommand, LiftCurveIndicialAndRateSlopeWriteTheirReports) {
                                      "--column", "CL_total_polhamus", "--model", "polhamus", "--out", dir.path().string()});
   ASSERT_EQ(polhamus.status, 0) << polhamus.err;
   EXPECT_TRUE(Contains(polhamus.out, "Kp = 1.3397"));
+  const CliResult held = RunFit({"lift-curve", fit::testing::FitData("polhamus_delta_AR1_CL_theory.csv"),
+                                 "--column", "CL_total_polhamus", "--model", "polhamus", "--kp", "1.34",
+                                 "--out", dir.path().string()});
+  ASSERT_EQ(held.status, 0) << held.err;
+  EXPECT_TRUE(Contains(held.out, "Kp = 1.34 (held), Kv = 3.10"));
+  EXPECT_TRUE(Contains(ReadFile(dir.path() / "fit_lift-curve.json"), "\"Kp_held\": true"));
+  const CliResult linear_kp = RunFit({"lift-curve", fit::testing::FitData("polhamus_delta_AR1_CL_theory.csv"),
+                                      "--column", "CL_total_polhamus", "--kp", "1.34", "--out", dir.path().string()});
+  EXPECT_EQ(linear_kp.status, 1);
+  EXPECT_TRUE(Contains(linear_kp.err, "--kp holds Polhamus' Kp: it needs lift-curve --model polhamus"));
   const CliResult wagner = RunFit({"indicial", fit::testing::FitData("wagner_function.csv"), "--s-column", "s",
                                    "--column", "phi_exact", "--out", dir.path().string()});
   ASSERT_EQ(wagner.status, 0) << wagner.err;

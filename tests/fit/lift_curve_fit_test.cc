@@ -33,6 +33,39 @@ TEST(LiftCurveFit, PolhamusReferencePointsGiveKp134AndKv310) {
   EXPECT_NEAR(p.kv.value, 0.0, 0.01);
 }
 
+// With Kp held at Polhamus' 1.34 the same points give Kv alone back (one parameter, its sigma from
+// the 4-decimal rounding); held 10 % off, Kv takes up the difference over the range (a different
+// answer, as it must be: Kp is an input then, not a result) and the residual grows.
+TEST(LiftCurveFit, PolhamusWithKpHeldGivesKvAlone) {
+  const HistoryTable t = HistoryTable::Read(testing::FitData("polhamus_delta_AR1_CL_theory.csv"));
+  const PolhamusLiftCurve c =
+      FitPolhamusVortexLift(t.Column("alpha_deg"), t.Column("CL_total_polhamus"), 1.34);
+  EXPECT_TRUE(c.kp_held);
+  EXPECT_EQ(c.kp.value, 1.34);
+  EXPECT_EQ(c.kp.sigma, 0.0);
+  EXPECT_EQ(c.least_squares.parameters, 1);
+  EXPECT_NEAR(c.kv.value, 3.10, 0.005);
+  EXPECT_GT(c.kv.sigma, 0.0);
+  EXPECT_LT(c.kv.sigma, 0.005);
+  const PolhamusLiftCurve off =
+      FitPolhamusVortexLift(t.Column("alpha_deg"), t.Column("CL_total_polhamus"), 1.2 * 1.34);
+  EXPECT_LT(off.kv.value, 3.0);
+  EXPECT_GT(off.least_squares.residual_rms, 10.0 * c.least_squares.residual_rms);
+  // Synthetic separated lift with noise: Kv within 3 sigma of the truth.
+  std::vector<double> alpha, cl;
+  for (int i = 1; i <= 12; ++i) {
+    const double a = 2.5 * i * kPi / 180;
+    alpha.push_back(2.5 * i);
+    cl.push_back(1.25 * std::sin(a) * std::pow(std::cos(a), 2) + 3.3 * std::cos(a) * std::pow(std::sin(a), 2));
+  }
+  const PolhamusLiftCurve noisy = FitPolhamusVortexLift(alpha, testing::WithNoise(cl, 0.003, 7), 1.25);
+  EXPECT_LT(std::abs(noisy.kv.value - 3.3), 3.0 * noisy.kv.sigma);
+  EXPECT_TRUE(Contains(FitErrorOf([] { FitPolhamusVortexLift({10}, {0.3}, 1.34); }),
+                       "too little data: 1 points for 1 parameters"));
+  EXPECT_TRUE(Contains(FitErrorOf([] { FitPolhamusVortexLift({5, 10}, {0.1, 0.3}, std::nan("")); }),
+                       "the held Kp must be finite"));
+}
+
 TEST(LiftCurveFit, JonesSlenderWingLineGivesPiArOverTwo) {
   const HistoryTable t = HistoryTable::Read(testing::FitData("polhamus_delta_AR1_CL_theory.csv"));
   const LinearLiftCurve c = FitLinearLiftCurve(t.Column("alpha_deg"), t.Column("CL_jones_slender"), {0.0, 10.0});

@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "render/vtk_export.h"
 #include "tests/render/render_test_support.h"
@@ -137,11 +139,13 @@ TEST(ParaViewClient, TheWrittenScriptRendersTheLastStepUnderPvbatch) {
                               Quoted(script.string()) + " --screenshot " + Quoted(shot.string()) +
                               " --size 400x300 2>&1";
   // A fresh Xvfb now and then refuses pvbatch's first GLX connection ("bad X server connection")
-  // though it is up (seen once in a CI run under load, not in ten runs alone): up to three
-  // tries, each on a server of its own; any other failure fails at once.
+  // though it is up (seen in CI runs with the machine loaded by a build beside them, three tries
+  // in a row in the eighteenth session; not in ten runs alone): up to five tries, each on a
+  // server of its own and two seconds after the last; any other failure fails at once.
   std::string output;
   int status = -1;
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
     FILE* pipe = popen(command.c_str(), "r");
     ASSERT_NE(pipe, nullptr);
     output.clear();

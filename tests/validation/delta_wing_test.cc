@@ -159,10 +159,35 @@ TEST(DeltaWing, LeadingEdgeSheetsGiveTheVortexLiftFromFiveToFortyDegrees) {
   const double kp = (s22 * b1 - s12 * b2) / det, kv = (s11 * b2 - s12 * b1) / det;
   std::printf("fitted Kp %.4f (%+.1f %% of 1.34), Kv %.4f (%+.1f %% of 3.10)\n", kp,
               100.0 * (kp / 1.34 - 1.0), kv, 100.0 * (kv / 3.10 - 1.0));
-  // Kv within the 15 % asked for. Kp comes out 6.6 % low (the 5 deg point's excess goes into
-  // Kv): held to 8 %, not the 5 % asked for; the attached runs give Kp within 1.4 % (below).
+  // Kv within the 15 % asked for. Kp comes out 6.6 % low: held to 8 %, not the 5 % asked for.
+  // The free two-constant fit is ill-conditioned over 5-30 deg (the two terms nearly
+  // proportional): the same fit to Polhamus' own reference points (his experiment to 25 deg, his
+  // theory at 30) gives Kp 1.089 and Kv 3.451, -19 % and +11 % off his constants, so a model that
+  // matched the experiment exactly would fail the 5 %. Polhamus' own split is better posed: Kp
+  // from the attached-flow slope (this model's, run below: within 1.4 % of 1.34, and
+  // DeltaWing.AttachedFlowStaysOnThePotentialLine), then Kv alone with Kp held
+  // (`upanel fit lift-curve --model polhamus --kp`). Measured: Kp 1.358 held, Kv 3.042 (-1.9 %).
   EXPECT_NEAR(kv, 3.10, 0.15 * 3.10);
   EXPECT_NEAR(kp, 1.34, 0.08 * 1.34);
+  const Case attached = LoadCase(kCase, {"geometry.0.wing.shedding=[trailing_edge]",
+                                         "motion.alpha_deg=5", "simulation.steps=60"});
+  Simulation sim(attached.mesh, Motion(attached.motion_options), attached.simulation_options);
+  const SimulationSummary s = sim.Run();
+  ASSERT_EQ(s.termination, Termination::kCompleted) << s.message;
+  const double a5 = 5 * kDeg;
+  const double kp_attached = s.last.total.CL / (std::sin(a5) * std::cos(a5) * std::cos(a5));
+  double num = 0.0, den = 0.0;
+  for (size_t i = 0; i < alphas.size(); ++i) {
+    const double f = std::sin(alphas[i]) * std::pow(std::cos(alphas[i]), 2);
+    const double g = std::cos(alphas[i]) * std::pow(std::sin(alphas[i]), 2);
+    num += (cls[i] - kp_attached * f) * g;
+    den += g * g;
+  }
+  const double kv_held = num / den;
+  std::printf("Kp held at the attached run's %.4f: Kv %.4f (%+.1f %% of 3.10)\n", kp_attached,
+              kv_held, 100.0 * (kv_held / 3.10 - 1.0));
+  EXPECT_NEAR(kp_attached, 1.34, 0.05 * 1.34);
+  EXPECT_NEAR(kv_held, 3.10, 0.05 * 3.10);
 }
 
 TEST(DeltaWing, AttachedFlowStaysOnThePotentialLine) {

@@ -27,7 +27,7 @@ struct OptionalNumber {
 struct FitFlags {
   fit::FitCommandOptions options;
   OptionalNumber speed, chord, span, area, omega, reduced_frequency, amplitude_deg, amplitude_m, phase_deg;
-  OptionalNumber alpha_min, alpha_max, s_min, s_max;
+  OptionalNumber alpha_min, alpha_max, s_min, s_max, kp;
   std::string format = "png";  // the fit figure's formats (with the renderer)
 };
 
@@ -76,6 +76,9 @@ CLI::App* AddFitCommand(CLI::App& app, std::function<int()>* run) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   fit->add_option("--model", o.model, "lift-curve: linear | polhamus")->capture_default_str()
       ->check(CLI::IsMember({"linear", "polhamus"}));
+  AddNumber(fit, &flags->kp, "--kp",
+            "lift-curve --model polhamus: hold Kp at this value and fit Kv alone (Kp from the "
+            "attached-flow slope, as Polhamus took it from potential theory)");
   AddNumber(fit, &flags->alpha_min, "--alpha-min", "lift-curve: smallest alpha used [deg]");
   AddNumber(fit, &flags->alpha_max, "--alpha-max", "lift-curve: largest alpha used [deg]");
   AddNumber(fit, &flags->s_min, "--s-min", "indicial: smallest s used [semi-chords]");
@@ -109,6 +112,7 @@ CLI::App* AddFitCommand(CLI::App& app, std::function<int()>* run) {
     o.amplitude_deg = flags->amplitude_deg.Get();
     o.amplitude_m = flags->amplitude_m.Get();
     o.phase_deg = flags->phase_deg.Get();
+    o.kp = flags->kp.Get();
     o.alpha_min_deg = flags->alpha_min.Get();
     o.alpha_max_deg = flags->alpha_max.Get();
     o.s_min = flags->s_min.Get();
