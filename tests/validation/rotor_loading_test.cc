@@ -7,12 +7,13 @@
 //
 // What is compared, and how:
 // - Section cl on the local speed Omega r (as the experiment's), linear in r/R between the strip
-//   centres, averaged over both blades and every step of the last three revolutions. The average,
-//   because the instantaneous loading of the free wake moves from step to step (on the case
-//   file's 10 strips and 1.5 kept revolutions, inboard by up to +-40 % at single steps, on both blades at once and all along the span: the inflow
-//   of the truncated wake and its cylinder, not a local event), while the experiment is a time
-//   mean. Cp likewise: BladeChordwise (the case's rotor_stations) at every step of the last
-//   three revolutions, both blades, averaged.
+//   centres, averaged over both blades and every step of the last three revolutions. The
+//   average, because the instantaneous loading of the free wake moves from step to step (on the
+//   case file's 10 strips and 1.5 kept revolutions, inboard by up to +-40 % at single steps, on
+//   both blades at once and all along the span: the inflow of the truncated wake and its
+//   cylinder, not a local event), while the experiment is a time mean. Cp likewise:
+//   BladeChordwise (the case's rotor_stations) at every step of the last three revolutions, both
+//   blades, averaged.
 // - The Cp difference per station is the RMS of upanel's -Cp, linear in x/c between panel
 //   centres on the same surface, minus Table 17's, over the table's points that lie between the
 //   first and last panel centre of that surface (no extrapolation towards the leading or
@@ -48,17 +49,17 @@ constexpr int kStepsPerRevolution = 36;
 constexpr int kAveragedRevolutions = 3;
 constexpr int kAveragedSteps = kAveragedRevolutions * kStepsPerRevolution;
 constexpr int kQuarterRevolution = 9;
-// The case file with the two settings the loading converges in (rotor_refinement_test.cc): 20
-// cosine strips a blade (the tip stations are set by how finely the tip vortex's roll-up and path
-// are resolved: r/R 0.96 +20 / +10 / +7 / +6 / +5 % on 10 / 16 / 20 / 24 / 32 with 4 revolutions
-// kept) and 4 revolutions of free wake kept (the far-wake cylinder under fewer does not stand in
-// fully for the rows it replaces: r/R 0.50 +13 % with 1.5 kept, +0.5 to +5 % with 2.5 to 6); and
-// cores that grow with age as a diffusing vortex's (Squire), nu_t = delta nu = 3e-4 m^2/s: delta
-// = 1 + a1 Gamma / nu = 19 for this tip vortex (Gamma about 4.2 m^2/s, nu 1.5e-5 m^2/s, a1 6.5e-5,
-// Bhagwat & Leishman 2000). Without the growth this run completes too (CT 0.00497), but its deep
-// wake's constant 2.4 mm cores let a node run away at 12 deg collective (steps 77 and 161 with 1.5
-// and 4 kept) and with 5 deg steps (step 318); with it all three run (CT 0.00884, 0.00860 and
-// 0.00495). The gallery's Figs. 7-9 run the same.
+// The case file with the three settings the loading converges in (rotor_refinement_test.cc): 20
+// cosine strips a blade (the tip stations are set by how finely the tip vortex's roll-up and
+// path are resolved: r/R 0.96 +20 / +10 / +7 / +6 / +5 % on 10 / 16 / 20 / 24 / 32 with 4
+// revolutions kept) and 4 revolutions of free wake kept (the far-wake cylinder under fewer does
+// not stand in fully for the rows it replaces: r/R 0.50 +13 % with 1.5 kept, +0.5 to +5 % with
+// 2.5 to 6); and cores that grow with age as a diffusing vortex's (Squire), nu_t = delta nu =
+// 3e-4 m^2/s: delta = 1 + a1 Gamma / nu = 19 for this tip vortex (Gamma about 4.2 m^2/s, nu
+// 1.5e-5 m^2/s, a1 6.5e-5, Bhagwat & Leishman 2000). Without the growth this run completes too
+// (CT 0.00497), but its deep wake's constant 2.4 mm cores let a node run away at 12 deg
+// collective (steps 77 and 161 with 1.5 and 4 kept) and with 5 deg steps (step 318); with it all
+// three run (CT 0.00884, 0.00860 and 0.00495). The gallery's Figs. 7-9 run the same.
 const std::vector<std::string> kConverged = {"geometry.0.rotor.spanwise_panels=20",
                                              "simulation.wake.max_revolutions=4",
                                              "simulation.wake.core_growth_viscosity=3e-4"};
@@ -202,14 +203,15 @@ double CpRms(const std::vector<ChordwisePoint>& cut, double station, int* used) 
   return *used > 0 ? std::sqrt(sum / *used) : std::nan("");
 }
 
-// The tolerance, 10 % of the measurement, at every station. Measured (eighteenth session,
-// mean of the last three revolutions): +2.0, -3.0, +0.8, +4.9, +8.0 % at r/R 0.50, 0.68, 0.80,
-// 0.89, 0.96 (+2.0, -2.9, +1.0, +4.8, +7.4 % without the cores' growth). Before, on the case file's own 10 strips and 1.5 revolutions kept: +12.9, +1.8,
-// +4.9, +6.5, +18.3 %, the inboard station held up by the short kept wake (its cylinder does not
-// stand in fully for the rows it replaces) and the outermost by the coarse tip strips (the strip
-// at r/R 0.952 sat just outboard of the preceding blade's tip vortex, whose upwash ten strips
-// overstate); rotor_refinement_test.cc has the two studies. One revolution's mean still moves by
-// a few per cent at r/R 0.50 (the kept wake's vortices wander), hence the three-revolution mean.
+// The tolerance, 10 % of the measurement, at every station. Measured (eighteenth
+// session, mean of the last three revolutions): +2.0, -3.0, +0.8, +4.9, +8.0 % at r/R 0.50,
+// 0.68, 0.80, 0.89, 0.96 (+2.0, -2.9, +1.0, +4.8, +7.4 % without the cores' growth). Before, on
+// the case file's own 10 strips and 1.5 revolutions kept: +12.9, +1.8, +4.9, +6.5, +18.3 %, the
+// inboard station held up by the short kept wake (its cylinder does not stand in fully for the
+// rows it replaces) and the outermost by the coarse tip strips (the strip at r/R 0.952 sat just
+// outboard of the preceding blade's tip vortex, whose upwash ten strips overstate);
+// rotor_refinement_test.cc has the two studies. One revolution's mean still moves by a few per
+// cent at r/R 0.50 (the kept wake's vortices wander), hence the three-revolution mean.
 void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
   for (double station : h.stations) {
     const double cl = h.at.at(station).cl_developed, measured = MeasuredCl(station);
@@ -221,10 +223,10 @@ void ExpectSpanwiseClNearTheExperiment(const HoverLoading& h) {
 
 // Measured RMS (mean of the last three revolutions, eighteenth session): 0.156, 0.087, 0.117,
 // 0.091, 0.078 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 (the last step alone: 0.160, 0.094, 0.119,
-// 0.091, 0.078; without the cores' growth the means alike to 0.001); on the case file's own 10 strips and 1.5 kept 0.151, 0.079, 0.116, 0.091, 0.076:
-// the pressures' difference is not the wake's. Largest at 0.50 and 0.80, where the upper
-// surface's suction peak near x/c 0.03 is sharper than eight cosine panels resolve. Bounds: about
-// the measured value plus 0.04.
+// 0.091, 0.078; without the cores' growth the means alike to 0.001); on the case file's own 10
+// strips and 1.5 kept 0.151, 0.079, 0.116, 0.091, 0.076: the pressures' difference is not the
+// wake's. Largest at 0.50 and 0.80, where the upper surface's suction peak near x/c 0.03 is
+// sharper than eight cosine panels resolve. Bounds: about the measured value plus 0.04.
 void ExpectChordwiseCpNearTable17(const HoverLoading& h) {
   const std::map<double, double> bound = {{0.50, 0.20}, {0.68, 0.125}, {0.80, 0.16}, {0.89, 0.13},
                                           {0.96, 0.115}};
