@@ -540,6 +540,38 @@ void WritePointsCsv(std::ostream& csv, const std::string& x_name, const std::str
   }
 }
 
+// Polhamus' potential constant from an attached-flow run or sweep (--kp-from): CL / (sin a cos^2 a)
+// at its smallest nonzero incidence, where the attached lift is closest to his potential line.
+struct AttachedKp {
+  double kp = 0.0, alpha_deg = 0.0, cl = 0.0;
+};
+
+AttachedKp KpFromAttached(const FitCommandOptions& o) {
+  const RunInput in = ReadInput(o.kp_from);
+  const std::string col = o.columns.empty() ? LiftColumn(in.table) : o.columns.front();
+  std::vector<double> alpha, cl;
+  if (in.sweep()) {
+    alpha = in.table.Column(SweepAbscissa(in, o.alpha_column, "--alpha-column"));
+    cl = in.table.Column(col);
+  } else {
+    const std::string a = o.alpha_column.empty() ? schema::kAlpha.name : o.alpha_column;
+    alpha.push_back(TailMean(in.table, a, o.tail_rows));
+    cl.push_back(TailMean(in.table, col, o.tail_rows));
+  }
+  AttachedKp k;
+  bool found = false;
+  for (std::size_t i = 0; i < alpha.size(); ++i) {
+    if (alpha[i] == 0.0 || (found && std::abs(alpha[i]) >= std::abs(k.alpha_deg))) continue;
+    k.alpha_deg = alpha[i];
+    k.cl = cl[i];
+    found = true;
+  }
+  if (!found) throw FitError("--kp-from " + o.kp_from + ": no run at a nonzero incidence to take Kp from");
+  const double a = k.alpha_deg * std::numbers::pi / 180.0;
+  k.kp = k.cl / (std::sin(a) * std::cos(a) * std::cos(a));
+  return k;
+}
+
 void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& inputs, Json& j,
                   std::ostream& csv, std::ostream& out) {
   std::vector<double> alpha, cl;
@@ -600,8 +632,15 @@ void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& input
     out << cl_column << "_alpha = " << Plus(c.slope_per_rad, " 1/rad") << " = "
         << Plus(c.SlopePerDeg(), " 1/deg") << ", alpha0 = " << Plus(c.alpha0_deg, " deg") << '\n';
   } else {
+    std::optional<double> held = o.kp;
+    if (!o.kp_from.empty()) {
+      const AttachedKp k = KpFromAttached(o);
+      held = k.kp;
+      j["Kp_from"] = {{"input", o.kp_from}, {"alpha_deg", k.alpha_deg}, {"CL", k.cl},
+                      {"rule", "CL / (sin alpha cos^2 alpha) at the smallest nonzero alpha"}};
+    }
     const PolhamusLiftCurve c =
-        o.kp ? FitPolhamusVortexLift(alpha, cl, *o.kp, range) : FitPolhamusLiftCurve(alpha, cl, range);
+        held ? FitPolhamusVortexLift(alpha, cl, *held, range) : FitPolhamusLiftCurve(alpha, cl, range);
     j["form"] = "CL = Kp sin(alpha) cos^2(alpha) + Kv cos(alpha) sin^2(alpha) (Polhamus suction analogy)";
     j["Kp"] = EstimateJson(c.kp, "1");
     j["Kp_held"] = c.kp_held;  // true: Kp given (--kp), sigma 0; Kv fitted alone
@@ -833,9 +872,11 @@ int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& e
     if (o.model != "linear" && o.model != "polhamus") {
       throw FitError("--model must be linear or polhamus, not '" + o.model + "'");
     }
-    if (o.kp && (o.kind != "lift-curve" || o.model != "polhamus")) {
-      throw FitError("--kp holds Polhamus' Kp: it needs lift-curve --model polhamus");
+    if ((o.kp || !o.kp_from.empty()) && (o.kind != "lift-curve" || o.model != "polhamus")) {
+      throw FitError(std::string(o.kp ? "--kp" : "--kp-from") +
+                     " holds Polhamus' Kp: it needs lift-curve --model polhamus");
     }
+    if (o.kp && !o.kp_from.empty()) throw FitError("--kp and --kp-from: give one");
     if (o.kp && !std::isfinite(*o.kp)) throw FitError("--kp must be a finite number");
     for (const auto* v : {&o.speed, &o.chord, &o.span, &o.omega, &o.reduced_frequency, &o.amplitude_m}) {
       if (*v && !(**v > 0.0)) throw FitError("speed, chord, span, omega, reduced frequency and amplitude must be positive");

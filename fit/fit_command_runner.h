@@ -66,6 +66,9 @@ struct FitCommandOptions {
   std::vector<double> rates_deg_s;                 // rate-slope: one per input
   std::string model = "linear";                    // lift-curve: linear | polhamus
   std::optional<double> kp;                        // lift-curve polhamus: Kp held, Kv fitted alone
+  // lift-curve polhamus: Kp held at CL / (sin a cos^2 a) of this attached-flow run or sweep, at its
+  // smallest nonzero incidence (the potential constant, as Polhamus took it).
+  std::string kp_from;
   std::optional<double> alpha_min_deg, alpha_max_deg;
   std::optional<double> s_min, s_max;
   int tail_rows = 1;

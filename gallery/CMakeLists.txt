@@ -232,6 +232,9 @@ if(TARGET upanel)
     COMMAND $<TARGET_FILE:upanel> sweep ${case} --out ${out}/attached ${alphas}
       --set geometry.0.wing.shedding=[trailing_edge]
     COMMAND $<TARGET_FILE:upanel> fit lift-curve --model polhamus --alpha-max 30 ${out}/separated
+    # Polhamus' own split: Kp from the attached sweep's smallest alpha, Kv alone (held/).
+    COMMAND $<TARGET_FILE:upanel> fit lift-curve --model polhamus --alpha-max 30
+      --kp-from ${out}/attached ${out}/separated --out ${out}/held
     COMMAND $<TARGET_FILE:upanel> fit lift-curve --model linear --alpha-max 15 ${out}/attached
     ${figure_commands}
     DEPENDS upanel

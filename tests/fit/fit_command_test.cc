@@ -3,8 +3,10 @@
 #include "tools/cli/fit_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -155,6 +157,46 @@ TEST(FitCommand, LiftCurveIndicialAndRateSlopeWriteTheirReports) {
 }
 
 // Each refusal: its message on stderr, status 1, and no report left behind.
+// --kp-from: Kp from an attached-flow run at its incidence (CL / (sin a cos^2 a)), then Kv alone
+// over the separated runs; synthetic Polhamus lift with Kp 1.3 and Kv 3.2 gives both back.
+TEST(FitCommand, LiftCurveTakesKpFromAnAttachedRun) {
+  fit::testing::ScratchDir dir;
+  const double kp = 1.3, kv = 3.2;
+  auto polhamus = [](double a_deg, double p, double v) {
+    const double a = a_deg * std::numbers::pi / 180.0;
+    return p * std::sin(a) * std::cos(a) * std::cos(a) + v * std::cos(a) * std::sin(a) * std::sin(a);
+  };
+  const std::string attached = dir.WriteRun(
+      "attached", fit::HistoryTable("h", {"time_s", "alpha_deg", "CL"}, {{0.0}, {5.0}, {polhamus(5.0, kp, 0.0)}}));
+  std::vector<std::string> args = {"lift-curve"};
+  for (int i = 1; i <= 6; ++i) {
+    const double a = 5.0 * i;
+    args.push_back(dir.WriteRun("sep" + std::to_string(i),
+                                fit::HistoryTable("h", {"time_s", "alpha_deg", "CL"},
+                                                  {{0.0}, {a}, {polhamus(a, kp, kv)}})));
+  }
+  std::vector<std::string> held = args;
+  held.insert(held.end(), {"--model", "polhamus", "--kp-from", attached, "--out", dir.path().string()});
+  const CliResult r = RunFit(held);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "Kp = 1.3 (held), Kv = 3.2"));
+  const std::string json = ReadFile(dir.path() / "fit_lift-curve.json");
+  EXPECT_TRUE(Contains(json, "\"Kp_from\""));
+  EXPECT_TRUE(Contains(json, attached));
+  std::vector<std::string> both = held;
+  both.insert(both.end(), {"--kp", "1.3"});
+  const CliResult refused = RunFit(both);
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_TRUE(Contains(refused.err, "--kp and --kp-from: give one"));
+  const std::string at_zero = dir.WriteRun(
+      "zero", fit::HistoryTable("h", {"time_s", "alpha_deg", "CL"}, {{0.0}, {0.0}, {0.0}}));
+  std::vector<std::string> zero = args;
+  zero.insert(zero.end(), {"--model", "polhamus", "--kp-from", at_zero, "--out", dir.path().string()});
+  const CliResult none = RunFit(zero);
+  EXPECT_EQ(none.status, 1);
+  EXPECT_TRUE(Contains(none.err, "no run at a nonzero incidence to take Kp from"));
+}
+
 TEST(FitCommand, RefusesOneAndAHalfCycles) {
   fit::testing::ScratchDir dir;
   const std::string run = dir.WriteRun("short", PitchHistory(1.5));

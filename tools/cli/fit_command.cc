@@ -79,6 +79,10 @@ CLI::App* AddFitCommand(CLI::App& app, std::function<int()>* run) {
   AddNumber(fit, &flags->kp, "--kp",
             "lift-curve --model polhamus: hold Kp at this value and fit Kv alone (Kp from the "
             "attached-flow slope, as Polhamus took it from potential theory)");
+  fit->add_option("--kp-from", o.kp_from,
+                  "lift-curve --model polhamus: hold Kp at CL / (sin a cos^2 a) of this attached-flow "
+                  "run or sweep at its smallest nonzero alpha, and fit Kv alone")
+      ->allow_extra_args(false);
   AddNumber(fit, &flags->alpha_min, "--alpha-min", "lift-curve: smallest alpha used [deg]");
   AddNumber(fit, &flags->alpha_max, "--alpha-max", "lift-curve: largest alpha used [deg]");
   AddNumber(fit, &flags->s_min, "--s-min", "indicial: smallest s used [semi-chords]");
