@@ -540,6 +540,24 @@ void WritePointsCsv(std::ostream& csv, const std::string& x_name, const std::str
   }
 }
 
+// One input's (alpha, CL) final values, appended: a sweep's completed points, or a run's mean of
+// its last --tail-rows rows. Returns the alpha column used.
+std::string AppendFinalLift(const FitCommandOptions& o, const RunInput& in, const std::string& cl_column,
+                            std::vector<double>* alpha, std::vector<double>* cl) {
+  if (in.sweep()) {
+    const std::string a = SweepAbscissa(in, o.alpha_column, "--alpha-column");
+    const std::vector<double>& x = in.table.Column(a);
+    const std::vector<double>& y = in.table.Column(cl_column);
+    alpha->insert(alpha->end(), x.begin(), x.end());
+    cl->insert(cl->end(), y.begin(), y.end());
+    return a;
+  }
+  const std::string a = o.alpha_column.empty() ? schema::kAlpha.name : o.alpha_column;
+  alpha->push_back(TailMean(in.table, a, o.tail_rows));
+  cl->push_back(TailMean(in.table, cl_column, o.tail_rows));
+  return a;
+}
+
 // Polhamus' potential constant from an attached-flow run or sweep (--kp-from): CL / (sin a cos^2 a)
 // at its smallest nonzero incidence, where the attached lift is closest to his potential line.
 struct AttachedKp {
@@ -548,16 +566,8 @@ struct AttachedKp {
 
 AttachedKp KpFromAttached(const FitCommandOptions& o) {
   const RunInput in = ReadInput(o.kp_from);
-  const std::string col = o.columns.empty() ? LiftColumn(in.table) : o.columns.front();
   std::vector<double> alpha, cl;
-  if (in.sweep()) {
-    alpha = in.table.Column(SweepAbscissa(in, o.alpha_column, "--alpha-column"));
-    cl = in.table.Column(col);
-  } else {
-    const std::string a = o.alpha_column.empty() ? schema::kAlpha.name : o.alpha_column;
-    alpha.push_back(TailMean(in.table, a, o.tail_rows));
-    cl.push_back(TailMean(in.table, col, o.tail_rows));
-  }
+  AppendFinalLift(o, in, o.columns.empty() ? LiftColumn(in.table) : o.columns.front(), &alpha, &cl);
   AttachedKp k;
   bool found = false;
   for (std::size_t i = 0; i < alpha.size(); ++i) {
@@ -580,24 +590,15 @@ void RunLiftCurve(const FitCommandOptions& o, const std::vector<RunInput>& input
   for (const RunInput& in : inputs) {
     const std::string col = o.columns.empty() ? LiftColumn(in.table) : o.columns.front();
     if (cl_column.empty()) cl_column = col;
-    if (in.sweep()) {  // every completed point's final value
-      const std::string a = SweepAbscissa(in, o.alpha_column, "--alpha-column");
-      if (alpha_column.empty()) alpha_column = a;
-      const std::vector<double>& x = in.table.Column(a);
-      const std::vector<double>& y = in.table.Column(col);
-      alpha.insert(alpha.end(), x.begin(), x.end());
-      cl.insert(cl.end(), y.begin(), y.end());
-      continue;
-    }
-    const std::string a = o.alpha_column.empty() ? schema::kAlpha.name : o.alpha_column;
-    if (alpha_column.empty()) alpha_column = a;
-    if (ramp) {
+    if (ramp) {  // every row of one history
+      const std::string a = o.alpha_column.empty() ? schema::kAlpha.name : o.alpha_column;
+      alpha_column = a;
       alpha = in.table.Column(a);
       cl = in.table.Column(col);
-    } else {
-      alpha.push_back(TailMean(in.table, a, o.tail_rows));
-      cl.push_back(TailMean(in.table, col, o.tail_rows));
+      continue;
     }
+    const std::string a = AppendFinalLift(o, in, col, &alpha, &cl);
+    if (alpha_column.empty()) alpha_column = a;
   }
   AlphaRange range;
   if (o.alpha_min_deg) range.min_deg = *o.alpha_min_deg;
@@ -877,7 +878,6 @@ int RunFitCommand(const FitCommandOptions& o, std::ostream& out, std::ostream& e
                      " holds Polhamus' Kp: it needs lift-curve --model polhamus");
     }
     if (o.kp && !o.kp_from.empty()) throw FitError("--kp and --kp-from: give one");
-    if (o.kp && !std::isfinite(*o.kp)) throw FitError("--kp must be a finite number");
     for (const auto* v : {&o.speed, &o.chord, &o.span, &o.omega, &o.reduced_frequency, &o.amplitude_m}) {
       if (*v && !(**v > 0.0)) throw FitError("speed, chord, span, omega, reduced frequency and amplitude must be positive");
     }

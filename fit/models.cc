@@ -57,21 +57,31 @@ double LinearLiftModel::Evaluate(double alpha, const double* p, double* gradient
   return p[0] + p[1] * alpha;
 }
 
+namespace {
+
+// Polhamus' two terms at alpha [rad]: the potential sin a cos^2 a and the vortex cos a sin^2 a.
+struct PolhamusTerms {
+  double potential, vortex;
+  explicit PolhamusTerms(double alpha)
+      : potential(std::sin(alpha) * std::cos(alpha) * std::cos(alpha)),
+        vortex(std::cos(alpha) * std::sin(alpha) * std::sin(alpha)) {}
+};
+
+}  // namespace
+
 double PolhamusModel::Evaluate(double alpha, const double* p, double* gradient) const {
-  const double s = std::sin(alpha), c = std::cos(alpha);
-  const double potential = s * c * c, vortex = c * s * s;
+  const PolhamusTerms t(alpha);
   if (gradient) {
-    gradient[0] = potential;
-    gradient[1] = vortex;
+    gradient[0] = t.potential;
+    gradient[1] = t.vortex;
   }
-  return p[0] * potential + p[1] * vortex;
+  return p[0] * t.potential + p[1] * t.vortex;
 }
 
 double PolhamusVortexModel::Evaluate(double alpha, const double* p, double* gradient) const {
-  const double s = std::sin(alpha), c = std::cos(alpha);
-  const double vortex = c * s * s;
-  if (gradient) gradient[0] = vortex;
-  return kp_ * s * c * c + p[0] * vortex;
+  const PolhamusTerms t(alpha);
+  if (gradient) gradient[0] = t.vortex;
+  return kp_ * t.potential + p[0] * t.vortex;
 }
 
 double IndicialModel::Evaluate(double s, const double* p, double* gradient) const {

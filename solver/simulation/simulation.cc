@@ -1430,21 +1430,23 @@ void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::Ve
 }
 
 void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation,
-                               std::vector<VelocityRows> groups, Eigen::VectorXd* b) const {
+                               const std::vector<VelocityRows>& groups, Eigen::VectorXd* b) const {
   // Dirichlet rows: the frozen rows' doublet potential, surface by surface when some rows are
-  // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody).
-  if (groups.empty() && !dirichlet_.empty()) groups.push_back({dirichlet_, {}});
-  for (const VelocityRows& g : groups) {
+  // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody); with no such surface,
+  // every thick panel feels every row.
+  auto add_potential = [&](const std::vector<int>& panels, const std::vector<int>& end_rows) {
     std::vector<Vec3> inside;
-    for (int i : g.panels) inside.push_back(collocation[i]);
+    for (int i : panels) inside.push_back(collocation[i]);
     std::vector<Panel> frozen;
     std::vector<double> frozen_mu;
-    wake_.PanelsFrom(1, &frozen, &frozen_mu, g.first_rows);
+    wake_.PanelsFrom(1, &frozen, &frozen_mu, end_rows);
     PotentialSources frozen_wake;
     frozen_wake.doublet_panels = {frozen, frozen_mu};
     const std::vector<double> phi = influence_->Potential(frozen_wake, inside);
-    for (size_t r = 0; r < phi.size(); ++r) (*b)(g.panels[r]) -= phi[r];
-  }
+    for (size_t r = 0; r < phi.size(); ++r) (*b)(panels[r]) -= phi[r];
+  };
+  if (groups.empty() && !dirichlet_.empty()) add_potential(dirichlet_, {});
+  for (const VelocityRows& g : groups) add_potential(g.panels, g.first_rows);
   // Neumann rows: the frozen rows' normal velocity. The frozen rows start a row behind the edge,
   // so the cores (which the body rings do not have) only regularise wake passing close by.
   if (neumann_.empty()) return;

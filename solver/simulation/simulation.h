@@ -343,7 +343,7 @@ class Simulation {
   // b -= the frozen wake's influence: its potential on Dirichlet rows (each group's rows by
   // potential only; empty groups: every row), its normal velocity on Neumann rows
   // (collocation points inertial).
-  void AddFrozenWake(const std::vector<Vec3>& collocation, std::vector<VelocityRows> groups,
+  void AddFrozenWake(const std::vector<Vec3>& collocation, const std::vector<VelocityRows>& groups,
                      Eigen::VectorXd* b) const;
   // Row `row`'s influence of a unit doublet on a wake panel: its potential at the row's
   // collocation point x (Dirichlet) or its velocity along the row's normal there (Neumann).
