@@ -94,7 +94,8 @@
 //               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
 //               momentum-theory vortex cylinder under a hovering rotor's wake | off),
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
-//               the free wake's near-surface treatment, 0 off), potential_rows (1: a thick
+//               the free wake's near-surface treatment, 0 off), separation_standoff (0.25,
+//               > 0: the same on a thin wing that sheds from a separation line), potential_rows (1: a thick
 //               body feels another's wake by potential in its newest row, older rows by
 //               velocity; 0: all by potential), own_potential_chords (10: its own wake by
 //               potential to this many reference chords of travel, by velocity beyond)},
@@ -475,7 +476,8 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
     if (three_d) {
       w.CheckKeys({"rollup", "max_rows", "core_radius", "core_growth_viscosity",
                    "newest_row_fraction", "solver", "accuracy", "far_wake", "max_revolutions",
-                   "surface_standoff", "potential_rows", "own_potential_chords"});
+                   "surface_standoff", "separation_standoff", "potential_rows",
+                   "own_potential_chords"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -517,6 +519,10 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
           "surface_standoff", s->surface_standoff,
           "a number >= 0 (standoff of the free wake from the body, in sqrt(panel area); 0: off)",
           NonNegative);
+      s->separation_standoff = w.NumberOr(
+          "separation_standoff", s->separation_standoff,
+          "a number > 0 (the standoff on a thin wing with a separation line, in sqrt(panel area))",
+          Positive);
       s->potential_rows = w.IntegerOr(
           "potential_rows", s->potential_rows,
           "an integer >= 0 (the newest wake rows a thick body feels by potential, older ones by "
@@ -964,6 +970,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
                                                      : WakeOptions::FarWake::kAuto;
   so.wake.max_revolutions = c->simulation.max_revolutions;
   so.wake.surface_standoff = c->simulation.surface_standoff;
+  so.wake.separation_standoff = c->simulation.separation_standoff;
   so.wake.potential_rows = c->simulation.potential_rows;
   so.wake.own_potential_chords = c->simulation.own_potential_chords;
   so.influence.method = c->simulation.wake_solver == "tree" ? InfluenceOptions::Method::kTree

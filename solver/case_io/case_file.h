@@ -208,6 +208,7 @@ struct CaseSimulation {
   std::string far_wake = "auto";     // 3-D: auto | off (WakeOptions::far_wake)
   double max_revolutions = WakeOptions().max_revolutions;    // 3-D, >= 0
   double surface_standoff = WakeOptions().surface_standoff;  // 3-D, >= 0
+  double separation_standoff = WakeOptions().separation_standoff;  // 3-D, > 0
   int potential_rows = WakeOptions().potential_rows;         // 3-D, >= 0
   double own_potential_chords = WakeOptions().own_potential_chords;  // 3-D, >= 0
   double far_field_factor = 5.0;     // 3-D

@@ -259,6 +259,7 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
     e.Text("far_wake", s.far_wake);
     e.Number("max_revolutions", s.max_revolutions);
     e.Number("surface_standoff", s.surface_standoff);
+    e.Number("separation_standoff", s.separation_standoff);
     e.Integer("potential_rows", s.potential_rows);
     e.Number("own_potential_chords", s.own_potential_chords);
   }

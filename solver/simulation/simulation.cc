@@ -82,6 +82,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!(speed_of_sound > 0.0)) return fail("speed_of_sound must be > 0");
   if (!(wake.max_revolutions >= 0.0)) return fail("wake.max_revolutions must be >= 0 (0: no limit)");
   if (!(wake.surface_standoff >= 0.0)) return fail("wake.surface_standoff must be >= 0 (0: off)");
+  if (!(wake.separation_standoff > 0.0)) return fail("wake.separation_standoff must be > 0");
   if (wake.potential_rows < 0) return fail("wake.potential_rows must be >= 0 (0: every row by potential)");
   if (!(wake.own_potential_chords >= 0.0))
     return fail("wake.own_potential_chords must be >= 0 (0: its own wake all by potential)");
@@ -162,6 +163,19 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   }
   separates_ = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
                            [](const SheddingLine& l) { return l.separation; });
+  panel_standoff_.assign(mesh_.PanelCount(), options_.wake.surface_standoff);
+  for (const Component& c : mesh_.components) {
+    const bool separating =
+        c.thin && std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
+                              [&](const SheddingLine& l) {
+                                const int p = l.upper_panels.at(0);
+                                return l.separation && p >= c.first_panel &&
+                                       p < c.first_panel + c.panel_count;
+                              });
+    if (separating)
+      std::fill_n(panel_standoff_.begin() + c.first_panel, c.panel_count,
+                  options_.wake.separation_standoff);
+  }
   ResolveDefaults();
   FindRotatingGroups();
   if (!moving_frames_ && options_.wake.rollup && MirrorSymmetry::MotionIsSymmetric(motion_.options()))
@@ -934,8 +948,7 @@ std::unique_ptr<SurfaceProximity> Simulation::Proximity(std::vector<char>* treat
   }
   std::vector<bool> thick(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) thick[i] = !system_.Neumann(i);
-  return std::make_unique<SurfaceProximity>(panels_inertial_, thick,
-                                            options_.wake.surface_standoff);
+  return std::make_unique<SurfaceProximity>(panels_inertial_, thick, panel_standoff_);
 }
 
 StepResult Simulation::Step() {
@@ -1263,11 +1276,15 @@ void Simulation::KeepOffSheets(const std::vector<Vec3>& before, double t_next,
   const std::vector<MotionState> next = FrameStates(motion_.At(t_next));
   for (size_t f = 0; f < frames_.size(); ++f) {
     std::vector<Panel> panels;
-    for (int i = 0; i < mesh_.PanelCount(); ++i)
-      if (system_.Neumann(i) && panel_frame_[i] == static_cast<int>(f)) panels.push_back(panels_body_[i]);
+    std::vector<double> standoff;
+    for (int i = 0; i < mesh_.PanelCount(); ++i) {
+      if (system_.Neumann(i) && panel_frame_[i] == static_cast<int>(f)) {
+        panels.push_back(panels_body_[i]);
+        standoff.push_back(panel_standoff_[i]);
+      }
+    }
     if (panels.empty()) continue;
-    const SurfaceProximity sheets(panels, std::vector<bool>(panels.size(), false),
-                                  options_.wake.surface_standoff);
+    const SurfaceProximity sheets(panels, std::vector<bool>(panels.size(), false), standoff);
     const MotionState& now = frame_states_[f];
     const MotionState& then = next[f];
 #pragma omp parallel for schedule(dynamic, 64)

@@ -71,11 +71,16 @@ double SegmentCrossesPanel(const Vec3& p, const Vec3& q, const Panel& w) {
 
 SurfaceProximity::SurfaceProximity(const std::vector<Panel>& panels, const std::vector<bool>& thick,
                                    double standoff)
+    : SurfaceProximity(panels, thick, std::vector<double>(panels.size(), standoff)) {}
+
+SurfaceProximity::SurfaceProximity(const std::vector<Panel>& panels, const std::vector<bool>& thick,
+                                   const std::vector<double>& standoff)
     : panels_(panels), thick_(thick) {
   box_min_ = Vec3::Constant(std::numeric_limits<double>::max());
   box_max_ = -box_min_;
-  for (const Panel& p : panels_) {
-    standoff_.push_back(standoff * std::sqrt(p.area));
+  for (size_t i = 0; i < panels_.size(); ++i) {
+    const Panel& p = panels_[i];
+    standoff_.push_back(standoff.at(i) * std::sqrt(p.area));
     max_standoff_ = std::max(max_standoff_, standoff_.back());
     min_standoff_ = std::min(min_standoff_, standoff_.back());
     for (const Vec3& c : p.corners) {

@@ -25,6 +25,9 @@ class SurfaceProximity {
  public:
   // panels: the body's panels (any one frame); thick: per panel, whether it bounds a volume.
   SurfaceProximity(const std::vector<Panel>& panels, const std::vector<bool>& thick, double standoff);
+  // The same with a standoff of its own per panel (in sqrt(area) units, > 0 each).
+  SurfaceProximity(const std::vector<Panel>& panels, const std::vector<bool>& thick,
+                   const std::vector<double>& standoff);
 
   struct Near {
     int panel = -1;             // the nearest panel, -1 when none is within reach

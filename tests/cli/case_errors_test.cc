@@ -343,6 +343,11 @@ std::vector<Malformed> MalformedCases() {
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    newest_row_fraction: half\n"),
        ":15:26: simulation.wake.newest_row_fraction: expected a number in (0, 1] (where a step's shed "
        "vorticity is lumped, in steps of travel), got 'half'"},
+      // simulation.wake.separation_standoff is > 0 (surface_standoff 0 turns the treatment off).
+      {"SeparationStandoffZeroIsRejected",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    separation_standoff: 0\n"),
+       ":15:26: simulation.wake.separation_standoff: expected a number > 0 (the standoff on a thin "
+       "wing with a separation line, in sqrt(panel area)), got 0"},
       // simulation.wake.solver is direct or tree; accuracy (the tree's opening angle) in (0, 1).
       {"WakeSolverMustBeDirectOrTree",
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    solver: fmm\n"),

@@ -252,5 +252,40 @@ TEST(ResolvedCase, ADeltaPlanformResolvesToItsSpanAndSweepAndLoadsBackWithItsLea
   EXPECT_EQ(Resolved(again), written);
 }
 
+// simulation.wake.separation_standoff: written out, read back, and felt only where a thin wing
+// sheds from a separation line. The delta's lift moves with it (at 5 deg, 40 steps); a wing
+// without one runs bit for bit as before.
+TEST(ResolvedCase, TheSeparationStandoffActsOnAThinWingWithASeparationLineOnly) {
+  ScratchDir scratch;
+  auto run = [&](const std::string& file, const std::string& name,
+                 std::vector<std::string> sets) {
+    const fs::path out = scratch / name;
+    std::vector<std::string> args = {"run", CaseData(file), "--out", out.string(), "--quiet"};
+    for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
+    const CommandResult r = RunUpanel(args, scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  };
+  const std::vector<std::string> delta = {"simulation.steps=40", "motion.alpha_deg=5"};
+  const fs::path standard = run("delta_ar1_leading_edge.yaml", "default", delta);
+  std::vector<std::string> wide = delta;
+  wide.push_back("simulation.wake.separation_standoff=0.5");
+  const fs::path widened = run("delta_ar1_leading_edge.yaml", "wide", wide);
+  EXPECT_NE(ReadFile(standard / "case.yaml").find("    separation_standoff: 0.25\n"),
+            std::string::npos);
+  EXPECT_NE(ReadFile(widened / "case.yaml").find("    separation_standoff: 0.5\n"),
+            std::string::npos);
+  EXPECT_EQ(LoadCase((widened / "case.yaml").string()).simulation_options.wake.separation_standoff,
+            0.5);
+  const double cl_default = std::stod(JsonValue(ReadFile(standard / "summary.json"), "CL_wind"));
+  const double cl_wide = std::stod(JsonValue(ReadFile(widened / "summary.json"), "CL_wind"));
+  EXPECT_GT(std::abs(cl_wide - cl_default), 1e-3 * cl_default);
+  // A wing with no separation line (whose run a surface_standoff of 2 does change).
+  const fs::path wing = run("coarse_wing.yaml", "wing", {"simulation.steps=6"});
+  const fs::path wing_set = run("coarse_wing.yaml", "wing_set",
+                                {"simulation.steps=6", "simulation.wake.separation_standoff=2"});
+  EXPECT_EQ(ReadFile(wing_set / "history.csv"), ReadFile(wing / "history.csv"));
+}
+
 }  // namespace
 }  // namespace upanel

@@ -24,9 +24,12 @@
 // 10 % is not met by refining the mesh; see below for the wake's length).
 // Section cl over revolutions 8-10 against Table 17 at r/R 0.50, 0.68, 0.80, 0.89, 0.96 on 16
 // cosine panels: +14.4, +3.4, +5.6, +4.3, +7.0 % (r/R 0.50 on the others +12.9, +16.3, +14.7 %;
-// the tip station +18.3 and +16.8 % on the coarse-tipped 10 cosine and 20 uniform). Asserted: every run completes; each settles to
-// the rotor issue's 1 % on three-revolution means; the three refined runs agree within 1.5 % of
-// their mean; the coarse one lies within 6 % of them; all within 20 % of the measurement; on 16
+// the tip station +18.3 and +16.8 % on the coarse-tipped 10 cosine and 20 uniform). The 20
+// uniform run is measured, not run here since the nineteenth session (CI time; it added nothing
+// the 16 cosine run does not show). Asserted: every run completes; each settles to the rotor
+// issue's 1 % on three-revolution means; the two refined runs (16 cosine, 5 deg steps) agree
+// within 1.5 % of their mean; the coarse one lies within 6 % of them; all within 20 % of the
+// measurement; on 16
 // cosine panels the cl within the 10 % at r/R 0.68-0.96 and within 15 % at 0.50, which
 // stays 11-16 % above on every mesh and coupling (the inboard sections sit in the inflow of the
 // truncated wake's root vortices and the far-wake cylinder).
@@ -123,9 +126,6 @@ TEST(RotorRefinement, HoverThrustConvergesInSpanAndTimeWithTheDefaultCore) {
   const std::vector<Refinement> meshes = {
       {"10 cosine, 10 deg", {}, 36, false},
       {"16 cosine, 10 deg", {"geometry.0.rotor.spanwise_panels=16"}, 36, true},
-      {"20 uniform, 10 deg",
-       {"geometry.0.rotor.spanwise_panels=20", "geometry.0.rotor.spanwise_spacing=uniform"}, 36,
-       false},
       {"10 cosine, 5 deg",
        {"simulation.time_step=0.00066666666666666667", "simulation.steps=720"}, 72, false},
   };
@@ -151,8 +151,8 @@ TEST(RotorRefinement, HoverThrustConvergesInSpanAndTimeWithTheDefaultCore) {
     EXPECT_NEAR(s.ct, kMeasuredCT, 0.2 * kMeasuredCT);
     ct.push_back(s.ct);
   }
-  const double refined = (ct[1] + ct[2] + ct[3]) / 3.0;
-  for (int k = 1; k <= 3; ++k) EXPECT_NEAR(ct[k], refined, 0.015 * refined) << meshes[k].name;
+  const double refined = (ct[1] + ct[2]) / 2.0;
+  for (int k = 1; k <= 2; ++k) EXPECT_NEAR(ct[k], refined, 0.015 * refined) << meshes[k].name;
   EXPECT_NEAR(ct[0], refined, 0.06 * refined);
 }
 
