@@ -98,7 +98,9 @@
 //               > 0: the same on a thin wing that sheds from a separation line), potential_rows (1: a thick
 //               body feels another's wake by potential in its newest row, older rows by
 //               velocity; 0: all by potential), own_potential_chords (10: its own wake by
-//               potential to this many reference chords of travel, by velocity beyond)},
+//               potential to this many reference chords of travel, by velocity beyond),
+//               junction_potential_points (4: a fuselage under joined wings feels the frozen
+//               wake's potential as the mean over n x n points of each panel; 1: its centroid)},
 //               far_field_factor (5),
 //               max_node_step_chords (1), compressibility (none | prandtl_glauert: each
 //               panel's Cp over sqrt(1 - M^2) on its onset Mach number), speed_of_sound (340.29
@@ -477,7 +479,7 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
       w.CheckKeys({"rollup", "max_rows", "core_radius", "core_growth_viscosity",
                    "newest_row_fraction", "solver", "accuracy", "far_wake", "max_revolutions",
                    "surface_standoff", "separation_standoff", "potential_rows",
-                   "own_potential_chords"});
+                   "own_potential_chords", "junction_potential_points"});
     } else {
       w.CheckKeys({"rollup", "core_radius"});
     }
@@ -523,6 +525,11 @@ void ReadSimulation(const CaseNode& n, bool three_d, CaseSimulation* s) {
           "separation_standoff", s->separation_standoff,
           "a number > 0 (the standoff on a thin wing with a separation line, in sqrt(panel area))",
           Positive);
+      s->junction_potential_points = w.IntegerOr(
+          "junction_potential_points", s->junction_potential_points,
+          "an integer >= 1 (n: a fuselage under joined wings feels the frozen wake's potential as "
+          "the mean over n x n points of each panel; 1: at its centroid)",
+          [](int v) { return v >= 1; });
       s->potential_rows = w.IntegerOr(
           "potential_rows", s->potential_rows,
           "an integer >= 0 (the newest wake rows a thick body feels by potential, older ones by "
@@ -971,6 +978,7 @@ void Load3D(const Loader& L, const CaseNode& root, Case* c) {
   so.wake.max_revolutions = c->simulation.max_revolutions;
   so.wake.surface_standoff = c->simulation.surface_standoff;
   so.wake.separation_standoff = c->simulation.separation_standoff;
+  so.wake.junction_potential_points = c->simulation.junction_potential_points;
   so.wake.potential_rows = c->simulation.potential_rows;
   so.wake.own_potential_chords = c->simulation.own_potential_chords;
   so.influence.method = c->simulation.wake_solver == "tree" ? InfluenceOptions::Method::kTree

@@ -209,6 +209,7 @@ struct CaseSimulation {
   double max_revolutions = WakeOptions().max_revolutions;    // 3-D, >= 0
   double surface_standoff = WakeOptions().surface_standoff;  // 3-D, >= 0
   double separation_standoff = WakeOptions().separation_standoff;  // 3-D, > 0
+  int junction_potential_points = WakeOptions().junction_potential_points;  // 3-D, >= 1
   int potential_rows = WakeOptions().potential_rows;         // 3-D, >= 0
   double own_potential_chords = WakeOptions().own_potential_chords;  // 3-D, >= 0
   double far_field_factor = 5.0;     // 3-D

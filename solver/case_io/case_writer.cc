@@ -262,6 +262,7 @@ void WriteSimulation(CaseEmitter& e, const CaseSimulation& s, bool three_d) {
     e.Number("separation_standoff", s.separation_standoff);
     e.Integer("potential_rows", s.potential_rows);
     e.Number("own_potential_chords", s.own_potential_chords);
+    e.Integer("junction_potential_points", s.junction_potential_points);
   }
   e.EndMap();
   if (three_d) {

@@ -83,6 +83,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!(wake.max_revolutions >= 0.0)) return fail("wake.max_revolutions must be >= 0 (0: no limit)");
   if (!(wake.surface_standoff >= 0.0)) return fail("wake.surface_standoff must be >= 0 (0: off)");
   if (!(wake.separation_standoff > 0.0)) return fail("wake.separation_standoff must be > 0");
+  if (wake.junction_potential_points < 1) return fail("wake.junction_potential_points must be >= 1");
   if (wake.potential_rows < 0) return fail("wake.potential_rows must be >= 0 (0: every row by potential)");
   if (!(wake.own_potential_chords >= 0.0))
     return fail("wake.own_potential_chords must be >= 0 (0: its own wake all by potential)");
@@ -176,6 +177,7 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
       std::fill_n(panel_standoff_.begin() + c.first_panel, c.panel_count,
                   options_.wake.separation_standoff);
   }
+  FindPanelMeanPotential();
   ResolveDefaults();
   FindRotatingGroups();
   if (!moving_frames_ && options_.wake.rollup && MirrorSymmetry::MotionIsSymmetric(motion_.options()))
@@ -1446,21 +1448,72 @@ void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::Ve
   }
 }
 
+void Simulation::FindPanelMeanPotential() {
+  panel_mean_potential_.assign(mesh_.PanelCount(), 0);
+  // The body a path runs on: the component with a panel at each of its nodes (a path may share
+  // its first node with the wing's own root, or run beside another wing's junction).
+  const size_t components = mesh_.components.size();
+  std::vector<std::vector<char>> touches(mesh_.NodeCount(), std::vector<char>());
+  for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    for (int id : mesh_.panels[i]) {
+      if (touches[id].empty()) touches[id].assign(components, 0);
+      touches[id][mesh_.ComponentOf(i)] = 1;
+    }
+  }
+  std::vector<char> body(components, 0);
+  for (const SheddingLine& l : mesh_.shedding_lines) {
+    for (const std::vector<int>* path : {&l.start_path, &l.end_path}) {
+      if (path->empty()) continue;
+      for (size_t c = 0; c < components; ++c) {
+        bool all = true;
+        for (int id : *path) all = all && !touches[id].empty() && touches[id][c];
+        if (all && static_cast<int>(c) != mesh_.ComponentOf(l.upper_panels.at(0))) body[c] = 1;
+      }
+    }
+  }
+  for (int i = 0; i < mesh_.PanelCount(); ++i)
+    panel_mean_potential_[i] = body[mesh_.ComponentOf(i)] && !system_.Neumann(i);
+}
+
 void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation,
                                const std::vector<VelocityRows>& groups, Eigen::VectorXd* b) const {
   // Dirichlet rows: the frozen rows' doublet potential, surface by surface when some rows are
   // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody); with no such surface,
   // every thick panel feels every row.
+  // A panel of a body that root edges run along feels the panel mean (junction_potential_points).
+  const int n = options_.wake.junction_potential_points;
   auto add_potential = [&](const std::vector<int>& panels, const std::vector<int>& end_rows) {
     std::vector<Vec3> inside;
-    for (int i : panels) inside.push_back(collocation[i]);
+    std::vector<int> points;  // per panel
+    for (int i : panels) {
+      if (n == 1 || !panel_mean_potential_[i]) {
+        inside.push_back(collocation[i]);
+        points.push_back(1);
+        continue;
+      }
+      const std::array<Vec3, 4>& c = panels_inertial_[i].corners;
+      const Vec3 offset = collocation[i] - panels_inertial_[i].centroid;
+      for (int a = 0; a < n; ++a) {
+        for (int e = 0; e < n; ++e) {
+          const double u = (a + 0.5) / n, v = (e + 0.5) / n;
+          inside.push_back((1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] +
+                           (1 - u) * v * c[3] + offset);
+        }
+      }
+      points.push_back(n * n);
+    }
     std::vector<Panel> frozen;
     std::vector<double> frozen_mu;
     wake_.PanelsFrom(1, &frozen, &frozen_mu, end_rows);
     PotentialSources frozen_wake;
     frozen_wake.doublet_panels = {frozen, frozen_mu};
     const std::vector<double> phi = influence_->Potential(frozen_wake, inside);
-    for (size_t r = 0; r < phi.size(); ++r) (*b)(panels[r]) -= phi[r];
+    size_t k = 0;
+    for (size_t r = 0; r < panels.size(); ++r) {
+      double sum = 0.0;
+      for (int p = 0; p < points[r]; ++p) sum += phi[k++];
+      (*b)(panels[r]) -= sum / points[r];
+    }
   };
   if (groups.empty() && !dirichlet_.empty()) add_potential(dirichlet_, {});
   for (const VelocityRows& g : groups) add_potential(g.panels, g.first_rows);

@@ -158,6 +158,19 @@ struct WakeOptions {
   // Free wakes only: a frozen wake (rollup: false) is felt by potential, every row.
   int potential_rows = 1;
   double own_potential_chords = 10.0;
+  // On a thick body that wakes' root edges run along (a fuselage with wings joined to it:
+  // SheddingLine::start_path, end_path), the frozen rows' potential is the mean over n x n
+  // points of each of its panels (bilinear in its corners) instead of the value at the centroid
+  // (1). Why: a root edge lies on that surface, so each sheet's potential jump meets it along
+  // the path line; as the starting vortex's foot passes, the centroid of each panel beside the
+  // path feels the jump within a step, and the body's lift see-sawed with the period of its
+  // axial panels (gallery 04, 0.3 m panels at 0.1 m a step: three steps). Measured on that
+  // aircraft after 80 steps (the largest second difference of CL over V t / c 0.4-1.5 / CL):
+  // centroid 0.0896 / 0.5526, 2 x 2 points 0.0381 / 0.5539, 4 x 4 0.0075 / 0.5540; with 28
+  // around 0.0587 / 0.5568 and 0.0072 / 0.5576, 40 axial 0.0781 / 0.5519 and 0.0060 / 0.5537.
+  // Only that body: averaged on every thick panel, the wing's own sheet next to its trailing
+  // edge moved its lift by -2 % (O(h): -1 % on twice the chordwise panels).
+  int junction_potential_points = 4;
 };
 
 struct SimulationOptions {
@@ -322,6 +335,8 @@ class Simulation {
 
  private:
   void ResolveDefaults();
+  // Marks the thick panels of bodies that wake root edges run along (panel_mean_potential_).
+  void FindPanelMeanPotential();
   void CheckConditioning() const;  // throws when the body system is singular to working precision
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
   int NewestRowPieces() const;  // sub-rows of the linear newest row this step (see Step 3)
@@ -470,6 +485,9 @@ class Simulation {
   bool separates_ = false;  // some shedding line is a separation line (SheddingLine::separation)
   // Per panel, the near-surface standoff (WakeOptions::surface_standoff or separation_standoff).
   std::vector<double> panel_standoff_;
+  // Per panel: whether it feels the frozen wake's potential as a panel mean
+  // (WakeOptions::junction_potential_points).
+  std::vector<char> panel_mean_potential_;
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
   // The state (SimulationState) in working form; the body's inertial geometry follows state_.

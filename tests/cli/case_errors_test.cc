@@ -348,6 +348,11 @@ std::vector<Malformed> MalformedCases() {
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    separation_standoff: 0\n"),
        ":15:26: simulation.wake.separation_standoff: expected a number > 0 (the standoff on a thin "
        "wing with a separation line, in sqrt(panel area)), got 0"},
+      {"JunctionPotentialPointsZeroIsRejected",
+       Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    junction_potential_points: 0\n"),
+       ":15:32: simulation.wake.junction_potential_points: expected an integer >= 1 (n: a fuselage "
+       "under joined wings feels the frozen wake's potential as the mean over n x n points of each "
+       "panel; 1: at its centroid), got 0"},
       // simulation.wake.solver is direct or tree; accuracy (the tree's opening angle) in (0, 1).
       {"WakeSolverMustBeDirectOrTree",
        Edit(v, "  steps: 5\n", "  steps: 5\n  wake:\n    solver: fmm\n"),

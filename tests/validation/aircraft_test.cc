@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -189,12 +190,18 @@ TEST(Aircraft, TheTrailingEdgeTriangleReadsTheSheetFromItsOwnSideAtTwoIncidences
 // the root edge ran apart behind the base, a vortex pair of the root's strength beside the body:
 // on 20 axial panels CL 0.6146 and Cm -0.0547 against 0.5524 and -0.0167 on 40, and the wing's CL
 // see-sawed (largest second difference 0.116 over V t / c 0.4-1.5). Measured now after 80 steps,
-// 20 / 40 axial: CL 0.5526 / 0.5519, Cm -0.0200 / -0.0193, second difference 0.039 on 20. (With
+// 20 / 40 axial: CL 0.5526 / 0.5519, Cm -0.0200 / -0.0193, second difference 0.039 on 20. The
+// rest of that see-saw (three steps: the starting vortices' feet passing the fuselage's 0.3 m
+// axial panels at 0.1 m a step) went when the fuselage felt the frozen wake's potential as the
+// mean over 4 x 4 points of each panel (WakeOptions::junction_potential_points, nineteenth
+// session): CL 0.5540 / 0.5537, the largest second difference of the wing's CL 0.0048, the
+// fuselage's 0.0041 and the total's 0.0075 (at its centroid 0.039, 0.050 and 0.090). (With
 // the closed base Cm did not converge: 0.0277 / 0.0243 / 0.0222 on 20 / 30 / 40, the closure's
 // own down-load on the last half metre resolving slowly.)
 TEST(Aircraft, AShedBaseTakesTheRootEdgesOnAndConvergesInTheAxialCount) {
   std::array<double, 2> cl{}, cm{};
-  double largest_second_difference = 0.0;
+  double largest_second_difference = 0.0, fuselage_second_difference = 0.0,
+         total_second_difference = 0.0;
   const std::array<int, 2> axial = {20, 40};
   for (int k = 0; k < 2; ++k) {
     const Case c =
@@ -204,13 +211,16 @@ TEST(Aircraft, AShedBaseTakesTheRootEdgesOnAndConvergesInTheAxialCount) {
     for (size_t i = 0; i < c.mesh.components.size(); ++i)
       if (c.mesh.components[i].name == "wing") wing = static_cast<int>(i);
     ASSERT_GE(wing, 0);
+    ASSERT_EQ(c.mesh.components[0].name, "fuselage");
     Simulation sim(c.mesh, Motion(c.motion_options), c.simulation_options);
-    std::vector<double> wing_cl, travel;
+    std::vector<double> wing_cl, fuselage_cl, total_cl, travel;
     StepResult r;
     for (int i = 0; i < c.simulation.steps; ++i) {
       r = sim.Step();
       ASSERT_TRUE(r.ok) << r.message;
       wing_cl.push_back(r.components[wing].CL);
+      fuselage_cl.push_back(r.components[0].CL);
+      total_cl.push_back(r.total.CL);
       travel.push_back(r.time * c.motion_options.speed / c.simulation_options.reference.chord);
     }
     cl[k] = r.total.CL;
@@ -218,17 +228,27 @@ TEST(Aircraft, AShedBaseTakesTheRootEdgesOnAndConvergesInTheAxialCount) {
     RecordProperty("cl_" + std::to_string(axial[k]), std::to_string(cl[k]));
     RecordProperty("cm_" + std::to_string(axial[k]), std::to_string(cm[k]));
     if (k == 0) {
-      for (size_t i = 1; i + 1 < wing_cl.size(); ++i) {
-        if (travel[i] < 0.4 || travel[i] > 1.5) continue;
-        largest_second_difference = std::max(
-            largest_second_difference, std::abs(wing_cl[i + 1] - 2.0 * wing_cl[i] + wing_cl[i - 1]));
-      }
-      RecordProperty("wing_cl_second_difference", std::to_string(largest_second_difference));
+      auto second_difference = [&](const std::vector<double>& v) {
+        double largest = 0.0;
+        for (size_t i = 1; i + 1 < v.size(); ++i)
+          if (travel[i] >= 0.4 && travel[i] <= 1.5)
+            largest = std::max(largest, std::abs(v[i + 1] - 2.0 * v[i] + v[i - 1]));
+        return largest;
+      };
+      largest_second_difference = second_difference(wing_cl);
+      fuselage_second_difference = second_difference(fuselage_cl);
+      total_second_difference = second_difference(total_cl);
+      std::printf("20 axial: largest second difference of CL over V t / c 0.4-1.5: wing %.4f, "
+                  "fuselage %.4f, total %.4f\n", largest_second_difference,
+                  fuselage_second_difference, total_second_difference);
     }
+    std::printf("%d axial: CL %.4f, Cm %.4f\n", axial[k], cl[k], cm[k]);
   }
   EXPECT_NEAR(cl[0] / cl[1], 1.0, 0.01);
   EXPECT_NEAR(cm[0] / cm[1], 1.0, 0.1);
-  EXPECT_LT(largest_second_difference, 0.06);
+  EXPECT_LT(largest_second_difference, 0.012);
+  EXPECT_LT(fuselage_second_difference, 0.012);
+  EXPECT_LT(total_second_difference, 0.02);
 }
 
 }  // namespace
