@@ -94,7 +94,7 @@
 //               accuracy (0.2, in (0, 1): the tree's opening angle), far_wake (auto: a
 //               momentum-theory vortex cylinder under a hovering rotor's wake | off),
 //               max_revolutions (0: no limit; a rotor's rows kept), surface_standoff (0.5:
-//               the free wake's near-surface treatment, 0 off), separation_standoff (0.25,
+//               the free wake's near-surface treatment, 0 off), separation_standoff (0.5,
 //               > 0: the same on a thin wing that sheds from a separation line), potential_rows (1: a thick
 //               body feels another's wake by potential in its newest row, older rows by
 //               velocity; 0: all by potential), own_potential_chords (10: its own wake by

@@ -126,14 +126,17 @@ struct WakeOptions {
   // surface, and a node convected into a thick body or that close to it is put back there. 0: off.
   double surface_standoff = 0.5;
   // The standoff on the panels of a thin wing that sheds from a separation line (a delta's
-  // leading edges), in the same units, used while surface_standoff is not 0. Why its own: the
-  // leading-edge vortex lies close over its own sheet at low incidence, and the wider standoff
-  // moves it. On the AR 1 delta at 5 deg (three meshes, 6 x 8 / 8 x 10 / 12 x 15 a side at
-  // V dt / c 1/15, 1/20, 1/30) CL is 0.1355 / 0.1381 / 0.1389 with 0.25, Polhamus' theory 0.140,
-  // and 0.1436 / 0.1479 / 0.1447 with 0.5, not monotonic in the mesh; 0.1 stops on the
-  // coarsest and finest (a node flung off at steps 6 and 16). At 20 deg 0.25 and 0.5 agree
-  // within 0.6 % on each mesh (0.770 / 0.726 / 0.718 and 0.767 / 0.731 / 0.718).
-  double separation_standoff = 0.25;
+  // leading edges), in the same units, used while surface_standoff is not 0. Its own setting
+  // because the leading-edge vortex lies close over its own sheet at low incidence, where the
+  // standoff moves it. On the AR 1 delta at 5 deg (three meshes, 6 x 8 / 8 x 10 / 12 x 15 a side
+  // at V dt / c 1/15, 1/20, 1/30) CL is 0.1355 / 0.1381 / 0.1389 with 0.25, Polhamus' theory
+  // 0.1395 and the experiment 0.126, but 0.1436 / 0.1479 / 0.1447 with 0.5; 0.1 stops on the
+  // coarsest and finest (a node flung off at steps 6 and 16); at 20 deg 0.25 and 0.5 agree within
+  // 0.6 % on each. Not 0.25 by default: on 12 x 10 a side at 1/40 (gallery 16's finer run) 0.25
+  // and 0.3 make CL at 20 deg limit-cycle over three steps (0.69-0.77, 0.65-0.81), 0.35 leaves
+  // a 0.5 % ripple and 0.5 is steady (0.742), while at 5 deg that mesh gives 0.1369 with 0.25 and
+  // 0.1449 with 0.35. So 0.5, as elsewhere, until the near-sheet treatment is mended.
+  double separation_standoff = 0.5;
   // How a thick (Dirichlet) surface feels the frozen rows of the wake: by the rows' doublet
   // potential (the paper's method), or by their cored velocity as part of its onset (in its
   // sources, its surface velocity, and in Bernoulli the rate -v_onset . v of that field frozen

@@ -269,14 +269,14 @@ TEST(ResolvedCase, TheSeparationStandoffActsOnAThinWingWithASeparationLineOnly) 
   const std::vector<std::string> delta = {"simulation.steps=40", "motion.alpha_deg=5"};
   const fs::path standard = run("delta_ar1_leading_edge.yaml", "default", delta);
   std::vector<std::string> wide = delta;
-  wide.push_back("simulation.wake.separation_standoff=0.5");
-  const fs::path widened = run("delta_ar1_leading_edge.yaml", "wide", wide);
-  EXPECT_NE(ReadFile(standard / "case.yaml").find("    separation_standoff: 0.25\n"),
+  wide.push_back("simulation.wake.separation_standoff=0.25");
+  const fs::path widened = run("delta_ar1_leading_edge.yaml", "near", wide);
+  EXPECT_NE(ReadFile(standard / "case.yaml").find("    separation_standoff: 0.5\n"),
             std::string::npos);
-  EXPECT_NE(ReadFile(widened / "case.yaml").find("    separation_standoff: 0.5\n"),
+  EXPECT_NE(ReadFile(widened / "case.yaml").find("    separation_standoff: 0.25\n"),
             std::string::npos);
   EXPECT_EQ(LoadCase((widened / "case.yaml").string()).simulation_options.wake.separation_standoff,
-            0.5);
+            0.25);
   const double cl_default = std::stod(JsonValue(ReadFile(standard / "summary.json"), "CL_wind"));
   const double cl_wide = std::stod(JsonValue(ReadFile(widened / "summary.json"), "CL_wind"));
   EXPECT_GT(std::abs(cl_wide - cl_default), 1e-3 * cl_default);
