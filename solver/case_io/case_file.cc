@@ -99,7 +99,7 @@
 //               body feels another's wake by potential in its newest row, older rows by
 //               velocity; 0: all by potential), own_potential_chords (10: its own wake by
 //               potential to this many reference chords of travel, by velocity beyond),
-//               junction_potential_points (4: a fuselage under joined wings feels the frozen
+//               junction_potential_points (3: a fuselage under joined wings feels the frozen
 //               wake's potential as the mean over n x n points of each panel; 1: its centroid)},
 //               far_field_factor (5),
 //               max_node_step_chords (1), compressibility (none | prandtl_glauert: each

@@ -1475,18 +1475,48 @@ void Simulation::FindPanelMeanPotential() {
     panel_mean_potential_[i] = body[mesh_.ComponentOf(i)] && !system_.Neumann(i);
 }
 
+std::vector<char> Simulation::PanelsNearTheWake(const std::vector<char>& candidates,
+                                                double diameters) const {
+  std::vector<char> near(mesh_.PanelCount(), 0);
+  if (std::none_of(candidates.begin(), candidates.end(), [](char c) { return c != 0; }))
+    return near;
+  // The wake's nodes sorted along inertial x: each panel looks only at the slab within its reach.
+  std::vector<Vec3> nodes = wake_.Nodes();
+  if (nodes.empty()) return near;
+  std::sort(nodes.begin(), nodes.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    if (!candidates[i]) continue;
+    const Panel& p = panels_inertial_[i];
+    const double reach = diameters * p.diameter;
+    auto it = std::lower_bound(nodes.begin(), nodes.end(), p.centroid.x() - reach,
+                               [](const Vec3& a, double x) { return a.x() < x; });
+    for (; it != nodes.end() && it->x() <= p.centroid.x() + reach; ++it) {
+      if ((*it - p.centroid).squaredNorm() <= reach * reach) {
+        near[i] = 1;
+        break;
+      }
+    }
+  }
+  return near;
+}
+
 void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation,
                                const std::vector<VelocityRows>& groups, Eigen::VectorXd* b) const {
   // Dirichlet rows: the frozen rows' doublet potential, surface by surface when some rows are
   // felt by velocity instead (WakeOptions::potential_rows, OldRowsOnBody); with no such surface,
   // every thick panel feels every row.
-  // A panel of a body that root edges run along feels the panel mean (junction_potential_points).
+  // A panel of a body that root edges run along feels the panel mean (junction_potential_points)
+  // where a wake node lies within two of its diameters; further off the mean is the centroid's
+  // value to O(h^2), and the mean costs n^2 evaluations.
   const int n = options_.wake.junction_potential_points;
+  const std::vector<char> mean = n > 1 ? PanelsNearTheWake(panel_mean_potential_, 2.0)
+                                       : std::vector<char>();
   auto add_potential = [&](const std::vector<int>& panels, const std::vector<int>& end_rows) {
     std::vector<Vec3> inside;
     std::vector<int> points;  // per panel
     for (int i : panels) {
-      if (n == 1 || !panel_mean_potential_[i]) {
+      if (mean.empty() || !mean[i]) {
         inside.push_back(collocation[i]);
         points.push_back(1);
         continue;

@@ -169,11 +169,14 @@ struct WakeOptions {
   // path feels the jump within a step, and the body's lift see-sawed with the period of its
   // axial panels (gallery 04, 0.3 m panels at 0.1 m a step: three steps). Measured on that
   // aircraft after 80 steps (the largest second difference of CL over V t / c 0.4-1.5 / CL):
-  // centroid 0.0896 / 0.5526, 2 x 2 points 0.0381 / 0.5539, 4 x 4 0.0075 / 0.5540; with 28
-  // around 0.0587 / 0.5568 and 0.0072 / 0.5576, 40 axial 0.0781 / 0.5519 and 0.0060 / 0.5537.
-  // Only that body: averaged on every thick panel, the wing's own sheet next to its trailing
-  // edge moved its lift by -2 % (O(h): -1 % on twice the chordwise panels).
-  int junction_potential_points = 4;
+  // centroid 0.0896 / 0.5526, 2 x 2 points 0.0381 / 0.5539, 3 x 3 0.0053 / 0.5539, 4 x 4
+  // 0.0078 / 0.5539; with 28 around 0.0587 / 0.5568 and, 3 x 3, 0.0068 / 0.5576; 40 axial
+  // 0.0781 / 0.5519 and 0.0056 / 0.5537. Only that body's panels with a wake node within two
+  // of their diameters (the mean of the others is their centroid's value to O(h^2); with every
+  // panel of the body 4 x 4 gave 0.5540): averaged on every thick panel, the wing's own sheet
+  // next to its trailing edge moved its lift by -2 % (O(h): -1 % on twice the chordwise
+  // panels). Cost on that aircraft, 100 steps with the tree: 11.2 s against 8.7 s at the centroid.
+  int junction_potential_points = 3;
 };
 
 struct SimulationOptions {
@@ -340,6 +343,8 @@ class Simulation {
   void ResolveDefaults();
   // Marks the thick panels of bodies that wake root edges run along (panel_mean_potential_).
   void FindPanelMeanPotential();
+  // Per panel: a candidate with a wake node within `diameters` of its diameters of its centroid.
+  std::vector<char> PanelsNearTheWake(const std::vector<char>& candidates, double diameters) const;
   void CheckConditioning() const;  // throws when the body system is singular to working precision
   std::vector<Vec3> EdgeNodes(int line) const;  // inertial positions of a line's nodes now
   int NewestRowPieces() const;  // sub-rows of the linear newest row this step (see Step 3)

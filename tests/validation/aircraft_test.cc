@@ -193,9 +193,10 @@ TEST(Aircraft, TheTrailingEdgeTriangleReadsTheSheetFromItsOwnSideAtTwoIncidences
 // 20 / 40 axial: CL 0.5526 / 0.5519, Cm -0.0200 / -0.0193, second difference 0.039 on 20. The
 // rest of that see-saw (three steps: the starting vortices' feet passing the fuselage's 0.3 m
 // axial panels at 0.1 m a step) went when the fuselage felt the frozen wake's potential as the
-// mean over 4 x 4 points of each panel (WakeOptions::junction_potential_points, nineteenth
-// session): CL 0.5540 / 0.5537, the largest second difference of the wing's CL 0.0048, the
-// fuselage's 0.0041 and the total's 0.0075 (at its centroid 0.039, 0.050 and 0.090). (With
+// mean over 3 x 3 points of each panel near the wake (WakeOptions::junction_potential_points,
+// nineteenth session): CL 0.5539 / 0.5537, the largest second difference of the wing's CL
+// 0.0044, the fuselage's 0.0033 and the total's 0.0053 (at its centroid 0.039, 0.050 and
+// 0.090). (With
 // the closed base Cm did not converge: 0.0277 / 0.0243 / 0.0222 on 20 / 30 / 40, the closure's
 // own down-load on the last half metre resolving slowly.)
 TEST(Aircraft, AShedBaseTakesTheRootEdgesOnAndConvergesInTheAxialCount) {
