@@ -165,15 +165,9 @@ Simulation::Simulation(Mesh mesh, Motion motion, SimulationOptions options)
   separates_ = std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
                            [](const SheddingLine& l) { return l.separation; });
   panel_standoff_.assign(mesh_.PanelCount(), options_.wake.surface_standoff);
-  for (const Component& c : mesh_.components) {
-    const bool separating =
-        c.thin && std::any_of(mesh_.shedding_lines.begin(), mesh_.shedding_lines.end(),
-                              [&](const SheddingLine& l) {
-                                const int p = l.upper_panels.at(0);
-                                return l.separation && p >= c.first_panel &&
-                                       p < c.first_panel + c.panel_count;
-                              });
-    if (separating)
+  for (const SheddingLine& l : mesh_.shedding_lines) {
+    const Component& c = mesh_.components[mesh_.ComponentOf(l.upper_panels.at(0))];
+    if (l.separation && c.thin)
       std::fill_n(panel_standoff_.begin() + c.first_panel, c.panel_count,
                   options_.wake.separation_standoff);
   }
@@ -1449,28 +1443,35 @@ void Simulation::AddSheetOnset(const std::vector<MotionState>& frames, Eigen::Ve
 }
 
 void Simulation::FindPanelMeanPotential() {
-  panel_mean_potential_.assign(mesh_.PanelCount(), 0);
-  // The body a path runs on: the component with a panel at each of its nodes (a path may share
-  // its first node with the wing's own root, or run beside another wing's junction).
-  const size_t components = mesh_.components.size();
-  std::vector<std::vector<char>> touches(mesh_.NodeCount(), std::vector<char>());
+  panel_mean_potential_.clear();
+  // The body a path runs on: the component with a panel at each of its nodes, other than the
+  // line's own (a path shares its first node with the wing's root, and may run beside another
+  // wing's junction).
+  std::vector<std::vector<int>> node_components(mesh_.NodeCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i) {
+    const int c = mesh_.ComponentOf(i);
     for (int id : mesh_.panels[i]) {
-      if (touches[id].empty()) touches[id].assign(components, 0);
-      touches[id][mesh_.ComponentOf(i)] = 1;
+      std::vector<int>& at = node_components[id];
+      if (std::find(at.begin(), at.end(), c) == at.end()) at.push_back(c);
     }
   }
-  std::vector<char> body(components, 0);
+  std::vector<char> body(mesh_.components.size(), 0);
+  bool any = false;
   for (const SheddingLine& l : mesh_.shedding_lines) {
     for (const std::vector<int>* path : {&l.start_path, &l.end_path}) {
       if (path->empty()) continue;
-      for (size_t c = 0; c < components; ++c) {
-        bool all = true;
-        for (int id : *path) all = all && !touches[id].empty() && touches[id][c];
-        if (all && static_cast<int>(c) != mesh_.ComponentOf(l.upper_panels.at(0))) body[c] = 1;
+      for (int c : node_components[path->front()]) {
+        const bool on_every_node =
+            std::all_of(path->begin(), path->end(), [&](int id) {
+              const std::vector<int>& at = node_components[id];
+              return std::find(at.begin(), at.end(), c) != at.end();
+            });
+        if (on_every_node && c != mesh_.ComponentOf(l.upper_panels.at(0))) body[c] = 1, any = true;
       }
     }
   }
+  if (!any) return;  // empty: no panel takes the mean
+  panel_mean_potential_.resize(mesh_.PanelCount());
   for (int i = 0; i < mesh_.PanelCount(); ++i)
     panel_mean_potential_[i] = body[mesh_.ComponentOf(i)] && !system_.Neumann(i);
 }
@@ -1478,8 +1479,6 @@ void Simulation::FindPanelMeanPotential() {
 std::vector<char> Simulation::PanelsNearTheWake(const std::vector<char>& candidates,
                                                 double diameters) const {
   std::vector<char> near(mesh_.PanelCount(), 0);
-  if (std::none_of(candidates.begin(), candidates.end(), [](char c) { return c != 0; }))
-    return near;
   // The wake's nodes sorted along inertial x: each panel looks only at the slab within its reach.
   std::vector<Vec3> nodes = wake_.Nodes();
   if (nodes.empty()) return near;
@@ -1510,8 +1509,9 @@ void Simulation::AddFrozenWake(const std::vector<Vec3>& collocation,
   // where a wake node lies within two of its diameters; further off the mean is the centroid's
   // value to O(h^2), and the mean costs n^2 evaluations.
   const int n = options_.wake.junction_potential_points;
-  const std::vector<char> mean = n > 1 ? PanelsNearTheWake(panel_mean_potential_, 2.0)
-                                       : std::vector<char>();
+  const std::vector<char> mean = n > 1 && !panel_mean_potential_.empty()
+                                     ? PanelsNearTheWake(panel_mean_potential_, 2.0)
+                                     : std::vector<char>();
   auto add_potential = [&](const std::vector<int>& panels, const std::vector<int>& end_rows) {
     std::vector<Vec3> inside;
     std::vector<int> points;  // per panel

@@ -494,7 +494,7 @@ class Simulation {
   // Per panel, the near-surface standoff (WakeOptions::surface_standoff or separation_standoff).
   std::vector<double> panel_standoff_;
   // Per panel: whether it feels the frozen wake's potential as a panel mean
-  // (WakeOptions::junction_potential_points).
+  // (WakeOptions::junction_potential_points); empty when no panel does.
   std::vector<char> panel_mean_potential_;
   double max_body_speed_ = 0.0;   // the fastest body point at t = 0 [m/s] (the node-step limit)
 
